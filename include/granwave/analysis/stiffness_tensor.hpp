@@ -1,0 +1,21 @@
+#pragma once
+// Micro-macro stiffness tensor of a contact network (thesis eq. 4.10, physics.md 8):
+// C_abcd = (1/V) sum_c l_c^2 [k_n n_a n_b n_c n_d + k_t n_a (delta_bd - n_b n_d) n_c],
+// each contact counted once with its full branch vector. The tangential term sums over
+// both tangent directions, which is what eq. 4.10's n_a t_b n_c t_d means for a 3D
+// contact with no preferred tangent.
+#include <array>
+#include <span>
+
+namespace granwave {
+
+struct StiffnessTensor {
+  std::array<double, 81> c{};
+  double operator()(int a, int b, int e, int d) const { return c[((a * 3 + b) * 3 + e) * 3 + d]; }
+};
+
+// branch [C,3], kn [C], kt [C] as stored under /packing/contacts.
+StiffnessTensor stiffness_tensor(std::span<const double> branch, std::span<const double> kn,
+                                 std::span<const double> kt, double volume);
+
+}  // namespace granwave

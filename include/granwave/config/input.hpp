@@ -1,0 +1,131 @@
+#pragma once
+// The validated contents of a granwave input file (TOML), after --set overrides.
+// Every key of ../shared/spec/interfaces.md is here; extensions are documented in
+// docs/input-reference.md.
+#include <array>
+#include <map>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace granwave {
+
+// Bad input: names the file, line and key so the user can fix it. Drivers exit 2.
+// `what` is the problem alone ("must be >= 1, got integer 0"); what() is the complete line
+// "FILE:LINE: key 'packing.nx': must be >= 1, got integer 0", leaving out ":LINE" when line
+// is 0 and the key part when key is empty.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string key, const std::string& what);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 0 when the value came from --set or is missing
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+struct ParticlesInput {
+  double density = 2000.0;
+};
+
+struct PolydispersityInput {
+  bool enabled = false;  // true when [packing.polydispersity] is present
+  std::string distribution = "uniform";
+  double half_width = 0.0;
+  std::uint64_t seed = 1;
+};
+
+struct PackingInput {
+  std::string type = "fcc";  // "fcc" | "file" | "random_loose"
+  std::string path;          // packing file for type = "file"
+  double radius = 1.0e-3;
+  int nx = 4, ny = 4, layers = 200;
+  double overlap = 1.0e-6;
+  std::array<bool, 3> periodic{true, true, false};
+  std::vector<int> fixed_layers{0, -1};  // negative counts from the end
+  PolydispersityInput polydispersity;
+};
+
+struct ContactInput {
+  std::string normal = "linear";  // "linear" | "hertz" | "luding"
+  double kn = 1.0e5;              // N/m (linear)
+  double kh = 4.5e7;              // N/m^1.5 (hertz)
+  double gamma_n = 0.0;
+  double kt = 0.0;  // 0 = frictionless
+  double gamma_t = 0.0;
+  double mu_s = 0.5;
+  double mu_d = 0.5;
+  double k1 = 0.0, k2 = 0.0, kc = 0.0, phi_f = 0.0;  // luding
+};
+
+struct BackgroundInput {
+  double gamma_b = 0.0;
+  double gamma_br = 0.0;
+};
+
+struct RelaxInput {
+  bool enabled = false;
+  double ekin_epot_ratio = 1.0e-7;
+  double max_time = 0.05;
+  double gamma_b = 0.5;
+};
+
+struct SourceInput {
+  std::string type = "velocity_pulse";  // | "layer_shift" | "standing_wave" | "wall_cosine"
+  std::optional<int> layer;             // default 1 (velocity_pulse), 0 (layer_shift)
+  std::array<double, 3> velocity{0.0, 0.0, 0.01};
+  std::array<double, 3> angular_velocity{0.0, 0.0, 0.0};
+  std::array<double, 3> displacement{0.0, 0.0, 0.0};
+  std::vector<int> modes;   // standing_wave mode numbers
+  double amplitude = 0.01;  // standing_wave velocity amplitude [m/s]
+  double period = 0.0;      // wall_cosine period T [s]
+};
+
+struct RunInput {
+  std::optional<double> dt;  // omitted: t_c/50 (rounded down to divide output.interval)
+  double duration = 1.5e-3;
+  bool allow_large_dt = false;  // permit dt > t_c/10
+};
+
+struct NeighborInput {
+  std::optional<double> skin;  // Verlet skin [m]; default 0.1 * packing.radius
+};
+
+struct OutputInput {
+  std::string file = "results/granwave.h5";
+  double interval = 1.0e-6;
+  int snapshot_every = 0;   // particle snapshots every N samples; 0 = none
+  bool progress = true;     // progress line on rank 0
+};
+
+struct Input {
+  // An InputError about `key` found after loading (a check that needs the engine, e.g.
+  // the time-step guard), pointing at the key's line (0 if it came from --set or is
+  // absent).
+  InputError error(const std::string& key, const std::string& problem) const;
+
+  std::string source_file;  // path of the input file as given
+  std::map<std::string, int> key_lines;  // line of every key present in the file
+  std::string toml_text;    // the full input after overrides, re-serialised as TOML
+  ParticlesInput particles;
+  PackingInput packing;
+  ContactInput contact;
+  BackgroundInput background;
+  RelaxInput relax;
+  SourceInput source;
+  RunInput run;
+  NeighborInput neighbor;
+  OutputInput output;
+};
+
+// Reads, overrides ("dotted.key=value", value read as a TOML value, a bare word as a
+// string) and validates an input file. Throws InputError on any problem: missing or
+// unreadable file, syntax error, unknown key, wrong type, out-of-range value.
+Input load_input(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace granwave

@@ -1,0 +1,48 @@
+#pragma once
+// What a contact-law part must provide. A law is a normal part plus a tangential part
+// (and later, say, a rolling part), composed at compile time by ContactLaw. Each part
+// owns `history_size` doubles of per-contact history, which the contact list stores and
+// zeroes when the contact opens.
+#include <concepts>
+
+namespace granwave {
+
+struct NormalResult {
+  double force = 0.0;     // along n (positive = repulsive), dashpot included
+  double coulomb = 0.0;   // normal force that sets the Coulomb limit of friction
+  double energy = 0.0;    // elastic energy stored in the contact
+  double stiffness = 0.0; // tangent stiffness d f/d delta of the elastic part
+};
+
+template <class P>
+concept NormalPart = requires(const P part, double* history) {
+  { P::history_size } -> std::convertible_to<int>;
+  // force(overlap, overlap rate, reduced radius a_i a_j/(a_i+a_j), history)
+  { part.force(1.0, 0.0, 1.0, history) } -> std::same_as<NormalResult>;
+};
+
+struct TangentialResult {
+  double force[3] = {0.0, 0.0, 0.0};  // on the lower-id particle
+  double energy = 0.0;
+};
+
+template <class P>
+concept TangentialPart = requires(const P part, const double* n, const double* vt,
+                                  double* history) {
+  { P::history_size } -> std::convertible_to<int>;
+  { P::is_active } -> std::convertible_to<bool>;
+  // force(unit normal, tangential relative velocity, Coulomb normal force, dt, history)
+  { part.force(n, vt, 1.0, 1.0, history) } -> std::same_as<TangentialResult>;
+};
+
+template <NormalPart Normal, TangentialPart Tangential>
+struct ContactLaw {
+  using NormalType = Normal;
+  using TangentialType = Tangential;
+  Normal normal;
+  Tangential tangential;
+  static constexpr int history_size = Normal::history_size + Tangential::history_size;
+  static constexpr int tangential_offset = Normal::history_size;
+};
+
+}  // namespace granwave

@@ -1,0 +1,56 @@
+#pragma once
+// Full contact (Verlet) list in CSR form: every owned particle lists all its partners,
+// sorted by partner global id. Each pair therefore appears on both sides, and each side
+// keeps its own copy of the pair's history. Both copies evolve identically because the
+// pair is always evaluated in the canonical orientation (lower global id first), so the
+// forces on a particle are a sum in a fixed, decomposition-independent order.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "granwave/core/particles.hpp"
+
+namespace granwave {
+
+class ContactList {
+ public:
+  explicit ContactList(int history_size = 0) : history_size_(history_size) {}
+
+  int history_size() const { return history_size_; }
+  std::size_t n_owners() const { return owner_id.size(); }
+  std::size_t n_entries() const { return partner.size(); }
+  std::size_t begin(std::size_t owner) const { return offset[owner]; }
+  std::size_t end(std::size_t owner) const { return offset[owner + 1]; }
+  double* history_of(std::size_t entry) { return history.data() + entry * history_size_; }
+
+  // Starts an empty list for the given owners (their ids, in store order).
+  void reset(const std::vector<GlobalId>& owners);
+  // Appends a partner of the owner currently being filled; owners are filled in order,
+  // partners in increasing partner id. `shift` is the canonical periodic-image offset:
+  // d = (r_lo - r_hi) + shift, with lo/hi the lower/higher id of the pair.
+  void add_partner(std::uint32_t partner_index, GlobalId partner_gid, const Vec3& shift);
+  // Closes the current owner's range; call once per owner, in order.
+  void close_owner();
+
+  // Takes over the history and contact state of the pairs that `previous` already had
+  // (matched by the pair of global ids); new pairs start with zero history.
+  void carry_history_from(const ContactList& previous);
+
+  // Number of entries flagged touching (each contact counted once per owned side).
+  std::size_t count_touching() const;
+
+  std::vector<GlobalId> owner_id;        // [owners]
+  std::vector<std::uint32_t> offset{0};  // [owners + 1]
+  std::vector<std::uint32_t> partner;    // [entries] index into the ParticleStore
+  std::vector<GlobalId> partner_id;      // [entries]
+  std::array<std::vector<double>, 3> shift;
+  std::vector<std::uint8_t> touching;  // contact state after the last force pass
+  std::vector<double> history;         // [entries * history_size]
+
+ private:
+  int history_size_;
+  std::vector<GlobalId> pending_owners_;
+};
+
+}  // namespace granwave

@@ -1,0 +1,36 @@
+#pragma once
+// The simulation box and periodic images as plain arithmetic.
+#include <array>
+#include <cmath>
+
+#include "granwave/core/vec3.hpp"
+
+namespace granwave {
+
+struct Box {
+  Vec3 lo, hi;
+  std::array<bool, 3> periodic{false, false, false};
+
+  double length(int d) const { return hi[d] - lo[d]; }
+
+  // Offset to add to d_raw = r_lo - r_hi so that the pair uses its nearest image. Exact
+  // multiples of the box length, computed from the canonical orientation only, so both
+  // partners of a pair obtain the same bits.
+  Vec3 minimum_image_shift(const Vec3& d_raw) const {
+    Vec3 s;
+    for (int d = 0; d < 3; ++d)
+      if (periodic[d]) s[d] = -length(d) * std::nearbyint(d_raw[d] / length(d));
+    return s;
+  }
+
+  // Position folded into [lo, hi) along periodic dimensions (for binning only).
+  double wrap(int d, double x) const {
+    if (!periodic[d]) return x;
+    const double l = length(d);
+    double y = x - l * std::floor((x - lo[d]) / l);
+    if (y >= hi[d]) y -= l;  // floor rounding at the upper edge
+    return y;
+  }
+};
+
+}  // namespace granwave

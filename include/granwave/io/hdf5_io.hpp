@@ -1,0 +1,75 @@
+#pragma once
+// Small checked helpers over the HDF5 C API, shared by the run-file writer and reader (and
+// usable by anything else that adds to a run file, e.g. /analysis). Every failure throws
+// std::runtime_error naming the file, the object and what failed, plus HDF5's own innermost
+// message; callers hold a ScopedErrorSilence so HDF5 does not also print its stack.
+//
+// Writing helpers replace an existing attribute or dataset of the same name, so that
+// rewriting (e.g. `complete`, or a second write_packing) is not an error.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "granwave/io/hdf5_handles.hpp"
+
+namespace granwave::h5 {
+
+// ---- errors -------------------------------------------------------------------------
+// "<file>:<object path>" for an open identifier, for messages.
+std::string describe_location(hid_t location);
+// Throws "<context>: failed to <what>: <HDF5 detail>"; reads HDF5's error stack first.
+[[noreturn]] void throw_error(const std::string& context, const std::string& what);
+[[noreturn]] void throw_error_at(hid_t location, const std::string& what);
+// Returns `id` if it is valid, else throws as throw_error_at(location, what).
+hid_t check_id(hid_t id, hid_t location, const std::string& what);
+void check_status(herr_t status, hid_t location, const std::string& what);
+
+// ---- links and groups ---------------------------------------------------------------
+// `name` is a single path component (no '/') relative to `parent`.
+bool has_link(hid_t parent, const std::string& name);
+bool has_attribute(hid_t object, const std::string& name);
+Group open_group(hid_t parent, const std::string& name);
+Group open_or_create_group(hid_t parent, const std::string& name);
+// Names of the links directly under `group`, in name order.
+std::vector<std::string> link_names(hid_t group);
+
+// ---- attributes ---------------------------------------------------------------------
+// Strings are stored as variable-length UTF-8: their bytes live in the global heap, not in
+// the object header, so they are not subject to the 64 KiB object-header attribute limit
+// (the full input TOML can be longer). Embedded NUL characters are not supported.
+void write_string_attribute(hid_t object, const std::string& name, std::string_view value);
+void write_int_attribute(hid_t object, const std::string& name, int value);
+void write_int64_attribute(hid_t object, const std::string& name, std::int64_t value);
+void write_double_attribute(hid_t object, const std::string& name, double value);
+void write_double_array_attribute(hid_t object, const std::string& name,
+                                  std::span<const double> values);
+
+// Readers convert from whatever numeric type is stored; strings may be fixed or variable.
+std::string read_string_attribute(hid_t object, const std::string& name);
+std::int64_t read_int64_attribute(hid_t object, const std::string& name);
+double read_double_attribute(hid_t object, const std::string& name);
+std::vector<double> read_double_array_attribute(hid_t object, const std::string& name);
+
+// ---- datasets -----------------------------------------------------------------------
+// T is one of double, std::int64_t, std::int32_t, std::uint8_t (explicitly instantiated).
+// `values` holds the row-major data of shape `dims`; zero-sized dims are allowed.
+template <class T>
+Dataset write_dataset(hid_t parent, const std::string& name, std::span<const T> values,
+                      const std::vector<hsize_t>& dims);
+// Reads the whole dataset, converting to T; the shape goes to *dims if given.
+template <class T>
+std::vector<T> read_dataset(hid_t parent, const std::string& name,
+                            std::vector<hsize_t>* dims = nullptr);
+std::vector<hsize_t> dataset_dims(hid_t dataset);
+
+// A double dataset that grows along its first (time) axis: shape [0] when row_length is 0,
+// else [0, row_length]; chunked with `chunk_rows` rows per chunk.
+Dataset create_growing_dataset(hid_t parent, const std::string& name, hsize_t row_length,
+                               hsize_t chunk_rows);
+// Extends the dataset to row_index + 1 rows and writes `row` (row_length values, or one
+// value for a 1-D dataset) there.
+void append_row(hid_t dataset, hsize_t row_index, std::span<const double> row);
+
+}  // namespace granwave::h5

@@ -1,0 +1,112 @@
+#pragma once
+// The HDF5 run file of ../shared/spec/interfaces.md ("Run file"), written by one process.
+// Crash safety: the root attribute `complete` is 0 from creation and set to 1 only by
+// finish(), after everything is written; the file is flushed after every append so that a
+// crash leaves a readable but obviously incomplete file.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace granwave {
+
+struct RunFileHeader {
+  std::string granwave_version;
+  std::string input_toml;  // the full input after overrides
+  int mpi_ranks = 1;
+};
+
+struct PackingRecord {
+  std::vector<std::int64_t> id;
+  std::vector<double> radius;
+  std::vector<double> position0;  // [N,3] row-major, at excitation
+  std::vector<std::int32_t> layer;
+  std::vector<std::uint8_t> fixed;
+  double coordination_number = 0.0;
+  std::int64_t n_contacts = 0;
+  double volume_fraction = 0.0;
+  double box_lo[3] = {0, 0, 0};
+  double box_hi[3] = {0, 0, 0};
+  double layer_spacing = 0.0;
+};
+
+// The contact network at excitation time, one row per contact (i < j by id).
+struct ContactNetworkRecord {
+  std::vector<std::int64_t> pairs;  // [C,2] ids
+  std::vector<double> normal;       // [C,3] unit normal from j to i
+  std::vector<double> branch;       // [C,3] r_i - r_j (periodic image resolved)
+  std::vector<double> overlap;      // [C]
+  std::vector<double> kn;           // [C] normal stiffness (tangent, at the current overlap)
+  std::vector<double> kt;           // [C] tangential stiffness
+};
+
+// Names of the per-layer fields and of the global fields, in storage order.
+struct SignalLayout {
+  std::vector<std::string> layer_fields;   // /signals/<name> [T, L]
+  std::vector<std::string> global_fields;  // /signals/global/<name> [T]
+  std::vector<double> layer_z;             // [L]
+};
+
+// One particle snapshot (all particles, sorted by id).
+struct SnapshotRecord {
+  double time = 0.0;
+  std::vector<std::int64_t> id;
+  std::vector<double> position, velocity, angular_velocity, force;  // [N,3]
+  std::vector<double> radius;                                       // [N]
+};
+
+struct PerfRecord {
+  std::int64_t steps = 0;
+  std::int64_t particles = 0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+};
+
+class RunFileWriter {
+ public:
+  // Creates (truncates) the file, writes the root attributes with complete = 0.
+  RunFileWriter(const std::string& path, const RunFileHeader& header,
+                const SignalLayout& layout);
+  ~RunFileWriter();
+  RunFileWriter(const RunFileWriter&) = delete;
+  RunFileWriter& operator=(const RunFileWriter&) = delete;
+
+  void write_packing(const PackingRecord& packing);
+  void write_contacts(const ContactNetworkRecord& contacts);
+  // layer_values: [n_layer_fields * L], field-major (field f, layer l at f*L + l);
+  // global_values: [n_global_fields].
+  void append_sample(double time, std::span<const double> layer_values,
+                     std::span<const double> global_values);
+  // Stored under /snapshots/NNNNNN; also rewrites the XDMF sidecar (path + ".xdmf").
+  void write_snapshot(const SnapshotRecord& snapshot);
+  void write_perf(const PerfRecord& perf);
+  // Sets complete = 1 and closes the file. Without it the file stays complete = 0.
+  void finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Reading back (tests, analysis, restarts).
+struct RunFileContents {
+  bool complete = false;
+  std::string granwave_version;
+  std::string input_toml;
+  int mpi_ranks = 0;
+  PackingRecord packing;
+  ContactNetworkRecord contacts;
+  std::vector<double> time;                    // [T]
+  std::vector<double> layer_z;                 // [L]
+  std::vector<std::string> layer_fields;       // names found under /signals
+  std::vector<std::vector<double>> layer_data;  // per field, [T*L] row-major (t, l)
+  std::vector<std::string> global_fields;
+  std::vector<std::vector<double>> global_data;  // per field, [T]
+  PerfRecord perf;
+  int n_snapshots = 0;
+};
+
+RunFileContents read_run_file(const std::string& path);
+
+}  // namespace granwave

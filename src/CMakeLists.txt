@@ -1,0 +1,31 @@
+# One static library per layer; dependencies point down only:
+# core -> contact -> domain -> neighbor -> integrate -> {sources, probes, packing, io,
+# analysis, config} -> run -> drivers.
+function(granwave_layer name)
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(_srcs)
+    add_library(granwave_${name} STATIC ${_srcs})
+    target_include_directories(granwave_${name} PUBLIC ${GRANWAVE_INCLUDE})
+    target_link_libraries(granwave_${name} PUBLIC ${L_DEPS})
+  else()
+    add_library(granwave_${name} INTERFACE)
+    target_include_directories(granwave_${name} INTERFACE ${GRANWAVE_INCLUDE})
+    target_link_libraries(granwave_${name} INTERFACE ${L_DEPS})
+  endif()
+endfunction()
+
+granwave_layer(core)
+granwave_layer(contact DEPS granwave_core)
+granwave_layer(domain DEPS granwave_core)
+granwave_layer(neighbor DEPS granwave_domain)
+granwave_layer(integrate DEPS granwave_neighbor granwave_contact)
+granwave_layer(sources DEPS granwave_core)
+granwave_layer(probes DEPS granwave_integrate)
+granwave_layer(packing DEPS granwave_domain)
+granwave_layer(config DEPS PkgConfig::TOMLPP)
+granwave_layer(io DEPS granwave_core HDF5::HDF5 MPI::MPI_C)
+granwave_layer(analysis DEPS granwave_core)
+granwave_layer(run DEPS granwave_integrate granwave_sources granwave_probes granwave_packing
+               granwave_config granwave_io granwave_analysis)
+target_compile_definitions(granwave_run PRIVATE GRANWAVE_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,28 @@
+#include "granwave/analysis/stiffness_tensor.hpp"
+
+#include <cmath>
+
+namespace granwave {
+
+StiffnessTensor stiffness_tensor(std::span<const double> branch, std::span<const double> kn,
+                                 std::span<const double> kt, double volume) {
+  StiffnessTensor out;
+  for (std::size_t k = 0; k < kn.size(); ++k) {
+    const double* l = &branch[3 * k];
+    const double l2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2];
+    const double inv = 1.0 / std::sqrt(l2);
+    const double n[3] = {l[0] * inv, l[1] * inv, l[2] * inv};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int e = 0; e < 3; ++e)
+          for (int d = 0; d < 3; ++d) {
+            const double projector = (b == d ? 1.0 : 0.0) - n[b] * n[d];
+            out.c[((a * 3 + b) * 3 + e) * 3 + d] +=
+                l2 * (kn[k] * n[a] * n[b] * n[e] * n[d] + kt[k] * n[a] * projector * n[e]) /
+                volume;
+          }
+  }
+  return out;
+}
+
+}  // namespace granwave

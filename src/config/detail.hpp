@@ -1,0 +1,71 @@
+#pragma once
+// Private pieces of the config layer, shared between its translation units. Not installed:
+// code outside src/config/ uses granwave/config/input.hpp only.
+#include <toml++/toml.h>
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "granwave/config/input.hpp"
+
+namespace granwave::config_detail {
+
+// For every dotted key set or created by a --set, the override text as the user typed it.
+// Errors about such keys point at the command line instead of a line of the file.
+using OverrideOrigins = std::map<std::string, std::string, std::less<>>;
+
+// Applies one "dotted.key=value" override to `root`, creating intermediate tables.
+void apply_override(toml::table& root, const std::string& text, const std::string& file,
+                    OverrideOrigins& origins);
+
+// Turns a problem with a key into an InputError that points at where the user wrote the key:
+// a line of the input file or a --set option.
+class Diagnostics {
+ public:
+  Diagnostics(std::string file, const toml::table& root, const OverrideOrigins& origins)
+      : file_(std::move(file)), root_(root), origins_(origins) {}
+
+  const std::string& file() const { return file_; }
+  // The node at a dotted key of the effective input, or nullptr when the key is absent.
+  const toml::node* find(std::string_view key) const;
+
+  // The file line to report for `key` (held in `node`): 0 when it came from a --set.
+  int line_of(std::string_view key, const toml::node& node) const;
+
+  // `problem` is about `key`; its location is taken from `node` (an array entry, say) when
+  // given, else from the key itself, else (key absent) from `locate_by`.
+  [[noreturn]] void fail(std::string_view key, const std::string& problem,
+                         const toml::node* node = nullptr, std::string_view locate_by = {}) const;
+  // A value that violates `requirement` ("must be > 0"); appends the offending value.
+  [[noreturn]] void reject(std::string_view key, const std::string& requirement,
+                           std::string_view locate_by = {}) const;
+
+ private:
+  const std::string* override_for(std::string_view key) const;
+
+  std::string file_;
+  const toml::table& root_;
+  const OverrideOrigins& origins_;
+};
+
+// A short human rendering of a value for messages: `string "abc"`, `integer 4`, `a table`.
+std::string describe(const toml::node& node);
+// A number as people write it in input files (1e-06, 0.5), not toml++'s 17 digits.
+std::string format_number(double value);
+
+// Every accepted leaf key (dotted), and whether a dotted key names an accepted table.
+std::vector<std::string> known_keys();
+std::vector<std::string> known_tables();
+bool is_known_table(std::string_view key);
+
+// Rejects keys and tables that granwave does not know, before any value is looked at, so a
+// misspelt key is reported as such rather than as a missing or default value.
+void check_unknown_keys(const toml::table& root, const Diagnostics& diag);
+// Copies every known key present in `root` into `in`, checking its type.
+void read_fields(const toml::table& root, Input& in, const Diagnostics& diag);
+// The range and consistency rules; `in` holds the values after read_fields.
+void validate(const Input& in, const Diagnostics& diag);
+
+}  // namespace granwave::config_detail

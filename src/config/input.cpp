@@ -1,0 +1,80 @@
+// load_input: read the file, apply --set overrides, then check keys, types and ranges in
+// that order, so the first error reported is the most fundamental one.
+#include "granwave/config/input.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "detail.hpp"
+
+namespace granwave {
+namespace {
+
+std::string compose_message(const std::string& file, int line, const std::string& key,
+                            const std::string& problem) {
+  std::string message = file;
+  if (line > 0) {
+    message += ':';
+    message += std::to_string(line);  // appended separately: GCC 12 -Wrestrict false positive
+  }
+  if (!message.empty()) message += ": ";
+  if (!key.empty()) message += "key '" + key + "': ";
+  return message + problem;
+}
+
+toml::table parse_input_file(const std::string& path) {
+  // Checked up front because toml++ reports an unopenable file without the OS's reason.
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path, 0, "", "cannot open input file: it is a directory");
+  }
+  if (!std::ifstream(path)) {
+    throw InputError(path, 0, "", std::string("cannot open input file: ") + std::strerror(errno));
+  }
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path, static_cast<int>(e.source().begin.line), "",
+                     "TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, int line, std::string key, const std::string& what)
+    : std::runtime_error(compose_message(file, line, key, what)),
+      file_(std::move(file)),
+      line_(line),
+      key_(std::move(key)) {}
+
+InputError Input::error(const std::string& key, const std::string& problem) const {
+  const auto it = key_lines.find(key);
+  return InputError(source_file, it == key_lines.end() ? 0 : it->second, key, problem);
+}
+
+Input load_input(const std::string& path, const std::vector<std::string>& overrides) {
+  toml::table root = parse_input_file(path);
+  config_detail::OverrideOrigins origins;
+  for (const std::string& text : overrides) {
+    config_detail::apply_override(root, text, path, origins);
+  }
+
+  const config_detail::Diagnostics diag(path, root, origins);
+  config_detail::check_unknown_keys(root, diag);
+  Input in;
+  config_detail::read_fields(root, in, diag);
+  config_detail::validate(in, diag);
+
+  in.source_file = path;
+  for (const std::string& key : config_detail::known_keys())
+    if (const toml::node* node = diag.find(key)) in.key_lines[key] = diag.line_of(key, *node);
+  std::ostringstream text;
+  text << root;
+  in.toml_text = text.str();
+  return in;
+}
+
+}  // namespace granwave

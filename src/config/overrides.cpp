@@ -1,0 +1,93 @@
+// --set dotted.key=value: the value is read as TOML so numbers, booleans and arrays keep
+// their type; anything that is not valid TOML (a bare word) is taken as a string.
+#include <vector>
+
+#include "detail.hpp"
+
+namespace granwave::config_detail {
+namespace {
+
+std::string trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t");
+  return std::string(text.substr(first, last - first + 1));
+}
+
+std::vector<std::string> split_key(std::string_view key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    parts.push_back(trim(key.substr(start, dot - start)));
+    if (dot == std::string_view::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+// The value as a one-entry table {v = value}, so it can be moved into the input tree.
+toml::table parse_value(const std::string& value) {
+  try {
+    toml::table parsed = toml::parse("v = " + value, std::string_view("--set"));
+    if (parsed.size() == 1 && parsed.contains("v")) return parsed;
+  } catch (const toml::parse_error&) {
+    // Not TOML: fall through to the bare-word reading.
+  }
+  toml::table as_string;
+  as_string.insert("v", value);
+  return as_string;
+}
+
+// Forgets the origins of `key` and everything below it: the new value replaces them all.
+void forget_below(OverrideOrigins& origins, const std::string& key) {
+  for (auto it = origins.lower_bound(key); it != origins.end();) {
+    const std::string& k = it->first;
+    if (k.compare(0, key.size(), key) != 0) break;
+    if (k.size() == key.size() || k[key.size()] == '.') {
+      it = origins.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+}  // namespace
+
+void apply_override(toml::table& root, const std::string& text, const std::string& file,
+                    OverrideOrigins& origins) {
+  const auto equals = text.find('=');
+  if (equals == std::string::npos) {
+    throw InputError(file, 0, "", "--set " + text + ": expected key=value");
+  }
+  const std::string key = trim(std::string_view(text).substr(0, equals));
+  const std::vector<std::string> parts = split_key(key);
+  for (const std::string& part : parts) {
+    if (part.empty()) {
+      throw InputError(file, 0, key, "malformed dotted key (from --set " + text + ")");
+    }
+  }
+  // The canonical spelling, so origins match the keys validation asks about.
+  std::string path;
+  toml::table* table = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    path += (i > 0 ? "." : "") + parts[i];
+    toml::node* child = table->get(parts[i]);
+    if (child == nullptr) {
+      child = table->insert(parts[i], toml::table{}).first->second.as_table();
+      origins.emplace(path, text);
+    } else if (!child->is_table()) {
+      throw InputError(file, 0, path,
+                       "is " + describe(*child) + ", not a table (from --set " + text + ")");
+    }
+    table = child->as_table();
+  }
+  path += (parts.size() > 1 ? "." : "") + parts.back();
+
+  toml::table parsed = parse_value(trim(std::string_view(text).substr(equals + 1)));
+  parsed.get("v")->visit(
+      [&](auto& value) { table->insert_or_assign(parts.back(), std::move(value)); });
+  forget_below(origins, path);
+  origins[path] = text;
+}
+
+}  // namespace granwave::config_detail

@@ -1,0 +1,146 @@
+// Every range and consistency rule of the input, in one place. Types are already checked
+// (schema.cpp); here each rule names the key the user should change.
+#include <algorithm>
+#include <filesystem>
+#include <initializer_list>
+
+#include "detail.hpp"
+
+namespace granwave::config_detail {
+namespace {
+
+class Rules {
+ public:
+  explicit Rules(const Diagnostics& diag) : diag_(diag) {}
+
+  // `requirement` says what must hold; the offending value is appended to the message.
+  void require(std::string_view key, bool holds, const std::string& requirement,
+               std::string_view locate_by = {}) const {
+    if (!holds) diag_.reject(key, requirement, locate_by);
+  }
+  // For a key that must be given: no value is appended, since there may be none.
+  void need(std::string_view key, bool holds, const std::string& problem,
+            std::string_view locate_by) const {
+    if (!holds) diag_.fail(key, problem, nullptr, locate_by);
+  }
+  void one_of(std::string_view key, const std::string& value,
+              std::initializer_list<std::string_view> allowed) const {
+    if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
+    std::string list;
+    for (std::string_view name : allowed) {
+      list += (list.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+    }
+    diag_.reject(key, "must be one of " + list);
+  }
+  // Range check of every entry of an integer list, reported at the offending entry.
+  void each_in(std::string_view key, const std::vector<int>& values, int lo, int hi,
+               const std::string& why) const {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (values[i] >= lo && values[i] <= hi) continue;
+      const toml::node* list = diag_.find(key);
+      const toml::node* entry =
+          list != nullptr && list->is_array() ? list->as_array()->get(i) : nullptr;
+      diag_.fail(key,
+                 "entry " + std::to_string(values[i]) + " is outside [" + std::to_string(lo) +
+                     ", " + std::to_string(hi) + "]" + why,
+                 entry);
+    }
+  }
+
+ private:
+  const Diagnostics& diag_;
+};
+
+std::string num(double value) { return format_number(value); }
+
+}  // namespace
+
+void validate(const Input& in, const Diagnostics& diag) {
+  const Rules r(diag);
+  const PackingInput& p = in.packing;
+  const PolydispersityInput& poly = p.polydispersity;
+  const ContactInput& c = in.contact;
+  const SourceInput& s = in.source;
+  const std::string layers = " for packing.layers = " + std::to_string(p.layers);
+
+  r.require("particles.density", in.particles.density > 0, "must be > 0");
+
+  r.one_of("packing.type", p.type, {"fcc", "file", "random_loose"});
+  if (p.type == "file") {
+    // Reported against packing.type's line when path is missing: that is what asked for it.
+    r.need("packing.path", !p.path.empty(), "is required when packing.type = \"file\"",
+           "packing.type");
+    std::error_code error;
+    r.require("packing.path", std::filesystem::is_regular_file(p.path, error),
+              "must name an existing packing file");
+  }
+  r.require("packing.radius", p.radius > 0, "must be > 0");
+  r.require("packing.nx", p.nx >= 1, "must be >= 1");
+  r.require("packing.ny", p.ny >= 1, "must be >= 1");
+  r.require("packing.layers", p.layers >= 2, "must be >= 2");
+  r.require("packing.overlap", p.overlap >= 0, "must be >= 0");
+  r.require("packing.overlap", p.overlap < p.radius,
+            "must be < packing.radius (" + num(p.radius) + ")");
+  r.each_in("packing.fixed_layers", p.fixed_layers, -p.layers, p.layers - 1, layers);
+
+  r.one_of("packing.polydispersity.distribution", poly.distribution, {"uniform"});
+  r.require("packing.polydispersity.half_width", poly.half_width >= 0, "must be >= 0");
+  r.require("packing.polydispersity.half_width", poly.half_width < p.radius,
+            "must be < packing.radius (" + num(p.radius) + ")");
+
+  r.one_of("contact.normal", c.normal, {"linear", "hertz", "luding"});
+  r.require("contact.kn", c.kn > 0, "must be > 0");
+  r.require("contact.kh", c.kh > 0, "must be > 0");
+  r.require("contact.gamma_n", c.gamma_n >= 0, "must be >= 0");
+  r.require("contact.kt", c.kt >= 0, "must be >= 0");
+  r.require("contact.gamma_t", c.gamma_t >= 0, "must be >= 0");
+  r.require("contact.mu_d", c.mu_d >= 0, "must be >= 0");
+  r.require("contact.mu_s", c.mu_s >= c.mu_d, "must be >= contact.mu_d (" + num(c.mu_d) + ")");
+  if (c.normal == "luding") {
+    const std::string luding = " for contact.normal = \"luding\"";
+    r.require("contact.k1", c.k1 > 0, "must be > 0" + luding);
+    r.require("contact.k2", c.k2 > c.k1, "must be > contact.k1 (" + num(c.k1) + ")" + luding);
+    r.require("contact.kc", c.kc >= 0, "must be >= 0" + luding);
+    r.require("contact.phi_f", c.phi_f > 0 && c.phi_f < 1, "must lie in (0, 1)" + luding);
+  }
+
+  r.require("background.gamma_b", in.background.gamma_b >= 0, "must be >= 0");
+  r.require("background.gamma_br", in.background.gamma_br >= 0, "must be >= 0");
+
+  r.require("relax.ekin_epot_ratio", in.relax.ekin_epot_ratio > 0, "must be > 0");
+  r.require("relax.max_time", in.relax.max_time > 0, "must be > 0");
+  r.require("relax.gamma_b", in.relax.gamma_b >= 0, "must be >= 0");
+
+  r.one_of("source.type", s.type,
+           {"velocity_pulse", "layer_shift", "standing_wave", "wall_cosine"});
+  if (s.layer) {
+    r.require("source.layer", *s.layer >= 0 && *s.layer <= p.layers - 1,
+              "must lie in [0, " + std::to_string(p.layers - 1) + "]" + layers);
+  }
+  if (s.type == "standing_wave") {
+    r.need("source.modes", !s.modes.empty(),
+           "must list at least one mode number for source.type = \"standing_wave\"", "source.type");
+    // Mode kappa has wavelength L/kappa; above L/2 layers it is not resolved by the layers.
+    r.each_in("source.modes", s.modes, 1, p.layers / 2, layers);
+  }
+  if (s.type == "wall_cosine") {
+    r.need("source.period", diag.find("source.period") != nullptr,
+           "is required for source.type = \"wall_cosine\"", "source.type");
+    r.require("source.period", s.period > 0, "must be > 0 for source.type = \"wall_cosine\"");
+  }
+
+  if (in.run.dt) r.require("run.dt", *in.run.dt > 0, "must be > 0");
+  r.require("run.duration", in.run.duration > 0, "must be > 0");
+  if (in.neighbor.skin) r.require("neighbor.skin", *in.neighbor.skin >= 0, "must be >= 0");
+
+  r.require("output.file", !in.output.file.empty(), "must not be empty");
+  r.require("output.interval", in.output.interval > 0, "must be > 0");
+  if (in.run.dt) {
+    // Samples are taken at time steps, so they cannot be closer than one step.
+    r.require("output.interval", in.output.interval >= *in.run.dt,
+              "must be >= run.dt (" + num(*in.run.dt) + ")");
+  }
+  r.require("output.snapshot_every", in.output.snapshot_every >= 0, "must be >= 0");
+}
+
+}  // namespace granwave::config_detail

@@ -1,0 +1,205 @@
+// The accepted keys and their types. Adding an input key means one line in fields_of()
+// (plus a rule in rules.cpp if it has a range); unknown-key checking follows automatically.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <variant>
+#include <vector>
+
+#include "detail.hpp"
+
+namespace granwave::config_detail {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+using Axes = std::array<bool, 3>;  // read from a list of axis names: ["x", "y"]
+
+using Target =
+    std::variant<double*, int*, std::uint64_t*, bool*, std::string*, std::optional<double>*,
+                 std::optional<int>*, Vec3*, std::vector<int>*, Axes*>;
+
+struct Field {
+  std::string_view key;  // full dotted key
+  Target target;
+};
+
+constexpr std::array<std::string_view, 10> kTables = {
+    "particles", "packing",    "packing.polydispersity",
+    "contact",   "background", "relax",
+    "source",    "run",        "neighbor",
+    "output"};
+
+std::vector<Field> fields_of(Input& in) {
+  PackingInput& p = in.packing;
+  PolydispersityInput& poly = in.packing.polydispersity;
+  ContactInput& c = in.contact;
+  SourceInput& s = in.source;
+  return {
+      {"particles.density", &in.particles.density},
+      {"packing.type", &p.type},
+      {"packing.path", &p.path},
+      {"packing.radius", &p.radius},
+      {"packing.nx", &p.nx},
+      {"packing.ny", &p.ny},
+      {"packing.layers", &p.layers},
+      {"packing.overlap", &p.overlap},
+      {"packing.periodic", &p.periodic},
+      {"packing.fixed_layers", &p.fixed_layers},
+      // Lets --set switch off a [packing.polydispersity] table written in the file.
+      {"packing.polydispersity.enabled", &poly.enabled},
+      {"packing.polydispersity.distribution", &poly.distribution},
+      {"packing.polydispersity.half_width", &poly.half_width},
+      {"packing.polydispersity.seed", &poly.seed},
+      {"contact.normal", &c.normal},
+      {"contact.kn", &c.kn},
+      {"contact.kh", &c.kh},
+      {"contact.gamma_n", &c.gamma_n},
+      {"contact.kt", &c.kt},
+      {"contact.gamma_t", &c.gamma_t},
+      {"contact.mu_s", &c.mu_s},
+      {"contact.mu_d", &c.mu_d},
+      {"contact.k1", &c.k1},
+      {"contact.k2", &c.k2},
+      {"contact.kc", &c.kc},
+      {"contact.phi_f", &c.phi_f},
+      {"background.gamma_b", &in.background.gamma_b},
+      {"background.gamma_br", &in.background.gamma_br},
+      {"relax.enabled", &in.relax.enabled},
+      {"relax.ekin_epot_ratio", &in.relax.ekin_epot_ratio},
+      {"relax.max_time", &in.relax.max_time},
+      {"relax.gamma_b", &in.relax.gamma_b},
+      {"source.type", &s.type},
+      {"source.layer", &s.layer},
+      {"source.velocity", &s.velocity},
+      {"source.angular_velocity", &s.angular_velocity},
+      {"source.displacement", &s.displacement},
+      {"source.modes", &s.modes},
+      {"source.amplitude", &s.amplitude},
+      {"source.period", &s.period},
+      {"run.dt", &in.run.dt},
+      {"run.duration", &in.run.duration},
+      {"run.allow_large_dt", &in.run.allow_large_dt},
+      {"neighbor.skin", &in.neighbor.skin},
+      {"output.file", &in.output.file},
+      {"output.interval", &in.output.interval},
+      {"output.snapshot_every", &in.output.snapshot_every},
+      {"output.progress", &in.output.progress},
+  };
+}
+
+// Reads one key's node into one kind of target, reporting type errors for that key.
+class FieldReader {
+ public:
+  FieldReader(const Diagnostics& diag, std::string_view key, const toml::node& node)
+      : diag_(diag), key_(key), node_(node) {}
+
+  void operator()(double* out) const { *out = number(node_); }
+  void operator()(std::optional<double>* out) const { *out = number(node_); }
+  void operator()(int* out) const { *out = to_int(node_); }
+  void operator()(std::optional<int>* out) const { *out = to_int(node_); }
+  void operator()(std::uint64_t* out) const {
+    const std::int64_t value = integer(node_);
+    if (value < 0) diag_.fail(key_, "must be >= 0, got " + describe(node_));
+    *out = static_cast<std::uint64_t>(value);
+  }
+  void operator()(bool* out) const {
+    const auto* value = node_.as_boolean();
+    if (value == nullptr) type_error(node_, "a boolean (true or false)");
+    *out = value->get();
+  }
+  void operator()(std::string* out) const { *out = string(node_); }
+  void operator()(Vec3* out) const {
+    const toml::array& list = array(node_, "an array of 3 numbers");
+    if (list.size() != 3) type_error(node_, "an array of 3 numbers");
+    for (std::size_t i = 0; i < 3; ++i) (*out)[i] = number(*list.get(i));
+  }
+  void operator()(std::vector<int>* out) const {
+    out->clear();
+    for (const toml::node& entry : array(node_, "an array of integers")) {
+      out->push_back(to_int(entry));
+    }
+  }
+  void operator()(Axes* out) const {
+    *out = {false, false, false};
+    for (const toml::node& entry : array(node_, "an array of axis names")) {
+      const std::string axis = string(entry);
+      if (axis != "x" && axis != "y" && axis != "z") {
+        diag_.fail(key_, "entries must be \"x\", \"y\" or \"z\", got " + describe(entry), &entry);
+      }
+      bool& flag = (*out)[static_cast<std::size_t>(axis[0] - 'x')];
+      if (flag) diag_.fail(key_, "axis \"" + axis + "\" is listed twice", &entry);
+      flag = true;
+    }
+  }
+
+ private:
+  [[noreturn]] void type_error(const toml::node& node, const std::string& expected) const {
+    diag_.fail(key_, "expected " + expected + ", got " + describe(node), &node);
+  }
+  // An integer is accepted where a float is expected: `density = 2000` is natural to write.
+  double number(const toml::node& node) const {
+    double value = 0.0;
+    if (const auto* x = node.as_floating_point()) {
+      value = x->get();
+    } else if (const auto* i = node.as_integer()) {
+      value = static_cast<double>(i->get());
+    } else {
+      type_error(node, "a number");
+    }
+    if (!std::isfinite(value)) diag_.fail(key_, "must be a finite number", &node);
+    return value;
+  }
+  std::int64_t integer(const toml::node& node) const {
+    const auto* value = node.as_integer();
+    if (value == nullptr) type_error(node, "an integer");
+    return value->get();
+  }
+  int to_int(const toml::node& node) const {
+    const std::int64_t value = integer(node);
+    if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+      diag_.fail(key_, "integer " + std::to_string(value) + " is too large", &node);
+    }
+    return static_cast<int>(value);
+  }
+  std::string string(const toml::node& node) const {
+    const auto* value = node.as_string();
+    if (value == nullptr) type_error(node, "a string");
+    return value->get();
+  }
+  const toml::array& array(const toml::node& node, const std::string& expected) const {
+    const auto* value = node.as_array();
+    if (value == nullptr) type_error(node, expected);
+    return *value;
+  }
+
+  const Diagnostics& diag_;
+  std::string_view key_;
+  const toml::node& node_;
+};
+
+}  // namespace
+
+void read_fields(const toml::table& root, Input& in, const Diagnostics& diag) {
+  // The table's presence switches polydispersity on; an explicit `enabled` read below wins.
+  in.packing.polydispersity.enabled = diag.find("packing.polydispersity") != nullptr;
+  for (const Field& field : fields_of(in)) {
+    if (const toml::node* node = toml::at_path(root, field.key).node()) {
+      std::visit(FieldReader(diag, field.key, *node), field.target);
+    }
+  }
+}
+
+std::vector<std::string> known_keys() {
+  Input scratch;
+  std::vector<std::string> keys;
+  for (const Field& field : fields_of(scratch)) keys.emplace_back(field.key);
+  return keys;
+}
+
+std::vector<std::string> known_tables() { return {kTables.begin(), kTables.end()}; }
+
+bool is_known_table(std::string_view key) {
+  return std::find(kTables.begin(), kTables.end(), key) != kTables.end();
+}
+
+}  // namespace granwave::config_detail

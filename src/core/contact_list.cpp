@@ -1,0 +1,73 @@
+#include "granwave/core/contact_list.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace granwave {
+
+void ContactList::reset(const std::vector<GlobalId>& owners) {
+  owner_id.clear();
+  owner_id.reserve(owners.size());
+  offset.assign(1, 0);
+  offset.reserve(owners.size() + 1);
+  partner.clear();
+  partner_id.clear();
+  for (auto& s : shift) s.clear();
+  touching.clear();
+  history.clear();
+  pending_owners_ = owners;
+}
+
+void ContactList::add_partner(std::uint32_t partner_index, GlobalId partner_gid,
+                              const Vec3& s) {
+  partner.push_back(partner_index);
+  partner_id.push_back(partner_gid);
+  for (int d = 0; d < 3; ++d) shift[d].push_back(s[d]);
+  touching.push_back(0);
+  history.resize(history.size() + history_size_, 0.0);
+}
+
+void ContactList::close_owner() {
+  const std::size_t k = owner_id.size();
+  if (k >= pending_owners_.size()) throw std::logic_error("ContactList: too many owners");
+  owner_id.push_back(pending_owners_[k]);
+  offset.push_back(static_cast<std::uint32_t>(partner.size()));
+}
+
+void ContactList::carry_history_from(const ContactList& previous) {
+  if (previous.history_size_ != history_size_)
+    throw std::logic_error("ContactList: history size changed between rebuilds");
+  // Owners may have been reordered or migrated since; find them by id. This runs only
+  // at list rebuilds, never per step.
+  std::unordered_map<GlobalId, std::size_t> previous_owner;
+  previous_owner.reserve(previous.n_owners());
+  for (std::size_t o = 0; o < previous.n_owners(); ++o) previous_owner[previous.owner_id[o]] = o;
+
+  const std::size_t h = static_cast<std::size_t>(history_size_);
+  for (std::size_t o = 0; o < n_owners(); ++o) {
+    auto it = previous_owner.find(owner_id[o]);
+    if (it == previous_owner.end()) continue;
+    // Both ranges are sorted by partner id: merge.
+    std::size_t a = offset[o], a_end = offset[o + 1];
+    std::size_t b = previous.offset[it->second], b_end = previous.offset[it->second + 1];
+    while (a < a_end && b < b_end) {
+      if (partner_id[a] < previous.partner_id[b]) {
+        ++a;
+      } else if (previous.partner_id[b] < partner_id[a]) {
+        ++b;
+      } else {
+        touching[a] = previous.touching[b];
+        std::copy_n(previous.history.begin() + b * h, h, history.begin() + a * h);
+        ++a;
+        ++b;
+      }
+    }
+  }
+}
+
+std::size_t ContactList::count_touching() const {
+  return static_cast<std::size_t>(std::count(touching.begin(), touching.end(), 1));
+}
+
+}  // namespace granwave

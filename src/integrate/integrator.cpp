@@ -1,0 +1,73 @@
+#include "granwave/integrate/integrator.hpp"
+
+namespace granwave {
+
+void kick(ParticleStore& p, double half_dt) {
+  const std::size_t n = p.n_local();
+  for (int d = 0; d < 3; ++d) {
+    double* v = p.v[d].data();
+    double* w = p.w[d].data();
+    const double* f = p.f[d].data();
+    const double* t = p.t[d].data();
+    const double* inv_m = p.inv_mass.data();
+    const double* inv_i = p.inv_inertia.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += half_dt * inv_m[i] * f[i];
+      w[i] += half_dt * inv_i[i] * t[i];
+    }
+  }
+}
+
+void drift(ParticleStore& p, double dt) {
+  const std::size_t n = p.n_local();
+  for (int d = 0; d < 3; ++d) {
+    double* r = p.r[d].data();
+    double* phi = p.phi[d].data();
+    const double* v = p.v[d].data();
+    const double* w = p.w[d].data();
+    for (std::size_t i = 0; i < n; ++i) {
+      r[i] += dt * v[i];
+      phi[i] += dt * w[i];
+    }
+  }
+}
+
+Integrator::Integrator(AnyContactLaw law, BackgroundDamping damping, double dt, Box box,
+                       double skin, Communicator& communicator)
+    : law_(law),
+      damping_(damping),
+      dt_(dt),
+      box_(box),
+      neighbors_(skin),
+      communicator_(communicator) {}
+
+void Integrator::refresh_neighbors(ParticleStore& particles, ContactList& contacts,
+                                   bool force_rebuild) {
+  const double moved2 = communicator_.max_all(neighbors_.max_displacement2(particles));
+  if (force_rebuild || neighbors_.stale(moved2)) {
+    communicator_.migrate_and_rebuild_halo(particles, contacts);
+    neighbors_.build(particles, box_, contacts);
+  } else {
+    communicator_.update_halo(particles);
+  }
+}
+
+void Integrator::initialize(ParticleStore& particles, ContactList& contacts,
+                            ContactRecord* record) {
+  if (contacts.history_size() != history_size(law_)) contacts = ContactList(history_size(law_));
+  refresh_neighbors(particles, contacts, true);
+  compute_forces(law_, damping_, dt_, particles, contacts, record);
+  state_changes_ = 0;
+}
+
+void Integrator::step(ParticleStore& particles, ContactList& contacts, ContactRecord* record) {
+  kick(particles, 0.5 * dt_);
+  drift(particles, dt_);
+  refresh_neighbors(particles, contacts, false);
+  state_changes_ +=
+      compute_forces(law_, damping_, dt_, particles, contacts, record).state_changes;
+  kick(particles, 0.5 * dt_);
+  ++steps_;
+}
+
+}  // namespace granwave

@@ -1,0 +1,159 @@
+// Whole datasets and time-growing datasets of granwave/io/hdf5_io.hpp.
+#include <algorithm>
+#include <functional>
+#include <numeric>
+#include <stdexcept>
+
+#include "granwave/io/hdf5_io.hpp"
+
+namespace granwave::h5 {
+namespace {
+
+// The in-memory type of T and the type stored in the file. The file types are fixed
+// little-endian types, so a file's layout does not depend on the machine that wrote it.
+template <class T>
+struct TypeOf;
+template <>
+struct TypeOf<double> {
+  static hid_t memory() { return H5T_NATIVE_DOUBLE; }
+  static hid_t file() { return H5T_IEEE_F64LE; }
+};
+template <>
+struct TypeOf<std::int64_t> {
+  static hid_t memory() { return H5T_NATIVE_INT64; }
+  static hid_t file() { return H5T_STD_I64LE; }
+};
+template <>
+struct TypeOf<std::int32_t> {
+  static hid_t memory() { return H5T_NATIVE_INT32; }
+  static hid_t file() { return H5T_STD_I32LE; }
+};
+template <>
+struct TypeOf<std::uint8_t> {
+  static hid_t memory() { return H5T_NATIVE_UINT8; }
+  static hid_t file() { return H5T_STD_U8LE; }
+};
+
+hsize_t element_count(const std::vector<hsize_t>& dims) {
+  return std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
+}
+
+void remove_link_if_present(hid_t parent, const std::string& name) {
+  if (has_link(parent, name)) {
+    check_status(H5Ldelete(parent, name.c_str(), H5P_DEFAULT), parent,
+                 "replace dataset '" + name + "'");
+  }
+}
+
+}  // namespace
+
+std::vector<hsize_t> dataset_dims(hid_t dataset) {
+  Dataspace space(check_id(H5Dget_space(dataset), dataset, "get the dataspace"));
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) throw_error_at(dataset, "get the rank");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0) {
+    check_status(H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr), dataset,
+                 "get the dimensions");
+  }
+  return dims;
+}
+
+template <class T>
+Dataset write_dataset(hid_t parent, const std::string& name, std::span<const T> values,
+                      const std::vector<hsize_t>& dims) {
+  if (element_count(dims) != values.size()) {
+    throw std::invalid_argument(describe_location(parent) + ": dataset '" + name + "' has " +
+                                std::to_string(values.size()) +
+                                " values, which does not match its shape");
+  }
+  remove_link_if_present(parent, name);
+  // Contiguous layout; a zero-sized dataspace is valid and gives an empty dataset.
+  Dataspace space(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                           parent, "create the dataspace of '" + name + "'"));
+  Dataset dataset(check_id(H5Dcreate2(parent, name.c_str(), TypeOf<T>::file(), space.get(),
+                                      H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                           parent, "create dataset '" + name + "'"));
+  if (!values.empty()) {
+    check_status(
+        H5Dwrite(dataset.get(), TypeOf<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+        parent, "write dataset '" + name + "'");
+  }
+  return dataset;
+}
+
+template <class T>
+std::vector<T> read_dataset(hid_t parent, const std::string& name, std::vector<hsize_t>* dims) {
+  Dataset dataset(
+      check_id(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), parent, "open dataset '" + name + "'"));
+  const std::vector<hsize_t> shape = dataset_dims(dataset.get());
+  std::vector<T> values(static_cast<std::size_t>(element_count(shape)));
+  if (!values.empty()) {
+    check_status(
+        H5Dread(dataset.get(), TypeOf<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+        parent, "read dataset '" + name + "'");
+  }
+  if (dims != nullptr) *dims = shape;
+  return values;
+}
+
+Dataset create_growing_dataset(hid_t parent, const std::string& name, hsize_t row_length,
+                               hsize_t chunk_rows) {
+  const bool two_dimensional = row_length > 0;
+  const int rank = two_dimensional ? 2 : 1;
+  const hsize_t initial[2] = {0, row_length};
+  const hsize_t maximum[2] = {H5S_UNLIMITED, row_length};
+  // Chunk dimensions must be positive even for an empty row.
+  const hsize_t chunk[2] = {std::max<hsize_t>(chunk_rows, 1), std::max<hsize_t>(row_length, 1)};
+  Dataspace space(check_id(H5Screate_simple(rank, initial, maximum), parent,
+                           "create the dataspace of '" + name + "'"));
+  PropertyList creation(
+      check_id(H5Pcreate(H5P_DATASET_CREATE), parent, "create a dataset creation property list"));
+  check_status(H5Pset_chunk(creation.get(), rank, chunk), parent,
+               "set the chunking of '" + name + "'");
+  remove_link_if_present(parent, name);
+  return Dataset(check_id(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                                     creation.get(), H5P_DEFAULT),
+                          parent, "create dataset '" + name + "'"));
+}
+
+void append_row(hid_t dataset, hsize_t row_index, std::span<const double> row) {
+  std::vector<hsize_t> dims = dataset_dims(dataset);
+  if (dims.empty() || dims.size() > 2) throw_error_at(dataset, "append to a non-1-D/2-D dataset");
+  const hsize_t row_length = dims.size() == 2 ? dims[1] : 1;
+  if (row.size() != row_length) {
+    throw std::invalid_argument(describe_location(dataset) + ": a row of " +
+                                std::to_string(row.size()) + " values, expected " +
+                                std::to_string(row_length));
+  }
+  dims[0] = row_index + 1;
+  check_status(H5Dset_extent(dataset, dims.data()), dataset, "extend along time");
+  if (row_length == 0) return;  // nothing to store in a zero-width row
+
+  Dataspace file_space(check_id(H5Dget_space(dataset), dataset, "get the dataspace"));
+  const hsize_t start[2] = {row_index, 0};
+  const hsize_t count[2] = {1, row_length};
+  check_status(
+      H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
+      dataset, "select row " + std::to_string(row_index));
+  const hsize_t memory_size = row_length;
+  Dataspace memory_space(
+      check_id(H5Screate_simple(1, &memory_size, nullptr), dataset, "create the row dataspace"));
+  check_status(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
+                        H5P_DEFAULT, row.data()),
+               dataset, "write row " + std::to_string(row_index));
+}
+
+#define GRANWAVE_INSTANTIATE_DATASET_IO(T)                                         \
+  template Dataset write_dataset<T>(hid_t, const std::string&, std::span<const T>, \
+                                    const std::vector<hsize_t>&);                  \
+  template std::vector<T> read_dataset<T>(hid_t, const std::string&, std::vector<hsize_t>*);
+
+GRANWAVE_INSTANTIATE_DATASET_IO(double)
+GRANWAVE_INSTANTIATE_DATASET_IO(std::int64_t)
+GRANWAVE_INSTANTIATE_DATASET_IO(std::int32_t)
+GRANWAVE_INSTANTIATE_DATASET_IO(std::uint8_t)
+
+#undef GRANWAVE_INSTANTIATE_DATASET_IO
+
+}  // namespace granwave::h5

@@ -1,0 +1,287 @@
+// RunFileWriter: the HDF5 run file of shared/spec/interfaces.md ("Run file"), written by one
+// process with the serial (sec2) driver.
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <string_view>
+
+#include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/run_file.hpp"
+#include "run_file_layout.hpp"
+#include "xdmf.hpp"
+
+namespace granwave {
+namespace {
+
+// Rows per chunk of the time-growing datasets. Every flush rewrites each partly filled chunk
+// whole, so chunks are kept small: 1-D series get 8 KiB, [T, L] fields up to 64 rows but
+// about 64 KiB (measured: 1 MiB chunks of 2000 layers made each append several times
+// slower). 64 KiB also stays well inside HDF5's default 1 MiB per-dataset chunk cache.
+constexpr hsize_t kSeriesChunkRows = 1024;
+hsize_t field_chunk_rows(std::size_t layers) {
+  const hsize_t target = (64 * 1024 / sizeof(double)) / std::max<std::size_t>(layers, 1);
+  return std::clamp<hsize_t>(target, 1, 64);
+}
+
+void check_field_names(const std::string& path, const std::vector<std::string>& names) {
+  for (auto it = names.begin(); it != names.end(); ++it) {
+    if (!io_detail::is_valid_field_name(*it) || std::find(names.begin(), it, *it) != it) {
+      throw std::invalid_argument(path + ": invalid or repeated signal field name '" + *it + "'");
+    }
+  }
+}
+
+void write_units(hid_t object, const char* units) {
+  if (units != nullptr) h5::write_string_attribute(object, "units", units);
+}
+
+}  // namespace
+
+struct RunFileWriter::Impl {
+  std::string path;
+  h5::File file;  // first member: destroyed last, after the datasets that live in it
+  SignalLayout layout;
+  h5::Dataset time;
+  std::vector<h5::Dataset> layer_fields;
+  std::vector<h5::Dataset> global_fields;
+  hsize_t samples = 0;
+  std::vector<io_detail::XdmfSnapshotEntry> snapshots;
+  // The last snapshot's `connectivity` dataset (0..N-1), shared by hard links while the
+  // particle count stays the same, so that it costs storage only once.
+  std::string connectivity_path;
+  std::int64_t connectivity_particles = -1;
+  bool finished = false;
+
+  void require_open() const {
+    if (finished) throw std::logic_error(path + ": the run file was already finished");
+  }
+  void flush() { h5::check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), file.get(), "flush"); }
+  void create_signals();
+  void write_connectivity(hid_t snapshot_group, const std::string& group_path, std::size_t n);
+};
+
+void RunFileWriter::Impl::write_connectivity(hid_t snapshot_group, const std::string& group_path,
+                                             std::size_t n) {
+  const auto particles = static_cast<std::int64_t>(n);
+  if (h5::has_link(snapshot_group, "connectivity")) {  // left by an earlier failed attempt
+    h5::check_status(H5Ldelete(snapshot_group, "connectivity", H5P_DEFAULT), snapshot_group,
+                     "replace the XDMF connectivity");
+  }
+  if (particles == connectivity_particles) {
+    h5::check_status(H5Lcreate_hard(file.get(), connectivity_path.c_str(), snapshot_group,
+                                    "connectivity", H5P_DEFAULT, H5P_DEFAULT),
+                     snapshot_group, "link the XDMF connectivity");
+    return;
+  }
+  std::vector<std::int64_t> vertices(n);
+  for (std::size_t i = 0; i < n; ++i) vertices[i] = static_cast<std::int64_t>(i);
+  h5::write_dataset<std::int64_t>(snapshot_group, "connectivity", vertices, {n});
+  connectivity_path = group_path + "/connectivity";
+  connectivity_particles = particles;
+}
+
+void RunFileWriter::Impl::create_signals() {
+  h5::Group signals = h5::open_or_create_group(file.get(), "signals");
+  // The field order is part of the layout (append_sample's values are field-major), and
+  // HDF5 lists links by name, so the order is kept explicitly.
+  h5::write_string_attribute(signals.get(), "layer_fields",
+                             io_detail::join_field_names(layout.layer_fields));
+  h5::write_string_attribute(signals.get(), "global_fields",
+                             io_detail::join_field_names(layout.global_fields));
+
+  time = h5::create_growing_dataset(signals.get(), "time", 0, kSeriesChunkRows);
+  write_units(time.get(), "s");
+  h5::Dataset layer_z =
+      h5::write_dataset<double>(signals.get(), "layer_z", layout.layer_z, {layout.layer_z.size()});
+  write_units(layer_z.get(), "m");
+
+  const std::size_t layers = layout.layer_z.size();
+  for (const std::string& name : layout.layer_fields) {
+    h5::Dataset dataset =
+        h5::create_growing_dataset(signals.get(), name, layers, field_chunk_rows(layers));
+    write_units(dataset.get(), io_detail::field_units(name, false));
+    layer_fields.push_back(std::move(dataset));
+  }
+  h5::Group global = h5::open_or_create_group(signals.get(), "global");
+  for (const std::string& name : layout.global_fields) {
+    h5::Dataset dataset = h5::create_growing_dataset(global.get(), name, 0, kSeriesChunkRows);
+    write_units(dataset.get(), io_detail::field_units(name, true));
+    global_fields.push_back(std::move(dataset));
+  }
+}
+
+RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& header,
+                             const SignalLayout& layout)
+    : impl_(std::make_unique<Impl>()) {
+  check_field_names(path, layout.layer_fields);
+  check_field_names(path, layout.global_fields);
+  impl_->path = path;
+  impl_->layout = layout;
+
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(parent, error);
+    if (error) {
+      throw std::runtime_error(path + ": failed to create the directory " + parent.string() + ": " +
+                               error.message());
+    }
+  }
+
+  const h5::ScopedErrorSilence silence;
+  // One writing process: the plain POSIX driver even though the library is the MPI build.
+  // The file format stays at the library's default (earliest) version on purpose: newer
+  // superblocks mark a file as open for writing, and a run that crashed would then leave a
+  // file that HDF5 refuses to open until `h5clear -s` is run on it.
+  h5::PropertyList access(H5Pcreate(H5P_FILE_ACCESS));
+  if (!access || H5Pset_fapl_sec2(access.get()) < 0) {
+    h5::throw_error(path, "set up the file access properties");
+  }
+  impl_->file = h5::File(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()));
+  if (!impl_->file) h5::throw_error(path, "create the run file");
+
+  const hid_t root = impl_->file.get();
+  h5::write_string_attribute(root, "granwave_version", header.granwave_version);
+  h5::write_string_attribute(root, "input", header.input_toml);
+  h5::write_int_attribute(root, "mpi_ranks", header.mpi_ranks);
+  h5::write_int_attribute(root, "complete", 0);
+  impl_->create_signals();
+  impl_->flush();
+}
+
+RunFileWriter::~RunFileWriter() {
+  // Closing without finish() keeps complete = 0; close errors cannot be reported here.
+  const h5::ScopedErrorSilence silence;
+  impl_.reset();
+}
+
+void RunFileWriter::append_sample(double time, std::span<const double> layer_values,
+                                  std::span<const double> global_values) {
+  Impl& impl = *impl_;
+  impl.require_open();
+  const std::size_t layers = impl.layout.layer_z.size();
+  if (layer_values.size() != impl.layer_fields.size() * layers ||
+      global_values.size() != impl.global_fields.size()) {
+    throw std::invalid_argument(impl.path + ": append_sample got " +
+                                std::to_string(layer_values.size()) + " layer values and " +
+                                std::to_string(global_values.size()) +
+                                " global values, which do not match the signal layout");
+  }
+  const h5::ScopedErrorSilence silence;
+  const hsize_t row = impl.samples;
+  h5::append_row(impl.time.get(), row, std::span<const double>(&time, 1));
+  for (std::size_t f = 0; f < impl.layer_fields.size(); ++f) {
+    h5::append_row(impl.layer_fields[f].get(), row, layer_values.subspan(f * layers, layers));
+  }
+  for (std::size_t g = 0; g < impl.global_fields.size(); ++g) {
+    h5::append_row(impl.global_fields[g].get(), row, global_values.subspan(g, 1));
+  }
+  impl.samples = row + 1;
+  impl.flush();  // a crash from here on still leaves every sample so far readable
+}
+
+void RunFileWriter::write_packing(const PackingRecord& packing) {
+  Impl& impl = *impl_;
+  impl.require_open();
+  const std::size_t n = packing.id.size();
+  if (packing.radius.size() != n || packing.position0.size() != 3 * n ||
+      packing.layer.size() != n || packing.fixed.size() != n) {
+    throw std::invalid_argument(impl.path + ": packing arrays of inconsistent lengths");
+  }
+  const h5::ScopedErrorSilence silence;
+  h5::Group group = h5::open_or_create_group(impl.file.get(), "packing");
+  const hid_t g = group.get();
+  h5::write_dataset<std::int64_t>(g, "id", packing.id, {n});
+  write_units(h5::write_dataset<double>(g, "radius", packing.radius, {n}).get(), "m");
+  write_units(h5::write_dataset<double>(g, "position0", packing.position0, {n, 3}).get(), "m");
+  h5::write_dataset<std::int32_t>(g, "layer", packing.layer, {n});
+  h5::write_dataset<std::uint8_t>(g, "fixed", packing.fixed, {n});
+  h5::write_double_attribute(g, "coordination_number", packing.coordination_number);
+  h5::write_int64_attribute(g, "n_contacts", packing.n_contacts);
+  h5::write_double_attribute(g, "volume_fraction", packing.volume_fraction);
+  h5::write_double_array_attribute(g, "box_lo", packing.box_lo);
+  h5::write_double_array_attribute(g, "box_hi", packing.box_hi);
+  h5::write_double_attribute(g, "layer_spacing", packing.layer_spacing);
+  impl.flush();
+}
+
+void RunFileWriter::write_contacts(const ContactNetworkRecord& contacts) {
+  Impl& impl = *impl_;
+  impl.require_open();
+  const std::size_t c = contacts.overlap.size();
+  if (contacts.pairs.size() != 2 * c || contacts.normal.size() != 3 * c ||
+      contacts.branch.size() != 3 * c || contacts.kn.size() != c || contacts.kt.size() != c) {
+    throw std::invalid_argument(impl.path + ": contact arrays of inconsistent lengths");
+  }
+  const h5::ScopedErrorSilence silence;
+  h5::Group packing = h5::open_or_create_group(impl.file.get(), "packing");
+  h5::Group group = h5::open_or_create_group(packing.get(), "contacts");
+  const hid_t g = group.get();
+  h5::write_dataset<std::int64_t>(g, "pairs", contacts.pairs, {c, 2});
+  h5::write_dataset<double>(g, "normal", contacts.normal, {c, 3});
+  write_units(h5::write_dataset<double>(g, "branch", contacts.branch, {c, 3}).get(), "m");
+  write_units(h5::write_dataset<double>(g, "overlap", contacts.overlap, {c}).get(), "m");
+  write_units(h5::write_dataset<double>(g, "kn", contacts.kn, {c}).get(), "N/m");
+  write_units(h5::write_dataset<double>(g, "kt", contacts.kt, {c}).get(), "N/m");
+  impl.flush();
+}
+
+void RunFileWriter::write_snapshot(const SnapshotRecord& snapshot) {
+  Impl& impl = *impl_;
+  impl.require_open();
+  const std::size_t n = snapshot.id.size();
+  if (snapshot.position.size() != 3 * n || snapshot.velocity.size() != 3 * n ||
+      snapshot.angular_velocity.size() != 3 * n || snapshot.force.size() != 3 * n ||
+      snapshot.radius.size() != n) {
+    throw std::invalid_argument(impl.path + ": snapshot arrays of inconsistent lengths");
+  }
+  const int index = static_cast<int>(impl.snapshots.size());
+  {
+    const h5::ScopedErrorSilence silence;
+    h5::Group snapshots = h5::open_or_create_group(impl.file.get(), "snapshots");
+    h5::Group group =
+        h5::open_or_create_group(snapshots.get(), io_detail::snapshot_group_name(index));
+    const hid_t g = group.get();
+    h5::write_double_attribute(g, "time", snapshot.time);
+    impl.write_connectivity(g, "/snapshots/" + io_detail::snapshot_group_name(index), n);
+    h5::write_dataset<std::int64_t>(g, "id", snapshot.id, {n});
+    write_units(h5::write_dataset<double>(g, "position", snapshot.position, {n, 3}).get(), "m");
+    write_units(h5::write_dataset<double>(g, "velocity", snapshot.velocity, {n, 3}).get(), "m/s");
+    write_units(
+        h5::write_dataset<double>(g, "angular_velocity", snapshot.angular_velocity, {n, 3}).get(),
+        "rad/s");
+    write_units(h5::write_dataset<double>(g, "force", snapshot.force, {n, 3}).get(), "N");
+    write_units(h5::write_dataset<double>(g, "radius", snapshot.radius, {n}).get(), "m");
+    impl.flush();
+  }
+  impl.snapshots.push_back({index, snapshot.time, static_cast<std::int64_t>(n)});
+  io_detail::write_xdmf_sidecar(impl.path, impl.snapshots);
+}
+
+void RunFileWriter::write_perf(const PerfRecord& perf) {
+  Impl& impl = *impl_;
+  impl.require_open();
+  const h5::ScopedErrorSilence silence;
+  h5::Group group = h5::open_or_create_group(impl.file.get(), "perf");
+  h5::write_int64_attribute(group.get(), "steps", perf.steps);
+  h5::write_int64_attribute(group.get(), "particles", perf.particles);
+  h5::write_double_attribute(group.get(), "wall_seconds", perf.wall_seconds);
+  h5::write_double_attribute(group.get(), "particle_steps_per_second",
+                             perf.particle_steps_per_second);
+  impl.flush();
+}
+
+void RunFileWriter::finish() {
+  Impl& impl = *impl_;
+  if (impl.finished) return;  // finishing twice is harmless
+  const h5::ScopedErrorSilence silence;
+  h5::write_int_attribute(impl.file.get(), "complete", 1);
+  impl.flush();
+  impl.time.reset();
+  impl.layer_fields.clear();
+  impl.global_fields.clear();
+  impl.finished = true;
+  if (impl.file.close() < 0) h5::throw_error(impl.path, "close the run file");
+}
+
+}  // namespace granwave

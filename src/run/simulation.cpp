@@ -1,0 +1,165 @@
+#include "granwave/run/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include "granwave/sources/sources.hpp"
+
+#ifndef GRANWAVE_VERSION
+#define GRANWAVE_VERSION "dev"
+#endif
+
+namespace granwave {
+
+namespace {
+
+double smallest_mass(const ParticleStore& p) {
+  return p.size() ? *std::min_element(p.mass.begin(), p.mass.end()) : 1.0;
+}
+
+Integrator make_integrator(const Input& input, const Packing& packing, double dt,
+                           Communicator& comm) {
+  const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
+  return Integrator(make_contact_law(input.contact),
+                    {input.background.gamma_b, input.background.gamma_br}, dt, packing.box,
+                    skin, comm);
+}
+
+double layer_volume(const Packing& packing) {
+  return packing.box.length(0) * packing.box.length(1) * packing.layer_spacing;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Input& input, Communicator& communicator)
+    : input_(input),
+      communicator_(communicator),
+      packing_(build_packing(input)),
+      time_step_(choose_time_step(input, smallest_mass(packing_.particles))),
+      integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
+      probe_(packing_.n_layers, layer_volume(packing_)) {}
+
+Sample Simulation::sample() {
+  return probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(),
+                       communicator_);
+}
+
+void Simulation::step(bool record) {
+  integrator_.step(packing_.particles, contacts_, record ? &record_ : nullptr);
+}
+
+RelaxOutcome Simulation::prepare() {
+  RelaxOutcome outcome;
+  ParticleStore& p = packing_.particles;
+  if (input_.relax.enabled) {
+    const BackgroundDamping wave_damping = integrator_.damping();
+    integrator_.set_damping({input_.relax.gamma_b, wave_damping.gamma_br});
+    integrator_.initialize(p, contacts_, &record_);
+    const long max_steps = std::lround(input_.relax.max_time / integrator_.dt());
+    constexpr long kCheckEvery = 50;
+    outcome.converged = false;
+    for (long s = 1; s <= max_steps; ++s) {
+      const bool check = s % kCheckEvery == 0 || s == max_steps;
+      step(check);
+      if (!check) continue;
+      const Sample now = sample();
+      const double epot = now.global(kGlobalEpot);
+      outcome.ratio = epot > 0.0 ? now.global(kGlobalEkin) / epot : 0.0;
+      outcome.time = s * integrator_.dt();
+      if (outcome.ratio < input_.relax.ekin_epot_ratio) {
+        outcome.converged = true;
+        break;
+      }
+    }
+    // The wave starts from rest: the relaxed packing's residual motion is dropped.
+    for (int d = 0; d < 3; ++d)
+      for (std::size_t i = 0; i < p.n_local(); ++i) p.v[d][i] = p.w[d][i] = 0.0;
+    integrator_.set_damping(wave_damping);
+  }
+  excite();
+  return outcome;
+}
+
+std::vector<double> Simulation::measured_layer_z() const {
+  const ParticleStore& p = packing_.particles;
+  std::vector<double> sum(packing_.n_layers, 0.0), count(packing_.n_layers, 0.0);
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    sum[p.layer[i]] += p.r[2][i];
+    count[p.layer[i]] += 1.0;
+  }
+  communicator_.sum_all(sum);
+  communicator_.sum_all(count);
+  for (int l = 0; l < packing_.n_layers; ++l)
+    sum[l] = count[l] > 0.0 ? sum[l] / count[l] : packing_.layer_z[l];
+  return sum;
+}
+
+void Simulation::excite() {
+  ParticleStore& p = packing_.particles;
+  layer_z_ = measured_layer_z();
+  p.set_reference_state();
+  const SourceInput& s = input_.source;
+  const auto vec = [](const std::array<double, 3>& a) { return Vec3{a[0], a[1], a[2]}; };
+  if (s.type == "velocity_pulse") {
+    apply_velocity_pulse(p, s.layer.value_or(1), vec(s.velocity), vec(s.angular_velocity));
+  } else if (s.type == "layer_shift") {
+    apply_layer_shift(p, s.layer.value_or(0), vec(s.displacement));
+  } else if (s.type == "standing_wave") {
+    apply_standing_wave(p, layer_z_, packing_.box.lo.z, packing_.box.length(2), s.modes,
+                        s.amplitude);
+  } else {
+    throw input_.error("source.type",
+                     "source type '" + s.type + "' is not available in this version");
+  }
+  integrator_.restart_clock();
+  integrator_.initialize(p, contacts_, &record_);
+}
+
+void Simulation::run(const std::string& out_path, const ProgressFn& progress) {
+  prepare();
+  const bool writes = communicator_.rank() == 0;
+  std::unique_ptr<RunFileWriter> writer;
+  if (writes) {
+    const auto parent = std::filesystem::path(out_path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
+    writer = std::make_unique<RunFileWriter>(
+        out_path, header, SignalLayout{layer_field_names(), global_field_names(), layer_z_});
+    writer->write_packing(packing_record());
+    writer->write_contacts(contact_network());
+  }
+  auto record_sample = [&](long sample_index) {
+    const Sample s = sample();
+    if (writes) writer->append_sample(time(), s.layers, s.globals);
+    const int every = input_.output.snapshot_every;
+    if (writes && every > 0 && sample_index % every == 0) writer->write_snapshot(snapshot());
+  };
+  record_sample(0);
+
+  const long steps = time_step_.steps, per_sample = time_step_.steps_per_sample;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  for (long s = 1; s <= steps; ++s) {
+    const bool record = s % per_sample == 0;
+    step(record);
+    if (!record) continue;
+    record_sample(s / per_sample);
+    if (progress) progress(s, steps, elapsed());
+  }
+  const double wall = elapsed();
+  wall_seconds_ = wall;
+  if (writes) {
+    PerfRecord perf;
+    perf.steps = steps;
+    perf.particles = static_cast<std::int64_t>(packing_.particles.n_local());
+    perf.wall_seconds = wall;
+    perf.particle_steps_per_second = wall > 0.0 ? perf.particles * double(steps) / wall : 0.0;
+    writer->write_perf(perf);
+    writer->finish();
+  }
+}
+
+}  // namespace granwave

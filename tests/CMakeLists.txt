@@ -1,0 +1,36 @@
+# Unit tests mirror src/: tests/<layer>/*.cpp become one executable test_<layer>.
+# Tests that drive the granwave binary get its path as GRANWAVE_BINARY and the source
+# tree as GRANWAVE_SOURCE_DIR.
+function(granwave_test_dir dir)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT _srcs)
+    return()
+  endif()
+  add_executable(test_${dir} ${_srcs})
+  target_link_libraries(test_${dir} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_compile_definitions(test_${dir} PRIVATE
+    GRANWAVE_BINARY="$<TARGET_FILE:granwave>"
+    GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_include_directories(test_${dir} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(test_${dir} granwave)
+  gtest_discover_tests(test_${dir} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
+endfunction()
+
+granwave_test_dir(core LIBS granwave_core)
+granwave_test_dir(contact LIBS granwave_contact)
+granwave_test_dir(domain LIBS granwave_domain)
+granwave_test_dir(neighbor LIBS granwave_neighbor)
+granwave_test_dir(integrate LIBS granwave_integrate granwave_packing granwave_sources)
+granwave_test_dir(sources LIBS granwave_sources granwave_packing)
+granwave_test_dir(probes LIBS granwave_probes granwave_packing)
+granwave_test_dir(packing LIBS granwave_packing granwave_neighbor)
+granwave_test_dir(config LIBS granwave_config)
+granwave_test_dir(io LIBS granwave_io)
+granwave_test_dir(analysis LIBS granwave_analysis)
+granwave_test_dir(run LIBS granwave_run)
+granwave_test_dir(cli LIBS granwave_io)
+granwave_test_dir(physics LIBS granwave_run granwave_io granwave_analysis)
+
+add_subdirectory(crosscheck)
