@@ -2,7 +2,7 @@
 # Tests that drive the granwave binary get its path as GRANWAVE_BINARY and the source
 # tree as GRANWAVE_SOURCE_DIR.
 function(granwave_test_dir dir)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "NEEDS_BINARY" "" "LIBS" ${ARGN})
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT _srcs)
     return()
@@ -13,7 +13,9 @@ function(granwave_test_dir dir)
     GRANWAVE_BINARY="$<TARGET_FILE:granwave>"
     GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_include_directories(test_${dir} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  add_dependencies(test_${dir} granwave)
+  if(T_NEEDS_BINARY)
+    add_dependencies(test_${dir} granwave)
+  endif()
   gtest_discover_tests(test_${dir} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
 endfunction()
@@ -30,7 +32,7 @@ granwave_test_dir(config LIBS granwave_config)
 granwave_test_dir(io LIBS granwave_io)
 granwave_test_dir(analysis LIBS granwave_analysis)
 granwave_test_dir(run LIBS granwave_run)
-granwave_test_dir(cli LIBS granwave_io)
+granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io)
 granwave_test_dir(physics LIBS granwave_run granwave_io granwave_analysis)
 
 add_subdirectory(crosscheck)

@@ -18,8 +18,7 @@ StiffnessTensor stiffness_tensor(std::span<const double> branch, std::span<const
           for (int d = 0; d < 3; ++d) {
             const double projector = (b == d ? 1.0 : 0.0) - n[b] * n[d];
             out.c[((a * 3 + b) * 3 + e) * 3 + d] +=
-                l2 * (kn[k] * n[a] * n[b] * n[e] * n[d] + kt[k] * n[a] * projector * n[e]) /
-                volume;
+                l2 * (kn[k] * n[a] * n[b] * n[e] * n[d] + kt[k] * n[a] * projector * n[e]) / volume;
           }
   }
   return out;

@@ -3,14 +3,36 @@
 // code outside src/config/ uses granwave/config/input.hpp only.
 #include <toml++/toml.h>
 
+#include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "granwave/config/input.hpp"
 
 namespace granwave::config_detail {
+
+using Vec3 = std::array<double, 3>;
+using Axes = std::array<bool, 3>;  // read from a list of axis names: ["x", "y"]
+
+// Where the value of one key lives in an Input.
+using Target =
+    std::variant<double*, int*, std::uint64_t*, bool*, std::string*, std::optional<double>*,
+                 std::optional<int>*, Vec3*, std::vector<int>*, Axes*>;
+
+struct Field {
+  std::string_view key;  // full dotted key
+  Target target;
+};
+
+// Every accepted key with the member of `in` it sets, in documentation order.
+std::vector<Field> fields_of(Input& in);
+
+// The complete input, defaults included, as TOML (the run file's `input` attribute).
+std::string effective_toml(const Input& in);
 
 // For every dotted key set or created by a --set, the override text as the user typed it.
 // Errors about such keys point at the command line instead of a line of the file.

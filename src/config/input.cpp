@@ -52,7 +52,9 @@ InputError::InputError(std::string file, int line, std::string key, const std::s
 
 InputError Input::error(const std::string& key, const std::string& problem) const {
   const auto it = key_lines.find(key);
-  return InputError(source_file, it == key_lines.end() ? 0 : it->second, key, problem);
+  const auto set = key_overrides.find(key);
+  const std::string where = set == key_overrides.end() ? "" : " (from --set " + set->second + ")";
+  return InputError(source_file, it == key_lines.end() ? 0 : it->second, key, problem + where);
 }
 
 Input load_input(const std::string& path, const std::vector<std::string>& overrides) {
@@ -71,9 +73,8 @@ Input load_input(const std::string& path, const std::vector<std::string>& overri
   in.source_file = path;
   for (const std::string& key : config_detail::known_keys())
     if (const toml::node* node = diag.find(key)) in.key_lines[key] = diag.line_of(key, *node);
-  std::ostringstream text;
-  text << root;
-  in.toml_text = text.str();
+  for (const auto& [key, text] : origins) in.key_overrides[key] = text;
+  in.toml_text = config_detail::effective_toml(in);
   return in;
 }
 

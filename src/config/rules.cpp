@@ -141,6 +141,7 @@ void validate(const Input& in, const Diagnostics& diag) {
               "must be >= run.dt (" + num(*in.run.dt) + ")");
   }
   r.require("output.snapshot_every", in.output.snapshot_every >= 0, "must be >= 0");
+  r.require("output.checkpoint_every", in.output.checkpoint_every >= 0, "must be >= 0");
 }
 
 }  // namespace granwave::config_detail

@@ -11,81 +11,11 @@
 namespace granwave::config_detail {
 namespace {
 
-using Vec3 = std::array<double, 3>;
-using Axes = std::array<bool, 3>;  // read from a list of axis names: ["x", "y"]
-
-using Target =
-    std::variant<double*, int*, std::uint64_t*, bool*, std::string*, std::optional<double>*,
-                 std::optional<int>*, Vec3*, std::vector<int>*, Axes*>;
-
-struct Field {
-  std::string_view key;  // full dotted key
-  Target target;
-};
-
 constexpr std::array<std::string_view, 10> kTables = {
     "particles", "packing",    "packing.polydispersity",
     "contact",   "background", "relax",
     "source",    "run",        "neighbor",
     "output"};
-
-std::vector<Field> fields_of(Input& in) {
-  PackingInput& p = in.packing;
-  PolydispersityInput& poly = in.packing.polydispersity;
-  ContactInput& c = in.contact;
-  SourceInput& s = in.source;
-  return {
-      {"particles.density", &in.particles.density},
-      {"packing.type", &p.type},
-      {"packing.path", &p.path},
-      {"packing.radius", &p.radius},
-      {"packing.nx", &p.nx},
-      {"packing.ny", &p.ny},
-      {"packing.layers", &p.layers},
-      {"packing.overlap", &p.overlap},
-      {"packing.periodic", &p.periodic},
-      {"packing.fixed_layers", &p.fixed_layers},
-      // Lets --set switch off a [packing.polydispersity] table written in the file.
-      {"packing.polydispersity.enabled", &poly.enabled},
-      {"packing.polydispersity.distribution", &poly.distribution},
-      {"packing.polydispersity.half_width", &poly.half_width},
-      {"packing.polydispersity.seed", &poly.seed},
-      {"contact.normal", &c.normal},
-      {"contact.kn", &c.kn},
-      {"contact.kh", &c.kh},
-      {"contact.gamma_n", &c.gamma_n},
-      {"contact.kt", &c.kt},
-      {"contact.gamma_t", &c.gamma_t},
-      {"contact.mu_s", &c.mu_s},
-      {"contact.mu_d", &c.mu_d},
-      {"contact.k1", &c.k1},
-      {"contact.k2", &c.k2},
-      {"contact.kc", &c.kc},
-      {"contact.phi_f", &c.phi_f},
-      {"background.gamma_b", &in.background.gamma_b},
-      {"background.gamma_br", &in.background.gamma_br},
-      {"relax.enabled", &in.relax.enabled},
-      {"relax.ekin_epot_ratio", &in.relax.ekin_epot_ratio},
-      {"relax.max_time", &in.relax.max_time},
-      {"relax.gamma_b", &in.relax.gamma_b},
-      {"source.type", &s.type},
-      {"source.layer", &s.layer},
-      {"source.velocity", &s.velocity},
-      {"source.angular_velocity", &s.angular_velocity},
-      {"source.displacement", &s.displacement},
-      {"source.modes", &s.modes},
-      {"source.amplitude", &s.amplitude},
-      {"source.period", &s.period},
-      {"run.dt", &in.run.dt},
-      {"run.duration", &in.run.duration},
-      {"run.allow_large_dt", &in.run.allow_large_dt},
-      {"neighbor.skin", &in.neighbor.skin},
-      {"output.file", &in.output.file},
-      {"output.interval", &in.output.interval},
-      {"output.snapshot_every", &in.output.snapshot_every},
-      {"output.progress", &in.output.progress},
-  };
-}
 
 // Reads one key's node into one kind of target, reporting type errors for that key.
 class FieldReader {
@@ -178,6 +108,65 @@ class FieldReader {
 };
 
 }  // namespace
+
+std::vector<Field> fields_of(Input& in) {
+  PackingInput& p = in.packing;
+  PolydispersityInput& poly = in.packing.polydispersity;
+  ContactInput& c = in.contact;
+  SourceInput& s = in.source;
+  return {
+      {"particles.density", &in.particles.density},
+      {"packing.type", &p.type},
+      {"packing.path", &p.path},
+      {"packing.radius", &p.radius},
+      {"packing.nx", &p.nx},
+      {"packing.ny", &p.ny},
+      {"packing.layers", &p.layers},
+      {"packing.overlap", &p.overlap},
+      {"packing.periodic", &p.periodic},
+      {"packing.fixed_layers", &p.fixed_layers},
+      // Lets --set switch off a [packing.polydispersity] table written in the file.
+      {"packing.polydispersity.enabled", &poly.enabled},
+      {"packing.polydispersity.distribution", &poly.distribution},
+      {"packing.polydispersity.half_width", &poly.half_width},
+      {"packing.polydispersity.seed", &poly.seed},
+      {"contact.normal", &c.normal},
+      {"contact.kn", &c.kn},
+      {"contact.kh", &c.kh},
+      {"contact.gamma_n", &c.gamma_n},
+      {"contact.kt", &c.kt},
+      {"contact.gamma_t", &c.gamma_t},
+      {"contact.mu_s", &c.mu_s},
+      {"contact.mu_d", &c.mu_d},
+      {"contact.k1", &c.k1},
+      {"contact.k2", &c.k2},
+      {"contact.kc", &c.kc},
+      {"contact.phi_f", &c.phi_f},
+      {"background.gamma_b", &in.background.gamma_b},
+      {"background.gamma_br", &in.background.gamma_br},
+      {"relax.enabled", &in.relax.enabled},
+      {"relax.ekin_epot_ratio", &in.relax.ekin_epot_ratio},
+      {"relax.max_time", &in.relax.max_time},
+      {"relax.gamma_b", &in.relax.gamma_b},
+      {"source.type", &s.type},
+      {"source.layer", &s.layer},
+      {"source.velocity", &s.velocity},
+      {"source.angular_velocity", &s.angular_velocity},
+      {"source.displacement", &s.displacement},
+      {"source.modes", &s.modes},
+      {"source.amplitude", &s.amplitude},
+      {"source.period", &s.period},
+      {"run.dt", &in.run.dt},
+      {"run.duration", &in.run.duration},
+      {"run.allow_large_dt", &in.run.allow_large_dt},
+      {"neighbor.skin", &in.neighbor.skin},
+      {"output.file", &in.output.file},
+      {"output.interval", &in.output.interval},
+      {"output.snapshot_every", &in.output.snapshot_every},
+      {"output.checkpoint_every", &in.output.checkpoint_every},
+      {"output.progress", &in.output.progress},
+  };
+}
 
 void read_fields(const toml::table& root, Input& in, const Diagnostics& diag) {
   // The table's presence switches polydispersity on; an explicit `enabled` read below wins.

@@ -19,8 +19,7 @@ void ContactList::reset(const std::vector<GlobalId>& owners) {
   pending_owners_ = owners;
 }
 
-void ContactList::add_partner(std::uint32_t partner_index, GlobalId partner_gid,
-                              const Vec3& s) {
+void ContactList::add_partner(std::uint32_t partner_index, GlobalId partner_gid, const Vec3& s) {
   partner.push_back(partner_index);
   partner_id.push_back(partner_gid);
   for (int d = 0; d < 3; ++d) shift[d].push_back(s[d]);

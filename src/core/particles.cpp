@@ -1,24 +1,27 @@
 #include "granwave/core/particles.hpp"
 
+#include <algorithm>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 
 namespace granwave {
 
-namespace {
-
-template <class F>
-void for_each_column(ParticleStore& s, F&& fn) {
-  fn(s.radius);
-  fn(s.mass);
-  fn(s.inertia);
-  fn(s.inv_mass);
-  fn(s.inv_inertia);
-  for (auto* group : {&s.r, &s.v, &s.w, &s.f, &s.t, &s.r0, &s.phi})
-    for (auto& c : *group) fn(c);
+std::array<ParticleStore::Column*, ParticleStore::kDoubleColumns> ParticleStore::double_columns() {
+  std::array<Column*, kDoubleColumns> out{&radius, &mass, &inertia, &inv_mass, &inv_inertia};
+  int k = 5;
+  for (auto* group : {&r, &v, &w, &f, &t, &r0, &phi})
+    for (auto& c : *group) out[k++] = &c;
+  return out;
 }
 
-}  // namespace
+std::array<const ParticleStore::Column*, ParticleStore::kDoubleColumns>
+ParticleStore::double_columns() const {
+  const auto columns = const_cast<ParticleStore*>(this)->double_columns();
+  std::array<const Column*, kDoubleColumns> out;
+  for (int k = 0; k < kDoubleColumns; ++k) out[k] = columns[k];
+  return out;
+}
 
 void ParticleStore::add_local(const ParticleSpec& p) {
   if (n_ghost() != 0) throw std::logic_error("ParticleStore::add_local with ghosts present");
@@ -49,27 +52,55 @@ void ParticleStore::clear_ghosts() {
   id.resize(n);
   layer.resize(n);
   fixed.resize(n);
-  for_each_column(*this, [n](Column& c) { c.resize(n); });
+  for (Column* c : double_columns()) c->resize(n);
 }
 
 void ParticleStore::add_ghost_from(const ParticleStore& from, std::size_t s) {
   id.push_back(from.id[s]);
   layer.push_back(from.layer[s]);
   fixed.push_back(from.fixed[s]);
-  radius.push_back(from.radius[s]);
-  mass.push_back(from.mass[s]);
-  inertia.push_back(from.inertia[s]);
-  inv_mass.push_back(from.inv_mass[s]);
-  inv_inertia.push_back(from.inv_inertia[s]);
-  for (int d = 0; d < 3; ++d) {
-    r[d].push_back(from.r[d][s]);
-    v[d].push_back(from.v[d][s]);
-    w[d].push_back(from.w[d][s]);
-    f[d].push_back(0.0);
-    t[d].push_back(0.0);
-    r0[d].push_back(from.r0[d][s]);
-    phi[d].push_back(from.phi[d][s]);
+  const auto source = from.double_columns();
+  const auto target = double_columns();
+  for (int k = 0; k < kDoubleColumns; ++k) target[k]->push_back((*source[k])[s]);
+}
+
+void ParticleStore::add_local_from(const ParticleStore& from, std::size_t s) {
+  if (n_ghost() != 0) throw std::logic_error("ParticleStore::add_local_from with ghosts present");
+  add_ghost_from(from, s);
+  ++n_local_;
+}
+
+void ParticleStore::keep_locals(const std::vector<std::uint8_t>& keep) {
+  if (n_ghost() != 0) throw std::logic_error("ParticleStore::keep_locals with ghosts present");
+  std::size_t out = 0;
+  const auto columns = double_columns();
+  for (std::size_t i = 0; i < n_local_; ++i) {
+    if (!keep[i]) continue;
+    id[out] = id[i];
+    layer[out] = layer[i];
+    fixed[out] = fixed[i];
+    for (Column* c : columns) (*c)[out] = (*c)[i];
+    ++out;
   }
+  n_local_ = out;
+  clear_ghosts();
+}
+
+void ParticleStore::sort_locals_by_id() {
+  if (n_ghost() != 0) throw std::logic_error("ParticleStore::sort_locals_by_id with ghosts");
+  if (std::is_sorted(id.begin(), id.end())) return;
+  std::vector<std::size_t> order(n_local_);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+  auto permute = [&](auto& column) {
+    auto copy = column;
+    for (std::size_t k = 0; k < order.size(); ++k) column[k] = copy[order[k]];
+  };
+  permute(id);
+  permute(layer);
+  permute(fixed);
+  for (Column* c : double_columns()) permute(*c);
 }
 
 void ParticleStore::clear_forces() {

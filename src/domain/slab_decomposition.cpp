@@ -11,8 +11,7 @@ SlabDecomposition::SlabDecomposition(const std::vector<std::int64_t>& particles_
                                      double box_z_hi, int ranks) {
   const int layers = static_cast<int>(particles_per_layer.size());
   if (ranks < 1) throw std::invalid_argument("SlabDecomposition: ranks must be >= 1");
-  if (layers < ranks)
-    throw std::invalid_argument("SlabDecomposition: fewer layers than ranks");
+  if (layers < ranks) throw std::invalid_argument("SlabDecomposition: fewer layers than ranks");
   if (static_cast<int>(layer_z.size()) != layers)
     throw std::invalid_argument("SlabDecomposition: layer_z size mismatch");
 
@@ -53,9 +52,8 @@ int SlabDecomposition::rank_of_z(double z) const {
   return ranks() - 1;
 }
 
-std::vector<HaloRange> halo_ranges(const SlabDecomposition& decomposition, int rank,
-                                   double width, bool periodic_z, double box_z_lo,
-                                   double box_z_hi) {
+std::vector<HaloRange> halo_ranges(const SlabDecomposition& decomposition, int rank, double width,
+                                   bool periodic_z, double box_z_lo, double box_z_hi) {
   const Slab& own = decomposition.slab(rank);
   const double length = box_z_hi - box_z_lo;
   const double wanted[2][2] = {{own.z_lo - width, own.z_lo}, {own.z_hi, own.z_hi + width}};

@@ -91,15 +91,16 @@ void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p
 
 }  // namespace
 
-ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping,
-                              double dt, ParticleStore& particles, ContactList& contacts,
+ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
+                              ParticleStore& particles, ContactList& contacts,
                               ContactRecord* record) {
   if (record) record->resize(particles.n_local());
   const ForcePassStats stats = std::visit(
       [&](const auto& l) {
-        return record ? force_pass<std::decay_t<decltype(l)>, true>(l, dt, particles, contacts, record)
-                      : force_pass<std::decay_t<decltype(l)>, false>(l, dt, particles, contacts,
-                                                                     nullptr);
+        return record
+                   ? force_pass<std::decay_t<decltype(l)>, true>(l, dt, particles, contacts, record)
+                   : force_pass<std::decay_t<decltype(l)>, false>(l, dt, particles, contacts,
+                                                                  nullptr);
       },
       law);
   apply_background_damping(damping, particles);

@@ -46,7 +46,7 @@ void Integrator::refresh_neighbors(ParticleStore& particles, ContactList& contac
   const double moved2 = communicator_.max_all(neighbors_.max_displacement2(particles));
   if (force_rebuild || neighbors_.stale(moved2)) {
     communicator_.migrate_and_rebuild_halo(particles, contacts);
-    neighbors_.build(particles, box_, contacts);
+    neighbors_.build(particles, box_, contacts, &communicator_.binning());
   } else {
     communicator_.update_halo(particles);
   }
@@ -60,12 +60,18 @@ void Integrator::initialize(ParticleStore& particles, ContactList& contacts,
   state_changes_ = 0;
 }
 
+void Integrator::resume(ParticleStore& particles, ContactList& contacts, std::int64_t steps,
+                        std::int64_t entry_state_changes) {
+  refresh_neighbors(particles, contacts, true);
+  steps_ = steps;
+  state_changes_ = entry_state_changes;
+}
+
 void Integrator::step(ParticleStore& particles, ContactList& contacts, ContactRecord* record) {
   kick(particles, 0.5 * dt_);
   drift(particles, dt_);
   refresh_neighbors(particles, contacts, false);
-  state_changes_ +=
-      compute_forces(law_, damping_, dt_, particles, contacts, record).state_changes;
+  state_changes_ += compute_forces(law_, damping_, dt_, particles, contacts, record).state_changes;
   kick(particles, 0.5 * dt_);
   ++steps_;
 }

@@ -133,6 +133,18 @@ void check_status(herr_t status, hid_t location, const std::string& what) {
   if (status < 0) throw_error_at(location, what);
 }
 
+File open_file(const std::string& path, unsigned flags) {
+  PropertyList access(H5Pcreate(H5P_FILE_ACCESS));
+  if (!access || H5Pset_fapl_sec2(access.get()) < 0) {
+    throw_error(path, "set up the file access properties");
+  }
+  File file(H5Fopen(path.c_str(), flags, access.get()));
+  if (!file) {
+    throw_error(path, flags == H5F_ACC_RDWR ? "open the file for writing" : "open the file");
+  }
+  return file;
+}
+
 bool has_link(hid_t parent, const std::string& name) {
   const htri_t exists = H5Lexists(parent, name.c_str(), H5P_DEFAULT);
   if (exists < 0) throw_error_at(parent, "look up '" + name + "'");

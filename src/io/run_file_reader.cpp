@@ -117,12 +117,7 @@ PerfRecord read_perf(hid_t group) {
 
 RunFileContents read_run_file(const std::string& path) {
   const h5::ScopedErrorSilence silence;
-  h5::PropertyList access(H5Pcreate(H5P_FILE_ACCESS));
-  if (!access || H5Pset_fapl_sec2(access.get()) < 0) {
-    h5::throw_error(path, "set up the file access properties");
-  }
-  h5::File file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.get()));
-  if (!file) h5::throw_error(path, "open the run file");
+  h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
 
   RunFileContents contents;

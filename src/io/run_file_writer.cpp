@@ -8,6 +8,7 @@
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
 #include "run_file_layout.hpp"
+#include "run_file_writer_impl.hpp"
 #include "xdmf.hpp"
 
 namespace granwave {
@@ -36,29 +37,6 @@ void write_units(hid_t object, const char* units) {
 }
 
 }  // namespace
-
-struct RunFileWriter::Impl {
-  std::string path;
-  h5::File file;  // first member: destroyed last, after the datasets that live in it
-  SignalLayout layout;
-  h5::Dataset time;
-  std::vector<h5::Dataset> layer_fields;
-  std::vector<h5::Dataset> global_fields;
-  hsize_t samples = 0;
-  std::vector<io_detail::XdmfSnapshotEntry> snapshots;
-  // The last snapshot's `connectivity` dataset (0..N-1), shared by hard links while the
-  // particle count stays the same, so that it costs storage only once.
-  std::string connectivity_path;
-  std::int64_t connectivity_particles = -1;
-  bool finished = false;
-
-  void require_open() const {
-    if (finished) throw std::logic_error(path + ": the run file was already finished");
-  }
-  void flush() { h5::check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), file.get(), "flush"); }
-  void create_signals();
-  void write_connectivity(hid_t snapshot_group, const std::string& group_path, std::size_t n);
-};
 
 void RunFileWriter::Impl::write_connectivity(hid_t snapshot_group, const std::string& group_path,
                                              std::size_t n) {
@@ -129,10 +107,11 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& heade
   }
 
   const h5::ScopedErrorSilence silence;
-  // One writing process: the plain POSIX driver even though the library is the MPI build.
-  // The file format stays at the library's default (earliest) version on purpose: newer
-  // superblocks mark a file as open for writing, and a run that crashed would then leave a
-  // file that HDF5 refuses to open until `h5clear -s` is run on it.
+  // One writing process: the plain POSIX driver even though the library is the MPI build
+  // (as in h5::open_file, which reopen() and the readers use). The file format stays at the
+  // library's default (earliest) version on purpose: newer superblocks mark a file as open
+  // for writing, and a run that crashed would then leave a file that HDF5 refuses to open
+  // until `h5clear -s` is run on it.
   h5::PropertyList access(H5Pcreate(H5P_FILE_ACCESS));
   if (!access || H5Pset_fapl_sec2(access.get()) < 0) {
     h5::throw_error(path, "set up the file access properties");
@@ -148,6 +127,9 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& heade
   impl_->create_signals();
   impl_->flush();
 }
+
+// For reopen(), which fills the state in from an existing file.
+RunFileWriter::RunFileWriter() : impl_(std::make_unique<Impl>()) {}
 
 RunFileWriter::~RunFileWriter() {
   // Closing without finish() keeps complete = 0; close errors cannot be reported here.
@@ -258,6 +240,12 @@ void RunFileWriter::write_snapshot(const SnapshotRecord& snapshot) {
   io_detail::write_xdmf_sidecar(impl.path, impl.snapshots);
 }
 
+void RunFileWriter::update_input(const std::string& input_toml) {
+  impl_->require_open();
+  h5::write_string_attribute(impl_->file.get(), "input", input_toml);
+  impl_->flush();
+}
+
 void RunFileWriter::write_perf(const PerfRecord& perf) {
   Impl& impl = *impl_;
   impl.require_open();
@@ -269,6 +257,13 @@ void RunFileWriter::write_perf(const PerfRecord& perf) {
   h5::write_double_attribute(group.get(), "particle_steps_per_second",
                              perf.particle_steps_per_second);
   impl.flush();
+}
+
+static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is int64_t in HDF5 >= 1.10");
+
+std::int64_t RunFileWriter::file_id() const {
+  impl_->require_open();
+  return impl_->file.get();
 }
 
 void RunFileWriter::finish() {

@@ -16,8 +16,8 @@ struct Candidate {
 };
 
 // A pair candidate test in canonical orientation; fills `shift` when within reach.
-bool within_reach(const ParticleStore& p, const Box& box, std::size_t i, std::size_t j,
-                  double skin, Vec3& shift) {
+bool within_reach(const ParticleStore& p, const Box& box, std::size_t i, std::size_t j, double skin,
+                  Vec3& shift) {
   const bool i_is_lo = p.id[i] < p.id[j];
   const std::size_t lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
   Vec3 d{p.r[0][lo] - p.r[0][hi], p.r[1][lo] - p.r[1][hi], p.r[2][lo] - p.r[2][hi]};
@@ -41,9 +41,9 @@ void emit(const std::vector<GlobalId>& owner_ids, std::vector<std::vector<Candid
   contacts = std::move(fresh);
 }
 
-// Cells along one dimension: periodic dimensions tile the box, open ones the particles'
-// extent. Fewer than three periodic cells would make neighbouring cells coincide, so
-// such a dimension uses a single cell.
+// Cells along one dimension: a wrapping grid tiles the periodic box, an open one the
+// extent of the binned coordinates. Fewer than three wrapping cells would make
+// neighbouring cells coincide, so such a dimension uses a single cell.
 struct Axis {
   int cells = 1;
   double lo = 0.0;
@@ -56,17 +56,18 @@ struct Axis {
   }
 };
 
-Axis make_axis(const ParticleStore& p, const Box& box, int d, double range) {
+Axis make_axis(const std::vector<double>& coordinate, const Box& box, int d, bool wrapping,
+               double range) {
   Axis a;
   double lo = box.lo[d], hi = box.hi[d];
-  if (!box.periodic[d] && p.size() > 0) {
-    lo = *std::min_element(p.r[d].begin(), p.r[d].end());
-    hi = *std::max_element(p.r[d].begin(), p.r[d].end());
+  if (!wrapping && !coordinate.empty()) {
+    lo = *std::min_element(coordinate.begin(), coordinate.end());
+    hi = *std::max_element(coordinate.begin(), coordinate.end());
   }
   const int n = static_cast<int>(std::floor((hi - lo) / range));
   a.cells = std::max(1, n);
-  if (box.periodic[d] && a.cells < 3) a.cells = 1;
-  a.wraps = box.periodic[d] && a.cells >= 3;
+  if (wrapping && a.cells < 3) a.cells = 1;
+  a.wraps = wrapping && a.cells >= 3;
   a.lo = lo;
   a.inverse_width = hi > lo ? a.cells / (hi - lo) : 0.0;
   return a;
@@ -74,7 +75,8 @@ Axis make_axis(const ParticleStore& p, const Box& box, int d, double range) {
 
 }  // namespace
 
-void NeighborList::build(const ParticleStore& p, const Box& box, ContactList& contacts) {
+void NeighborList::build(const ParticleStore& p, const Box& box, ContactList& contacts,
+                         const HaloBinning* binning) {
   const std::size_t n = p.size(), n_local = p.n_local();
   const double max_radius = n ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   const double range = 2.0 * max_radius + skin_;
@@ -83,16 +85,28 @@ void NeighborList::build(const ParticleStore& p, const Box& box, ContactList& co
       throw std::invalid_argument("periodic box length along " + std::string(1, "xyz"[d]) +
                                   " is below twice the interaction range");
 
+  // Binning coordinates: folded into the box where the grid wraps; a slab's ghosts are
+  // placed at the periodic image next to the slab.
+  std::array<std::vector<double>, 3> bin;
   std::array<Axis, 3> axis;
-  for (int d = 0; d < 3; ++d) axis[d] = make_axis(p, box, d, range);
-  const std::size_t n_cells = static_cast<std::size_t>(axis[0].cells) * axis[1].cells * axis[2].cells;
+  for (int d = 0; d < 3; ++d) {
+    const bool wrapping = box.periodic[d] && (d != 2 || !binning || binning->wrap_z);
+    bin[d].resize(n);
+    for (std::size_t i = 0; i < n; ++i) bin[d][i] = box.wrap(d, p.r[d][i]);
+    if (d == 2 && binning && !binning->wrap_z)
+      for (std::size_t g = 0; g < binning->ghost_z_shift.size(); ++g)
+        bin[d][n_local + g] += binning->ghost_z_shift[g];
+    axis[d] = make_axis(bin[d], box, d, wrapping, range);
+  }
+  const std::size_t n_cells =
+      static_cast<std::size_t>(axis[0].cells) * axis[1].cells * axis[2].cells;
   auto cell_index = [&](int cx, int cy, int cz) {
     return (static_cast<std::size_t>(cz) * axis[1].cells + cy) * axis[0].cells + cx;
   };
   std::vector<std::array<int, 3>> cell_of(n);
   std::vector<std::uint32_t> start(n_cells + 1, 0), members(n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) cell_of[i][d] = axis[d].cell_of(box.wrap(d, p.r[d][i]));
+    for (int d = 0; d < 3; ++d) cell_of[i][d] = axis[d].cell_of(bin[d][i]);
     ++start[cell_index(cell_of[i][0], cell_of[i][1], cell_of[i][2]) + 1];
   }
   for (std::size_t c = 0; c < n_cells; ++c) start[c + 1] += start[c];
@@ -148,14 +162,14 @@ double NeighborList::max_displacement2(const ParticleStore& p) const {
   return worst;
 }
 
-void build_brute_force(const ParticleStore& p, const Box& box, double skin,
-                       ContactList& contacts) {
+void build_brute_force(const ParticleStore& p, const Box& box, double skin, ContactList& contacts) {
   std::vector<std::vector<Candidate>> found(p.n_local());
   std::vector<GlobalId> owner_ids(p.id.begin(), p.id.begin() + p.n_local());
   for (std::size_t i = 0; i < p.n_local(); ++i)
     for (std::size_t j = 0; j < p.size(); ++j) {
       Vec3 shift;
-      if (j != i && within_reach(p, box, i, j, skin, shift)) found[i].push_back({p.id[j], static_cast<std::uint32_t>(j), shift});
+      if (j != i && within_reach(p, box, i, j, skin, shift))
+        found[i].push_back({p.id[j], static_cast<std::uint32_t>(j), shift});
     }
   emit(owner_ids, found, contacts, contacts);
 }

@@ -27,7 +27,7 @@ const char* kMainHelp =
     "usage, 1 runtime failure.\n";
 
 const char* kRunHelp =
-    "usage: granwave run INPUT.toml [--out FILE.h5] [--set key=value]...\n"
+    "usage: granwave run INPUT.toml [--out FILE.h5] [--set key=value]... [--resume]\n"
     "\n"
     "Builds the packing of INPUT.toml, relaxes it if [relax] asks, excites the wave and\n"
     "integrates for run.duration, recording per-layer signals to the HDF5 run file.\n"
@@ -35,6 +35,9 @@ const char* kRunHelp =
     "  --out FILE.h5      output file (overrides output.file)\n"
     "  --set key=value    override any input key by its dotted path, value read as TOML\n"
     "                     (a bare word is a string); repeatable\n"
+    "  --resume           continue the run file from its last checkpoint (written every\n"
+    "                     output.checkpoint_every samples) up to run.duration; the input\n"
+    "                     may differ only in run.duration and [output]\n"
     "  --help             this text\n";
 
 struct UsageError {
@@ -54,6 +57,7 @@ struct RunArguments {
   std::string input;
   std::vector<std::string> overrides;
   bool help = false;
+  bool resume = false;
 };
 
 RunArguments parse_run_arguments(int argc, char** argv) {
@@ -67,6 +71,8 @@ RunArguments parse_run_arguments(int argc, char** argv) {
     };
     if (a == "--help" || a == "-h") {
       args.help = true;
+    } else if (a == "--resume") {
+      args.resume = true;
     } else if (a == "--set") {
       args.overrides.push_back(value("--set"));
     } else if (a.rfind("--set=", 0) == 0) {
@@ -102,17 +108,17 @@ int run_subcommand(int argc, char** argv) {
   const long particles = static_cast<long>(simulation.packing().particles.n_local());
   Simulation::ProgressFn progress;
   if (talk && input.output.progress)
-    progress = [&](long step, long steps, double wall) { line.update(step, steps, wall, particles); };
-  simulation.run(input.output.file, progress);
+    progress = [&](long step, long steps, double wall) {
+      line.update(step, steps, wall, particles);
+    };
+  simulation.run(input.output.file, progress, args.resume);
   line.finish();
   if (talk) {
     const auto& ts = simulation.time_step();
-    const double rate = double(particles) * double(ts.steps) /
-                        std::max(1e-12, simulation.last_wall_seconds());
     std::printf("granwave: wrote %s (%ld samples, %ld particles, %ld steps of %.4g s)\n",
-                input.output.file.c_str(), ts.steps / ts.steps_per_sample + 1, particles,
-                ts.steps, ts.dt);
-    std::printf("granwave: %.4g particle-steps per second\n", rate);
+                input.output.file.c_str(), ts.steps / ts.steps_per_sample + 1, particles, ts.steps,
+                ts.dt);
+    std::printf("granwave: %.4g particle-steps per second\n", simulation.last_speed());
   }
   return kOk;
 }

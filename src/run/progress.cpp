@@ -15,9 +15,9 @@ void ProgressLine::update(long step, long steps, double wall, long particles) {
   const double eta = fraction > 0.0 ? wall * (1.0 - fraction) / fraction : 0.0;
   const double rate = wall > 0.0 ? double(step) * double(particles) / wall : 0.0;
   // On a terminal the line is redrawn in place; in a job log each update is a line.
-  std::fprintf(out_, "%sstep %ld/%ld (%5.1f%%)  elapsed %.1f s  ETA %.1f s  %.3g particle-steps/s%s",
-               tty_ ? "\r" : "", step, steps, 100.0 * fraction, wall, eta, rate,
-               tty_ ? "" : "\n");
+  std::fprintf(out_,
+               "%sstep %ld/%ld (%5.1f%%)  elapsed %.1f s  ETA %.1f s  %.3g particle-steps/s%s",
+               tty_ ? "\r" : "", step, steps, 100.0 * fraction, wall, eta, rate, tty_ ? "" : "\n");
   std::fflush(out_);
   printed_ = true;
 }

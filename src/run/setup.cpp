@@ -34,7 +34,9 @@ double stiffest_normal_stiffness(const ContactInput& c, double typical_overlap) 
 double contact_duration(double k, double gamma_n, double reduced_mass) {
   const double eta0 = gamma_n / (2.0 * reduced_mass);
   const double omega2 = k / reduced_mass - eta0 * eta0;
-  return omega2 > 0.0 ? std::numbers::pi / std::sqrt(omega2) : INFINITY;
+  // An overdamped contact does not bounce, but its spring still limits the time step:
+  // fall back to the undamped duration.
+  return std::numbers::pi / std::sqrt(omega2 > 0.0 ? omega2 : k / reduced_mass);
 }
 
 TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
@@ -57,8 +59,8 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
     out.steps_per_sample = std::lround(ratio);
     if (out.steps_per_sample < 1 || std::abs(ratio - out.steps_per_sample) > 1e-6 * ratio) {
       std::ostringstream msg;
-      msg << "output.interval = " << interval << " s is not a whole number of steps of dt = "
-          << out.dt << " s";
+      msg << "output.interval = " << interval
+          << " s is not a whole number of steps of dt = " << out.dt << " s";
       throw input.error("output.interval", msg.str());
     }
   } else {
@@ -68,14 +70,32 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
     out.dt = interval / out.steps_per_sample;
   }
   out.steps = std::lround(input.run.duration / out.dt);
+  if (out.steps < 1) {
+    std::ostringstream msg;
+    msg << "run.duration = " << input.run.duration << " s is shorter than one time step (" << out.dt
+        << " s)";
+    throw input.error("run.duration", msg.str());
+  }
   return out;
 }
 
-Packing build_packing(const Input& input) {
-  const PackingInput& p = input.packing;
-  if (p.type != "fcc")
+void check_available(const Input& input) {
+  if (input.packing.type != "fcc")
     throw input.error("packing.type",
-                     "packing type '" + p.type + "' is not available in this version");
+                      "packing type '" + input.packing.type + "' is not available in this version");
+  const std::string& source = input.source.type;
+  if (source != "velocity_pulse" && source != "layer_shift" && source != "standing_wave")
+    throw input.error("source.type",
+                      "source type '" + source + "' is not available in this version");
+  if (source == "standing_wave" && !input.packing.periodic[2])
+    throw input.error(
+        "packing.periodic",
+        "a standing wave needs a bar periodic along z: add \"z\" to packing.periodic");
+}
+
+Packing build_packing(const Input& input) {
+  check_available(input);
+  const PackingInput& p = input.packing;
   FccBarSpec spec;
   spec.nx = p.nx;
   spec.ny = p.ny;
@@ -102,9 +122,11 @@ Packing build_packing(const Input& input) {
   for (int d = 0; d < 3; ++d)
     if (packing.box.periodic[d] && packing.box.length(d) < 2.0 * range) {
       std::ostringstream msg;
-      msg << "the periodic box along " << "xyz"[d] << " (" << packing.box.length(d)
+      msg << "the periodic box along "
+          << "xyz"[d] << " (" << packing.box.length(d)
           << " m) is shorter than twice the interaction range (" << 2.0 * range
-          << " m); use more particles along " << "xyz"[d];
+          << " m); use more particles along "
+          << "xyz"[d];
       throw input.error(count_key[d], msg.str());
     }
   return packing;

@@ -22,8 +22,8 @@ Integrator make_integrator(const Input& input, const Packing& packing, double dt
                            Communicator& comm) {
   const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
   return Integrator(make_contact_law(input.contact),
-                    {input.background.gamma_b, input.background.gamma_br}, dt, packing.box,
-                    skin, comm);
+                    {input.background.gamma_b, input.background.gamma_br}, dt, packing.box, skin,
+                    comm);
 }
 
 double layer_volume(const Packing& packing) {
@@ -39,6 +39,12 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
       time_step_(choose_time_step(input, smallest_mass(packing_.particles))),
       integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
       probe_(packing_.n_layers, layer_volume(packing_)) {}
+
+std::int64_t Simulation::particle_count() {
+  std::int64_t n = static_cast<std::int64_t>(packing_.particles.n_local());
+  communicator_.sum_all(std::span<std::int64_t>(&n, 1));
+  return n;
+}
 
 Sample Simulation::sample() {
   return probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(),
@@ -82,23 +88,33 @@ RelaxOutcome Simulation::prepare() {
 }
 
 std::vector<double> Simulation::measured_layer_z() const {
+  return layer_mean_z(packing_.particles.r[2]);
+}
+
+std::vector<double> Simulation::reference_layer_z() const {
+  return layer_mean_z(packing_.particles.r0[2]);
+}
+
+std::vector<double> Simulation::layer_mean_z(const ParticleStore::Column& z_of) const {
   const ParticleStore& p = packing_.particles;
-  std::vector<double> sum(packing_.n_layers, 0.0), count(packing_.n_layers, 0.0);
-  for (std::size_t i = 0; i < p.n_local(); ++i) {
-    sum[p.layer[i]] += p.r[2][i];
-    count[p.layer[i]] += 1.0;
+  const std::size_t n = p.n_local();
+  std::vector<double> rows(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    rows[2 * i] = z_of[i];
+    rows[2 * i + 1] = 1.0;
   }
-  communicator_.sum_all(sum);
-  communicator_.sum_all(count);
+  const std::vector<double> sums = communicator_.layer_sums(
+      rows, 2, std::span(p.layer.data(), n), std::span(p.id.data(), n), packing_.n_layers);
+  std::vector<double> z(packing_.n_layers);
   for (int l = 0; l < packing_.n_layers; ++l)
-    sum[l] = count[l] > 0.0 ? sum[l] / count[l] : packing_.layer_z[l];
-  return sum;
+    z[l] = sums[2 * l + 1] > 0.0 ? sums[2 * l] / sums[2 * l + 1] : packing_.layer_z[l];
+  return z;
 }
 
 void Simulation::excite() {
   ParticleStore& p = packing_.particles;
-  layer_z_ = measured_layer_z();
   p.set_reference_state();
+  layer_z_ = reference_layer_z();
   const SourceInput& s = input_.source;
   const auto vec = [](const std::array<double, 3>& a) { return Vec3{a[0], a[1], a[2]}; };
   if (s.type == "velocity_pulse") {
@@ -110,56 +126,97 @@ void Simulation::excite() {
                         s.amplitude);
   } else {
     throw input_.error("source.type",
-                     "source type '" + s.type + "' is not available in this version");
+                       "source type '" + s.type + "' is not available in this version");
   }
   integrator_.restart_clock();
   integrator_.initialize(p, contacts_, &record_);
 }
 
-void Simulation::run(const std::string& out_path, const ProgressFn& progress) {
-  prepare();
+void Simulation::run(const std::string& out_path, const ProgressFn& progress, bool resume) {
   const bool writes = communicator_.rank() == 0;
   std::unique_ptr<RunFileWriter> writer;
-  if (writes) {
-    const auto parent = std::filesystem::path(out_path).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
-    RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
-    writer = std::make_unique<RunFileWriter>(
-        out_path, header, SignalLayout{layer_field_names(), global_field_names(), layer_z_});
-    writer->write_packing(packing_record());
-    writer->write_contacts(contact_network());
+  long first_step = 1;
+  std::int64_t samples = 0, snapshots = 0;
+  if (resume) {
+    const CheckpointRecord saved = resume_checkpoint(out_path);
+    restore(saved);
+    first_step = static_cast<long>(saved.step) + 1;
+    samples = saved.samples_written;
+    snapshots = saved.snapshots_written;
+    if (writes) {
+      writer = RunFileWriter::reopen(out_path, samples, snapshots);
+      writer->update_input(input_.toml_text);
+    }
+  } else {
+    prepare();
+    if (writes) {
+      const auto parent = std::filesystem::path(out_path).parent_path();
+      if (!parent.empty()) std::filesystem::create_directories(parent);
+      RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
+      writer = std::make_unique<RunFileWriter>(
+          out_path, header, SignalLayout{layer_field_names(), global_field_names(), layer_z_});
+      writer->write_packing(packing_record());
+      writer->write_contacts(contact_network());
+    }
   }
+  const int snapshot_every = input_.output.snapshot_every;
+  const int checkpoint_every = input_.output.checkpoint_every;
   auto record_sample = [&](long sample_index) {
     const Sample s = sample();
     if (writes) writer->append_sample(time(), s.layers, s.globals);
-    const int every = input_.output.snapshot_every;
-    if (writes && every > 0 && sample_index % every == 0) writer->write_snapshot(snapshot());
+    ++samples;
+    if (writes && snapshot_every > 0 && sample_index % snapshot_every == 0) {
+      writer->write_snapshot(snapshot());
+      ++snapshots;
+    }
+    if (writes && checkpoint_every > 0 && sample_index % checkpoint_every == 0)
+      write_checkpoint(*writer, checkpoint_record(samples, snapshots));
   };
-  record_sample(0);
+  if (!resume) record_sample(0);
 
   const long steps = time_step_.steps, per_sample = time_step_.steps_per_sample;
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  for (long s = 1; s <= steps; ++s) {
+  for (long s = first_step; s <= steps; ++s) {
     const bool record = s % per_sample == 0;
     step(record);
     if (!record) continue;
     record_sample(s / per_sample);
     if (progress) progress(s, steps, elapsed());
   }
-  const double wall = elapsed();
-  wall_seconds_ = wall;
+  wall_seconds_ = elapsed();
+  const long steps_run = std::max(0L, steps - first_step + 1);
+  speed_ = wall_seconds_ > 0.0 ? double(particle_count()) * double(steps_run) / wall_seconds_ : 0.0;
   if (writes) {
+    if (checkpoint_every > 0) write_checkpoint(*writer, checkpoint_record(samples, snapshots));
     PerfRecord perf;
-    perf.steps = steps;
-    perf.particles = static_cast<std::int64_t>(packing_.particles.n_local());
-    perf.wall_seconds = wall;
-    perf.particle_steps_per_second = wall > 0.0 ? perf.particles * double(steps) / wall : 0.0;
+    perf.steps = steps_run;
+    perf.particles = particle_count();
+    perf.wall_seconds = wall_seconds_;
+    perf.particle_steps_per_second = speed_;
     writer->write_perf(perf);
     writer->finish();
   }
+}
+
+CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
+  if (!std::filesystem::exists(path))
+    throw input_.error("output.file", "--resume: there is no run file '" + path + "' to continue");
+  if (!has_checkpoint(path))
+    throw input_.error("output.file",
+                       "--resume: '" + path + "' has no checkpoint (set output.checkpoint_every)");
+  const RunFileContents stored = read_run_file(path);
+  if (trajectory_toml(stored.input_toml) != trajectory_toml(input_.toml_text))
+    throw input_.error("output.file",
+                       "--resume: '" + path +
+                           "' was made from a different input; only run.duration and [output] "
+                           "may change");
+  CheckpointRecord saved = read_checkpoint(path);
+  if (saved.step > time_step_.steps)
+    throw input_.error("run.duration", "--resume: the checkpoint is already past run.duration");
+  return saved;
 }
 
 }  // namespace granwave

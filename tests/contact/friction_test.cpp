@@ -87,7 +87,8 @@ TEST(CoulombSpring, SpringTurnsWithTheContactFrame) {
   std::vector<double> h(LinearFrictional::history_size, 0.0);
   for (int s = 0; s < 20; ++s) evaluate_pair(law, test::pair_input(lo, hi), h.data(), dt);
   const PairOutput before = evaluate_pair(law, test::pair_input(lo, hi), h.data(), 0.0);
-  const double magnitude = std::hypot(before.tangential[0], before.tangential[1], before.tangential[2]);
+  const double magnitude =
+      std::hypot(before.tangential[0], before.tangential[1], before.tangential[2]);
   ASSERT_GT(magnitude, 0.0);
 
   const int turns = 2000;

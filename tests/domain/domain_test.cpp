@@ -102,9 +102,15 @@ TEST(SerialCommunicator, IsTheIdentity) {
   EXPECT_EQ(comm.rank(), 0);
   EXPECT_EQ(comm.size(), 1);
   EXPECT_EQ(comm.max_all(3.5), 3.5);
-  std::vector<double> v{1.0, 2.0};
+  std::vector<std::int64_t> v{1, 2};
   comm.sum_all(v);
-  EXPECT_EQ(v[1], 2.0);
+  EXPECT_EQ(v[1], 2);
+  // Rows (width 2) of particles in layers 1, 0, 1 summed per layer.
+  const std::vector<double> rows{1.0, 10.0, 2.0, 20.0, 4.0, 40.0};
+  const std::vector<std::int32_t> layer{1, 0, 1};
+  const std::vector<GlobalId> id{0, 1, 2};
+  EXPECT_EQ(comm.layer_sums(rows, 2, layer, id, 3),
+            (std::vector<double>{2.0, 20.0, 5.0, 50.0, 0.0, 0.0}));
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 // Velocity Verlet: time reversibility, fixed particles, energy on a small bar.
+#include "granwave/integrate/integrator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "granwave/integrate/integrator.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 #include "granwave/sources/sources.hpp"
 
@@ -30,7 +31,8 @@ TEST(Integrator, TimeReversible) {
   for (int s = 0; s < 500; ++s) integrator.step(p, contacts, nullptr);
   // Moved measurably ...
   double moved = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) moved = std::max(moved, std::abs(p.r[2][i] - start.r[2][i]));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    moved = std::max(moved, std::abs(p.r[2][i] - start.r[2][i]));
   EXPECT_GT(moved, 5e-8);
   // ... and back: reverse the velocities and integrate as long again.
   for (int d = 0; d < 3; ++d)
@@ -49,8 +51,8 @@ TEST(Integrator, FixedParticlesStayPut) {
   apply_velocity_pulse(p, 1, {0, 0, 0.01}, {0, 0, 0});
   const ParticleStore start = p;
   SerialCommunicator comm;
-  Integrator integrator(LinearFrictional{{1e5, 0.0}, {2e4, 0.0, 0.5, 0.5}}, {}, 2e-7, bar.box,
-                        1e-4, comm);
+  Integrator integrator(LinearFrictional{{1e5, 0.0}, {2e4, 0.0, 0.5, 0.5}}, {}, 2e-7, bar.box, 1e-4,
+                        comm);
   ContactList contacts;
   integrator.initialize(p, contacts, nullptr);
   for (int s = 0; s < 200; ++s) integrator.step(p, contacts, nullptr);
@@ -75,7 +77,8 @@ TEST(Integrator, StaticFccBarStaysInEquilibrium) {
   ContactList contacts;
   integrator.initialize(bar.particles, contacts, nullptr);
   for (std::size_t i = 0; i < bar.particles.size(); ++i)
-    for (int d = 0; d < 3; ++d) // Rounding of absolute positions (ulp(z) k_n ~ 4e-13 N) against 0.1 N per contact.
+    for (int d = 0; d < 3;
+         ++d)  // Rounding of absolute positions (ulp(z) k_n ~ 4e-13 N) against 0.1 N per contact.
       EXPECT_NEAR(bar.particles.f[d][i], 0.0, 1e-11 * 0.1);
   EXPECT_EQ(contacts.count_touching(), 12 * bar.particles.size());
 }
@@ -92,7 +95,8 @@ TEST(Integrator, BackgroundDampingRemovesEnergy) {
   auto kinetic = [&] {
     double e = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
-      for (int d = 0; d < 3; ++d) e += 0.5 * p.mass[i] * p.v[d][i] * p.v[d][i] + 0.5 * p.inertia[i] * p.w[d][i] * p.w[d][i];
+      for (int d = 0; d < 3; ++d)
+        e += 0.5 * p.mass[i] * p.v[d][i] * p.v[d][i] + 0.5 * p.inertia[i] * p.w[d][i] * p.w[d][i];
     return e;
   };
   const double e0 = kinetic();

@@ -1,9 +1,9 @@
 // The cell-based Verlet list equals a brute-force list; history survives rebuilds.
+#include "granwave/neighbor/neighbor_list.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
-
-#include "granwave/neighbor/neighbor_list.hpp"
 
 namespace granwave {
 namespace {

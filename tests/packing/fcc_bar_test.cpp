@@ -1,10 +1,11 @@
 // The FCC bar: geometry, ids, fixed layers, polydispersity.
+#include "granwave/packing/fcc_bar.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "granwave/neighbor/neighbor_list.hpp"
-#include "granwave/packing/fcc_bar.hpp"
 
 namespace granwave {
 namespace {

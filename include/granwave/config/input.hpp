@@ -3,8 +3,8 @@
 // Every key of ../shared/spec/interfaces.md is here; extensions are documented in
 // docs/input-reference.md.
 #include <array>
-#include <map>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -99,8 +99,9 @@ struct NeighborInput {
 struct OutputInput {
   std::string file = "results/granwave.h5";
   double interval = 1.0e-6;
-  int snapshot_every = 0;   // particle snapshots every N samples; 0 = none
-  bool progress = true;     // progress line on rank 0
+  int snapshot_every = 0;    // particle snapshots every N samples; 0 = none
+  int checkpoint_every = 0;  // restart checkpoint every N samples (and at the end); 0 = none
+  bool progress = true;      // progress line on rank 0
 };
 
 struct Input {
@@ -109,9 +110,10 @@ struct Input {
   // absent).
   InputError error(const std::string& key, const std::string& problem) const;
 
-  std::string source_file;  // path of the input file as given
-  std::map<std::string, int> key_lines;  // line of every key present in the file
-  std::string toml_text;    // the full input after overrides, re-serialised as TOML
+  std::string source_file;                           // path of the input file as given
+  std::map<std::string, int> key_lines;              // line of every key present in the file
+  std::map<std::string, std::string> key_overrides;  // the --set text that set a key
+  std::string toml_text;  // the full input after overrides, re-serialised as TOML
   ParticlesInput particles;
   PackingInput packing;
   ContactInput contact;
@@ -127,5 +129,10 @@ struct Input {
 // string) and validates an input file. Throws InputError on any problem: missing or
 // unreadable file, syntax error, unknown key, wrong type, out-of-range value.
 Input load_input(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The part of an input's TOML text (as stored in a run file) that fixes the trajectory:
+// everything but [output] and run.duration. Two runs whose texts agree here produce the
+// same bits, so one may continue the other.
+std::string trajectory_toml(const std::string& toml_text);
 
 }  // namespace granwave

@@ -12,10 +12,10 @@ namespace granwave {
 
 struct LudingNormal {
   static constexpr int history_size = 1;
-  double k1 = 0.0;       // first (plastic) loading
-  double k2 = 0.0;       // maximal un/reloading stiffness
-  double kc = 0.0;       // adhesion
-  double phi_f = 0.0;    // plastic overlap fraction
+  double k1 = 0.0;     // first (plastic) loading
+  double k2 = 0.0;     // maximal un/reloading stiffness
+  double kc = 0.0;     // adhesion
+  double phi_f = 0.0;  // plastic overlap fraction
   double gamma_n = 0.0;
 
   double plastic_limit(double reduced_radius) const {
@@ -27,13 +27,12 @@ struct LudingNormal {
   // delta_max for which the un/reloading branch passes through (delta, -kc delta).
   double delta_max_through_adhesive_limit(double delta, double delta_p) const {
     const double c = (k2 - k1) / delta_p;
-    const double below = (c * delta + std::sqrt(c * c * delta * delta + 4.0 * c * (k1 + kc) * delta)) /
-                         (2.0 * c);
+    const double below =
+        (c * delta + std::sqrt(c * c * delta * delta + 4.0 * c * (k1 + kc) * delta)) / (2.0 * c);
     return below < delta_p ? below : (k2 + kc) * delta / (k2 - k1);
   }
 
-  NormalResult force(double delta, double delta_dot, double reduced_radius,
-                     double* history) const {
+  NormalResult force(double delta, double delta_dot, double reduced_radius, double* history) const {
     const double delta_p = plastic_limit(reduced_radius);
     double& delta_max = history[0];
     double k_star = unloading_stiffness(delta_max, delta_p);

@@ -17,9 +17,9 @@ struct PairInput {
 
 struct PairOutput {
   bool touching = false;
-  double normal[3] = {0, 0, 0};     // unit, from hi to lo
-  double force[3] = {0, 0, 0};      // on lo; hi gets the opposite
-  double tangential[3] = {0, 0, 0}; // tangential part of force
+  double normal[3] = {0, 0, 0};           // unit, from hi to lo
+  double force[3] = {0, 0, 0};            // on lo; hi gets the opposite
+  double tangential[3] = {0, 0, 0};       // tangential part of force
   double lever_lo = 0.0, lever_hi = 0.0;  // corrected radii a' = a - delta/2
   double overlap = 0.0;
   double energy = 0.0;
@@ -73,8 +73,8 @@ inline PairOutput evaluate_pair(const Law& law, const PairInput& in, double* his
   if constexpr (Law::TangentialType::is_active) {
     double vt[3];
     for (int k = 0; k < 3; ++k) vt[k] = vrel[k] - vn * n[k];
-    const TangentialResult t = law.tangential.force(
-        n, vt, normal.coulomb, dt, history + Law::tangential_offset);
+    const TangentialResult t =
+        law.tangential.force(n, vt, normal.coulomb, dt, history + Law::tangential_offset);
     out.energy += t.energy;
     for (int k = 0; k < 3; ++k) {
       out.tangential[k] = t.force[k];

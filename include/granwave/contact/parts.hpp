@@ -8,10 +8,10 @@
 namespace granwave {
 
 struct NormalResult {
-  double force = 0.0;     // along n (positive = repulsive), dashpot included
-  double coulomb = 0.0;   // normal force that sets the Coulomb limit of friction
-  double energy = 0.0;    // elastic energy stored in the contact
-  double stiffness = 0.0; // tangent stiffness d f/d delta of the elastic part
+  double force = 0.0;      // along n (positive = repulsive), dashpot included
+  double coulomb = 0.0;    // normal force that sets the Coulomb limit of friction
+  double energy = 0.0;     // elastic energy stored in the contact
+  double stiffness = 0.0;  // tangent stiffness d f/d delta of the elastic part
 };
 
 template <class P>

@@ -40,6 +40,20 @@ class ParticleStore {
   void clear_ghosts();
   // Appends a ghost copying every column of particle `source` of store `from`.
   void add_ghost_from(const ParticleStore& from, std::size_t source);
+  // Appends an owned particle copying every column of `from`'s particle `source`
+  // (migration, restarts); only valid while there are no ghosts.
+  void add_local_from(const ParticleStore& from, std::size_t source);
+  // Keeps the owned particles with keep[i] != 0, in order; only valid without ghosts.
+  void keep_locals(const std::vector<std::uint8_t>& keep);
+  // Orders the owned particles by global id (the summation order of the probes);
+  // only valid without ghosts.
+  void sort_locals_by_id();
+
+  // Every double column, in a fixed order (for packing particles into messages).
+  static constexpr int kDoubleColumns = 26;
+  std::array<Column*, kDoubleColumns> double_columns();
+  std::array<const Column*, kDoubleColumns> double_columns() const;
+
   // Zeroes force and torque of owned particles.
   void clear_forces();
   // Stores the current positions as the reference for displacements u = r - r0 and

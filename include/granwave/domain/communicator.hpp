@@ -2,14 +2,23 @@
 // What the integrator, neighbour search and probes may ask of the parallel machinery.
 // One call per step or per rebuild (never per particle), so a virtual interface costs
 // nothing measurable. SerialCommunicator is the one-process implementation; the MPI one
-// lives with the drivers' MPI code.
+// is granwave/parallel/mpi_communicator.hpp.
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "granwave/core/contact_list.hpp"
 #include "granwave/core/particles.hpp"
 
 namespace granwave {
+
+// How the neighbour search must bin particles along z. A rank that holds the whole
+// periodic length wraps its cell grid; a slab does not, and places each ghost at the
+// periodic image next to the slab (z + ghost_z_shift) for binning only.
+struct HaloBinning {
+  bool wrap_z = true;
+  std::vector<double> ghost_z_shift;  // [ghosts]
+};
 
 class Communicator {
  public:
@@ -18,17 +27,34 @@ class Communicator {
   virtual int size() const = 0;
 
   // At neighbour-list rebuilds: hand particles that left this rank's slab (with their
-  // contact entries) to their new owner and rebuild the set of ghosts.
+  // contact entries) to their new owner, order the owned particles by id, and rebuild
+  // the set of ghosts. `contacts` keeps the history of every owned particle's pairs
+  // (owner order is free: it is matched by ids afterwards).
   virtual void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) = 0;
   // Every step: refresh ghosts' positions, velocities and spins from their owners.
   virtual void update_halo(ParticleStore& particles) = 0;
+  virtual const HaloBinning& binning() const = 0;
 
-  // Reductions. Sums are element-wise over ranks and must combine rank contributions in
-  // rank order, so results do not depend on message timing.
+  // Reductions. Integer sums are exact; max is exact.
   virtual double max_all(double value) = 0;
-  virtual void sum_all(std::span<double> values) = 0;
   virtual void sum_all(std::span<std::int64_t> values) = 0;
+
+  // Per-layer sums of per-particle rows (`width` numbers per owned particle, owned
+  // particles ordered by id), each layer summed in increasing global id whatever the
+  // decomposition, so the result is bitwise the same on any number of ranks. Returns
+  // [n_layers * width] on every rank.
+  virtual std::vector<double> layer_sums(std::span<const double> rows, int width,
+                                         std::span<const std::int32_t> layer,
+                                         std::span<const GlobalId> id, int n_layers) = 0;
+
+  // Concatenation over ranks in rank order, on rank 0 (empty elsewhere).
+  virtual std::vector<double> gather_to_root(std::span<const double> values) = 0;
+  virtual std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> values) = 0;
 };
+
+// Sums rows by layer in the given (id) order: the serial meaning of layer_sums.
+std::vector<double> sum_rows_by_layer(std::span<const double> rows, int width,
+                                      std::span<const std::int32_t> layer, int n_layers);
 
 // One process: periodic images are resolved per pair (Box::minimum_image_shift), so
 // there are no ghosts and nothing to exchange.
@@ -36,11 +62,25 @@ class SerialCommunicator final : public Communicator {
  public:
   int rank() const override { return 0; }
   int size() const override { return 1; }
-  void migrate_and_rebuild_halo(ParticleStore&, ContactList&) override {}
+  void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) override;
   void update_halo(ParticleStore&) override {}
+  const HaloBinning& binning() const override { return binning_; }
   double max_all(double value) override { return value; }
-  void sum_all(std::span<double>) override {}
   void sum_all(std::span<std::int64_t>) override {}
+  std::vector<double> layer_sums(std::span<const double> rows, int width,
+                                 std::span<const std::int32_t> layer, std::span<const GlobalId>,
+                                 int n_layers) override {
+    return sum_rows_by_layer(rows, width, layer, n_layers);
+  }
+  std::vector<double> gather_to_root(std::span<const double> v) override {
+    return {v.begin(), v.end()};
+  }
+  std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> v) override {
+    return {v.begin(), v.end()};
+  }
+
+ private:
+  HaloBinning binning_;
 };
 
 }  // namespace granwave

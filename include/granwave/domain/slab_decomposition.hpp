@@ -40,8 +40,7 @@ struct HaloRange {
 
 // The z ranges within `width` of rank's slab, owned by other ranks (or by itself through a
 // periodic image when the slab is the only one along z).
-std::vector<HaloRange> halo_ranges(const SlabDecomposition& decomposition, int rank,
-                                   double width, bool periodic_z, double box_z_lo,
-                                   double box_z_hi);
+std::vector<HaloRange> halo_ranges(const SlabDecomposition& decomposition, int rank, double width,
+                                   bool periodic_z, double box_z_lo, double box_z_hi);
 
 }  // namespace granwave

@@ -19,9 +19,9 @@ struct BackgroundDamping {
 
 // Per-particle quantities that only probes need; filled on recording passes.
 struct ContactRecord {
-  std::vector<double> energy;                  // half of each contact's elastic energy
-  std::array<std::vector<double>, 6> moment;   // sum_c (x_c - r_i)_a f_b: xx yy zz xz yz xy
-  std::vector<std::int32_t> contacts;          // touching partners
+  std::vector<double> energy;                 // half of each contact's elastic energy
+  std::array<std::vector<double>, 6> moment;  // sum_c (x_c - r_i)_a f_b: xx yy zz xz yz xy
+  std::vector<std::int32_t> contacts;         // touching partners
   void resize(std::size_t n);
 };
 
@@ -29,8 +29,8 @@ struct ForcePassStats {
   std::int64_t state_changes = 0;  // entries that opened or closed in this pass
 };
 
-ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping,
-                              double dt, ParticleStore& particles, ContactList& contacts,
+ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
+                              ParticleStore& particles, ContactList& contacts,
                               ContactRecord* record = nullptr);
 
 }  // namespace granwave

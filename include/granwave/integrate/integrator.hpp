@@ -40,6 +40,11 @@ class Integrator {
 
   // Builds halo and neighbour list and computes the forces at the current state.
   void initialize(ParticleStore& particles, ContactList& contacts, ContactRecord* record);
+  // Continues from a restored state (positions, velocities, forces and contact history
+  // of a checkpoint): rebuilds halo and neighbour list but, unlike initialize(), does not
+  // recompute the forces, which would advance the tangential springs a second time.
+  void resume(ParticleStore& particles, ContactList& contacts, std::int64_t steps,
+              std::int64_t entry_state_changes);
   // One step; `record` (may be null) receives the per-particle contact quantities of the
   // force pass at the end of the step.
   void step(ParticleStore& particles, ContactList& contacts, ContactRecord* record);

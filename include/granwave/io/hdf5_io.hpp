@@ -26,6 +26,11 @@ std::string describe_location(hid_t location);
 hid_t check_id(hid_t id, hid_t location, const std::string& what);
 void check_status(herr_t status, hid_t location, const std::string& what);
 
+// ---- files --------------------------------------------------------------------------
+// Opens an existing file with the serial (sec2) driver: run files have one writing process
+// even though the library is the MPI build. `flags` is H5F_ACC_RDONLY or H5F_ACC_RDWR.
+File open_file(const std::string& path, unsigned flags);
+
 // ---- links and groups ---------------------------------------------------------------
 // `name` is a single path component (no '/') relative to `parent`.
 bool has_link(hid_t parent, const std::string& name);

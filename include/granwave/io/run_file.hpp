@@ -3,6 +3,7 @@
 // Crash safety: the root attribute `complete` is 0 from creation and set to 1 only by
 // finish(), after everything is written; the file is flushed after every append so that a
 // crash leaves a readable but obviously incomplete file.
+
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -66,11 +67,21 @@ struct PerfRecord {
 class RunFileWriter {
  public:
   // Creates (truncates) the file, writes the root attributes with complete = 0.
-  RunFileWriter(const std::string& path, const RunFileHeader& header,
-                const SignalLayout& layout);
+  RunFileWriter(const std::string& path, const RunFileHeader& header, const SignalLayout& layout);
   ~RunFileWriter();
   RunFileWriter(const RunFileWriter&) = delete;
   RunFileWriter& operator=(const RunFileWriter&) = delete;
+
+  // Continues an existing run file after a restart: opens it read-write, sets complete = 0,
+  // cuts every /signals time series back to `keep_samples` rows, deletes the snapshots with
+  // index >= `keep_snapshots` (rewriting the XDMF sidecar) and removes /perf. The writer then
+  // carries on as if the first run had stopped right there: the next append_sample is row
+  // keep_samples, the next snapshot is number keep_snapshots. The signal layout comes from
+  // the file. Everything else (root attributes, /packing, /checkpoint, /analysis) is kept.
+  // Throws std::runtime_error naming the file if it has fewer samples or snapshots than
+  // asked to keep, or is not a run file of this writer.
+  static std::unique_ptr<RunFileWriter> reopen(const std::string& path, std::int64_t keep_samples,
+                                               std::int64_t keep_snapshots);
 
   void write_packing(const PackingRecord& packing);
   void write_contacts(const ContactNetworkRecord& contacts);
@@ -81,10 +92,19 @@ class RunFileWriter {
   // Stored under /snapshots/NNNNNN; also rewrites the XDMF sidecar (path + ".xdmf").
   void write_snapshot(const SnapshotRecord& snapshot);
   void write_perf(const PerfRecord& perf);
+  // Replaces the root `input` attribute (a resumed run records the input it ran with).
+  void update_input(const std::string& input_toml);
   // Sets complete = 1 and closes the file. Without it the file stays complete = 0.
   void finish();
 
+  // The open file, for code that adds its own groups to the run file (write_checkpoint).
+  // Stays owned by the writer: do not close it. Throws std::logic_error after finish().
+  // The HDF5 file handle (an hid_t; kept as its integer type so that includers of this
+  // header need not see hdf5.h).
+  std::int64_t file_id() const;
+
  private:
+  RunFileWriter();  // an empty writer, for reopen()
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
@@ -97,9 +117,9 @@ struct RunFileContents {
   int mpi_ranks = 0;
   PackingRecord packing;
   ContactNetworkRecord contacts;
-  std::vector<double> time;                    // [T]
-  std::vector<double> layer_z;                 // [L]
-  std::vector<std::string> layer_fields;       // names found under /signals
+  std::vector<double> time;                     // [T]
+  std::vector<double> layer_z;                  // [L]
+  std::vector<std::string> layer_fields;        // names found under /signals
   std::vector<std::vector<double>> layer_data;  // per field, [T*L] row-major (t, l)
   std::vector<std::string> global_fields;
   std::vector<std::vector<double>> global_data;  // per field, [T]

@@ -9,6 +9,7 @@
 #include "granwave/core/contact_list.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/domain/box.hpp"
+#include "granwave/domain/communicator.hpp"
 
 namespace granwave {
 
@@ -22,7 +23,9 @@ class NeighborList {
   // Rebuilds `contacts` for the owned particles against owned and ghost particles, keeping
   // the history of pairs it already had. Throws std::invalid_argument when a periodic
   // box is too small for the nearest-image rule (length < 2 * interaction range).
-  void build(const ParticleStore& particles, const Box& box, ContactList& contacts);
+  // `binning` (may be null: a serial store) says how a slab bins its ghosts along z.
+  void build(const ParticleStore& particles, const Box& box, ContactList& contacts,
+             const HaloBinning* binning = nullptr);
 
   // Largest displacement of an owned particle since the last build, squared. The list is
   // valid while every particle moved less than skin/2 (reduce over ranks first).

@@ -13,14 +13,14 @@ namespace granwave {
 
 inline const std::vector<std::string>& layer_field_names() {
   static const std::vector<std::string> names{
-      "u_x",  "u_y",  "u_z",  "v_x",      "v_y",      "v_z",      "w_x",      "w_y",      "w_z",
+      "u_x",  "u_y",  "u_z",      "v_x",      "v_y",      "v_z",      "w_x",      "w_y",     "w_z",
       "ekin", "epot", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xz", "sigma_yz", "sigma_xy"};
   return names;
 }
 
 inline const std::vector<std::string>& global_field_names() {
-  static const std::vector<std::string> names{"ekin", "epot", "coordination_number",
-                                              "n_contacts", "clapping"};
+  static const std::vector<std::string> names{"ekin", "epot", "coordination_number", "n_contacts",
+                                              "clapping"};
   return names;
 }
 

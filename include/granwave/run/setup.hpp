@@ -28,6 +28,9 @@ struct TimeStepChoice {
 // a whole number of steps.
 TimeStepChoice choose_time_step(const Input& input, double smallest_mass);
 
+// Refuses (InputError) what the parser accepts but this version cannot run yet.
+void check_available(const Input& input);
+
 Packing build_packing(const Input& input);
 
 }  // namespace granwave

@@ -8,6 +8,7 @@
 #include "granwave/core/contact_list.hpp"
 #include "granwave/domain/communicator.hpp"
 #include "granwave/integrate/integrator.hpp"
+#include "granwave/io/checkpoint.hpp"
 #include "granwave/io/run_file.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 #include "granwave/probes/layer_probe.hpp"
@@ -30,6 +31,8 @@ class Simulation {
   ParticleStore& particles() { return packing_.particles; }
   const ContactList& contacts() const { return contacts_; }
   const TimeStepChoice& time_step() const { return time_step_; }
+  // Owned particles over all ranks (collective).
+  std::int64_t particle_count();
   Integrator& integrator() { return integrator_; }
   double time() const { return integrator_.steps() * integrator_.dt(); }
 
@@ -41,19 +44,32 @@ class Simulation {
   // Advances one step; `record` makes the step's force pass keep probe quantities.
   void step(bool record);
 
-  // Full run with output. `progress` (may be empty) is called after every sample.
+  // Full run with output. `progress` (may be empty) is called after every sample. With
+  // `resume`, continues the run file at out_path from its checkpoint instead (same
+  // trajectory input required; run.duration may have grown) with bitwise the same
+  // results as an uninterrupted run.
   using ProgressFn = std::function<void(long step, long steps, double wall_seconds)>;
-  void run(const std::string& out_path, const ProgressFn& progress);
+  void run(const std::string& out_path, const ProgressFn& progress, bool resume = false);
+
+  // The restart state after the current step, and its inverse.
+  CheckpointRecord checkpoint_record(std::int64_t samples_written,
+                                     std::int64_t snapshots_written) const;
+  void restore(const CheckpointRecord& record);
 
   double last_wall_seconds() const { return wall_seconds_; }
+  // Particle-steps per second of the last run() (steps integrated there, all ranks).
+  double last_speed() const { return speed_; }
 
   PackingRecord packing_record() const;
   ContactNetworkRecord contact_network() const;
   SnapshotRecord snapshot() const;
-  std::vector<double> measured_layer_z() const;
+  std::vector<double> measured_layer_z() const;   // mean z of each layer now
+  std::vector<double> reference_layer_z() const;  // ... in the reference state
 
  private:
   void excite();
+  std::vector<double> layer_mean_z(const ParticleStore::Column& z) const;
+  CheckpointRecord resume_checkpoint(const std::string& path) const;
 
   Input input_;
   Communicator& communicator_;
@@ -65,6 +81,7 @@ class Simulation {
   LayerProbe probe_;
   std::vector<double> layer_z_;
   double wall_seconds_ = 0.0;
+  double speed_ = 0.0;
 };
 
 }  // namespace granwave

@@ -1,0 +1,56 @@
+#pragma once
+// Restart state inside the run file: /checkpoint holds everything the integrator needs to
+// continue from a step with bitwise identical results, plus how much of the file's output
+// (samples, snapshots) belongs to that state, so that RunFileWriter::reopen can cut off what
+// the interrupted run wrote after it.
+//
+// Layout: scalars are attributes of /checkpoint (step, time, samples_written,
+// snapshots_written, entry_state_changes, history_size, format_version); every array is a
+// dataset of that group named as its member below, [N] / [N,3] / [E] / [E,3] /
+// [E, history_size]. Doubles are stored as IEEE binary64 without conversion, so that
+// denormals and signed zeros come back bit for bit.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "granwave/io/run_file.hpp"
+
+namespace granwave {
+
+struct CheckpointRecord {
+  std::int64_t step = 0;  // integrator steps done since t = 0
+  double time = 0.0;
+  std::int64_t samples_written = 0;  // rows in /signals/time that belong to this state
+  std::int64_t snapshots_written = 0;
+  std::int64_t entry_state_changes = 0;
+  // Owned particles, any order, N rows:
+  std::vector<std::int64_t> id;
+  std::vector<std::int32_t> layer;
+  std::vector<std::uint8_t> fixed;
+  std::vector<double> radius, mass, inertia, inv_mass, inv_inertia;  // [N]
+  std::vector<double> position, velocity, angular_velocity, force, torque, position0,
+      rotation;  // [N,3]
+  // Contact list entries, E rows, grouped by owner:
+  int history_size = 0;
+  std::vector<std::int64_t> owner_id, partner_id;  // [E]
+  std::vector<double> shift;                       // [E,3]
+  std::vector<std::uint8_t> touching;              // [E]
+  std::vector<double> history;                     // [E * history_size]
+};
+
+// Writes /checkpoint into the writer's open file, replacing a previous one so that a crash
+// during the write leaves the previous checkpoint or none, never a half-written one: the
+// record goes to /checkpoint_new first, which then takes the place of /checkpoint.
+// Throws std::invalid_argument for arrays of inconsistent lengths (nothing is written),
+// std::logic_error after writer.finish().
+void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record);
+
+// Reads /checkpoint of a run file; throws std::runtime_error naming the file if there is
+// none or it is inconsistent.
+CheckpointRecord read_checkpoint(const std::string& path);
+
+// Whether the run file has a /checkpoint; throws std::runtime_error naming the file if it
+// cannot be opened (a missing file is an error, not "no checkpoint").
+bool has_checkpoint(const std::string& path);
+
+}  // namespace granwave

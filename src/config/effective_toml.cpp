@@ -1,0 +1,89 @@
+// The complete effective input, defaults included, written back as TOML, so that a run
+// file says everything its run used even if defaults change in a later version.
+#include <sstream>
+
+#include "detail.hpp"
+
+namespace granwave::config_detail {
+namespace {
+
+// Inserts `value` at a dotted key, creating the intermediate tables.
+void insert_at(toml::table& root, std::string_view key, toml::node&& value) {
+  toml::table* table = &root;
+  std::size_t start = 0;
+  for (std::size_t dot = key.find('.'); dot != std::string_view::npos;
+       dot = key.find('.', start = dot + 1)) {
+    const std::string_view part = key.substr(start, dot - start);
+    auto [it, inserted] = table->insert(part, toml::table{});
+    table = it->second.as_table();
+  }
+  table->insert_or_assign(key.substr(start), std::move(value));
+}
+
+struct ToNode {
+  toml::table& root;
+  std::string_view key;
+
+  void put(toml::node&& n) const { insert_at(root, key, std::move(n)); }
+  void operator()(double* v) const { put(toml::value<double>(*v)); }
+  void operator()(int* v) const { put(toml::value<std::int64_t>(*v)); }
+  void operator()(std::uint64_t* v) const {
+    put(toml::value<std::int64_t>(static_cast<std::int64_t>(*v)));
+  }
+  void operator()(bool* v) const { put(toml::value<bool>(*v)); }
+  void operator()(std::string* v) const { put(toml::value<std::string>(*v)); }
+  void operator()(std::optional<double>* v) const {
+    if (*v) put(toml::value<double>(**v));
+  }
+  void operator()(std::optional<int>* v) const {
+    if (*v) put(toml::value<std::int64_t>(**v));
+  }
+  void operator()(Vec3* v) const {
+    toml::array a;
+    for (double x : *v) a.push_back(x);
+    put(std::move(a));
+  }
+  void operator()(std::vector<int>* v) const {
+    toml::array a;
+    for (int x : *v) a.push_back(static_cast<std::int64_t>(x));
+    put(std::move(a));
+  }
+  void operator()(Axes* v) const {
+    toml::array a;
+    for (int d = 0; d < 3; ++d)
+      if ((*v)[d]) a.push_back(std::string(1, static_cast<char>('x' + d)));
+    put(std::move(a));
+  }
+};
+
+}  // namespace
+
+std::string effective_toml(const Input& in) {
+  Input copy = in;
+  toml::table root;
+  for (const Field& field : fields_of(copy)) {
+    // Keys of a disabled optional table are noise in the record of a run.
+    if (field.key.starts_with("packing.polydispersity.") &&
+        field.key != "packing.polydispersity.enabled" && !in.packing.polydispersity.enabled)
+      continue;
+    std::visit(ToNode{root, field.key}, field.target);
+  }
+  std::ostringstream text;
+  text << root;
+  return text.str();
+}
+
+}  // namespace granwave::config_detail
+
+namespace granwave {
+
+std::string trajectory_toml(const std::string& toml_text) {
+  toml::table root = toml::parse(toml_text);
+  root.erase("output");
+  if (toml::table* run = root["run"].as_table()) run->erase("duration");
+  std::ostringstream text;
+  text << root;
+  return text.str();
+}
+
+}  // namespace granwave

@@ -1,0 +1,23 @@
+#include "granwave/domain/communicator.hpp"
+
+namespace granwave {
+
+std::vector<double> sum_rows_by_layer(std::span<const double> rows, int width,
+                                      std::span<const std::int32_t> layer, int n_layers) {
+  std::vector<double> sums(static_cast<std::size_t>(n_layers) * width, 0.0);
+  for (std::size_t i = 0; i < layer.size(); ++i) {
+    double* target = sums.data() + static_cast<std::size_t>(layer[i]) * width;
+    const double* row = rows.data() + i * width;
+    for (int k = 0; k < width; ++k) target[k] += row[k];
+  }
+  return sums;
+}
+
+void SerialCommunicator::migrate_and_rebuild_halo(ParticleStore& particles, ContactList&) {
+  // Nothing migrates, but keep the promise that owned particles are ordered by id (the
+  // contact list follows by ids at the next build).
+  particles.clear_ghosts();
+  particles.sort_locals_by_id();
+}
+
+}  // namespace granwave
