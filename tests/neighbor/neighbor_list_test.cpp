@@ -64,7 +64,9 @@ TEST(NeighborList, PartnersSortedByIdAndSymmetric) {
   std::size_t pairs_seen = 0;
   for (std::size_t i = 0; i < c.n_owners(); ++i)
     for (std::size_t k = c.begin(i); k < c.end(i); ++k) {
-      if (k + 1 < c.end(i)) EXPECT_LT(c.partner_id[k], c.partner_id[k + 1]);
+      if (k + 1 < c.end(i)) {
+        EXPECT_LT(c.partner_id[k], c.partner_id[k + 1]);
+      }
       // The partner lists i back, with the same canonical shift.
       const std::size_t j = c.partner[k];
       bool found = false;
