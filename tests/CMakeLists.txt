@@ -36,3 +36,17 @@ granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io)
 granwave_test_dir(physics LIBS granwave_run granwave_io granwave_analysis)
 
 add_subdirectory(crosscheck)
+
+# MPI tests: one executable, run by ctest at 1, 2, 3 and 4 ranks.
+file(GLOB _mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
+add_executable(test_parallel ${_mpi_tests})
+target_link_libraries(test_parallel PRIVATE granwave_run granwave_parallel GTest::gtest)
+target_compile_definitions(test_parallel PRIVATE GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+foreach(ranks 1 2 3 4)
+  add_test(NAME mpi_determinism_${ranks}_ranks
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_parallel> ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(mpi_determinism_${ranks}_ranks PROPERTIES
+    LABELS mpi TIMEOUT 600 PROCESSORS ${ranks}
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endforeach()

@@ -1,60 +1,80 @@
-// The restart state of a Simulation: to and from the run file's /checkpoint.
+// The restart state of a Simulation: to and from the run file's /checkpoint. Gathered on
+// rank 0 in id order on the way out, spread over the slabs on the way in.
+#include "granwave/run/gathered_table.hpp"
 #include "granwave/run/simulation.hpp"
 
 namespace granwave {
 
+namespace {
+
+constexpr int kColumns = ParticleStore::kDoubleColumns;
+
+// The checkpoint's [N] and [N,3] arrays in ParticleStore::double_columns() order.
+std::vector<std::vector<double>*> checkpoint_arrays(CheckpointRecord& c) {
+  return {&c.radius,      &c.mass,     &c.inertia,   &c.inv_mass,
+          &c.inv_inertia, &c.position, &c.velocity,  &c.angular_velocity,
+          &c.force,       &c.torque,   &c.position0, &c.rotation};
+}
+
+}  // namespace
+
 CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
-                                               std::int64_t snapshots_written) const {
+                                               std::int64_t snapshots_written) {
   const ParticleStore& p = packing_.particles;
+  const ContactList& list = contacts_;
+  const int h = list.history_size();
+  Table particles{3, kColumns, {}, {}}, entries{3, 3 + h, {}, {}};
+  const auto columns = p.double_columns();
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    particles.ints.insert(particles.ints.end(), {p.id[i], p.layer[i], p.fixed[i]});
+    for (const auto* c : columns) particles.doubles.push_back((*c)[i]);
+  }
+  for (std::size_t o = 0; o < list.n_owners(); ++o)
+    for (std::size_t k = list.begin(o); k < list.end(o); ++k) {
+      entries.ints.insert(entries.ints.end(),
+                          {list.owner_id[o], list.partner_id[k], list.touching[k]});
+      for (int d = 0; d < 3; ++d) entries.doubles.push_back(list.shift[d][k]);
+      entries.doubles.insert(entries.doubles.end(), list.history.begin() + k * h,
+                             list.history.begin() + (k + 1) * h);
+    }
+  const Table all_particles = gather_sorted(communicator_, particles);
+  const Table all_entries = gather_sorted(communicator_, entries);
+
   CheckpointRecord c;
   c.step = integrator_.steps();
   c.time = time();
   c.samples_written = samples_written;
   c.snapshots_written = snapshots_written;
   c.entry_state_changes = integrator_.entry_state_changes();
-  const std::size_t n = p.n_local();
-  c.id.assign(p.id.begin(), p.id.begin() + n);
-  c.layer.assign(p.layer.begin(), p.layer.begin() + n);
-  c.fixed.assign(p.fixed.begin(), p.fixed.begin() + n);
-  auto scalar = [n](const ParticleStore::Column& col) {
-    return std::vector<double>(col.begin(), col.begin() + n);
-  };
-  c.radius = scalar(p.radius);
-  c.mass = scalar(p.mass);
-  c.inertia = scalar(p.inertia);
-  c.inv_mass = scalar(p.inv_mass);
-  c.inv_inertia = scalar(p.inv_inertia);
-  auto vector = [n](const std::array<ParticleStore::Column, 3>& col) {
-    std::vector<double> out(3 * n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) out[3 * i + d] = col[d][i];
-    return out;
-  };
-  c.position = vector(p.r);
-  c.velocity = vector(p.v);
-  c.angular_velocity = vector(p.w);
-  c.force = vector(p.f);
-  c.torque = vector(p.t);
-  c.position0 = vector(p.r0);
-  c.rotation = vector(p.phi);
-
-  const ContactList& list = contacts_;
-  c.history_size = list.history_size();
-  for (std::size_t o = 0; o < list.n_owners(); ++o)
-    for (std::size_t k = list.begin(o); k < list.end(o); ++k) {
-      c.owner_id.push_back(list.owner_id[o]);
-      c.partner_id.push_back(list.partner_id[k]);
-      for (int d = 0; d < 3; ++d) c.shift.push_back(list.shift[d][k]);
-      c.touching.push_back(list.touching[k]);
-      const double* h = list.history.data() + k * list.history_size();
-      c.history.insert(c.history.end(), h, h + list.history_size());
-    }
+  std::vector<std::int64_t> changes{c.entry_state_changes};
+  communicator_.sum_all(changes);
+  c.entry_state_changes = changes[0];
+  const auto arrays = checkpoint_arrays(c);
+  for (std::size_t r = 0; r < all_particles.rows(); ++r) {
+    c.id.push_back(all_particles.ints[3 * r]);
+    c.layer.push_back(static_cast<std::int32_t>(all_particles.ints[3 * r + 1]));
+    c.fixed.push_back(static_cast<std::uint8_t>(all_particles.ints[3 * r + 2]));
+    const double* row = all_particles.doubles.data() + r * kColumns;
+    for (int a = 0; a < 5; ++a) arrays[a]->push_back(row[a]);
+    for (int a = 5; a < 12; ++a)
+      for (int d = 0; d < 3; ++d) arrays[a]->push_back(row[5 + 3 * (a - 5) + d]);
+  }
+  c.history_size = h;
+  for (std::size_t r = 0; r < all_entries.rows(); ++r) {
+    c.owner_id.push_back(all_entries.ints[3 * r]);
+    c.partner_id.push_back(all_entries.ints[3 * r + 1]);
+    c.touching.push_back(static_cast<std::uint8_t>(all_entries.ints[3 * r + 2]));
+    const double* row = all_entries.doubles.data() + r * (3 + h);
+    c.shift.insert(c.shift.end(), row, row + 3);
+    c.history.insert(c.history.end(), row + 3, row + 3 + h);
+  }
   return c;
 }
 
-void Simulation::restore(const CheckpointRecord& c) {
-  ParticleStore p;
+void Simulation::restore(const CheckpointRecord& record) {
+  CheckpointRecord c = record;
   const std::size_t n = c.id.size();
+  ParticleStore p;
   for (std::size_t i = 0; i < n; ++i) {
     ParticleSpec spec;
     spec.id = c.id[i];
@@ -62,49 +82,41 @@ void Simulation::restore(const CheckpointRecord& c) {
     spec.fixed = c.fixed[i] != 0;
     p.add_local(spec);
   }
-  auto scalar = [n](ParticleStore::Column& col, const std::vector<double>& from) {
-    col.assign(from.begin(), from.begin() + n);
-  };
-  scalar(p.radius, c.radius);
-  scalar(p.mass, c.mass);
-  scalar(p.inertia, c.inertia);
-  scalar(p.inv_mass, c.inv_mass);
-  scalar(p.inv_inertia, c.inv_inertia);
-  auto vector = [n](std::array<ParticleStore::Column, 3>& col, const std::vector<double>& from) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) col[d][i] = from[3 * i + d];
-  };
-  vector(p.r, c.position);
-  vector(p.v, c.velocity);
-  vector(p.w, c.angular_velocity);
-  vector(p.f, c.force);
-  vector(p.t, c.torque);
-  vector(p.r0, c.position0);
-  vector(p.phi, c.rotation);
-  packing_.particles = std::move(p);
+  const auto arrays = checkpoint_arrays(c);
+  const auto columns = p.double_columns();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < 5; ++a) (*columns[a])[i] = (*arrays[a])[i];
+    for (int a = 5; a < 12; ++a)
+      for (int d = 0; d < 3; ++d) (*columns[5 + 3 * (a - 5) + d])[i] = (*arrays[a])[3 * i + d];
+  }
+  p.sort_locals_by_id();
 
-  // The saved entries carry the history; the neighbour build below matches them by ids
-  // (partner indices are rebuilt).
+  // The saved entries carry the history; the neighbour build matches them by ids.
   ContactList saved(c.history_size);
   std::vector<GlobalId> owners;
-  for (std::size_t k = 0; k < c.owner_id.size(); ++k)
-    if (owners.empty() || owners.back() != c.owner_id[k]) owners.push_back(c.owner_id[k]);
+  for (GlobalId owner : c.owner_id)
+    if (owners.empty() || owners.back() != owner) owners.push_back(owner);
   saved.reset(owners);
+  const int h = c.history_size;
   std::size_t k = 0;
   for (GlobalId owner : owners) {
     for (; k < c.owner_id.size() && c.owner_id[k] == owner; ++k) {
       saved.add_partner(0, c.partner_id[k],
                         {c.shift[3 * k], c.shift[3 * k + 1], c.shift[3 * k + 2]});
       saved.touching.back() = c.touching[k];
-      std::copy_n(c.history.begin() + k * c.history_size, c.history_size,
-                  saved.history.end() - c.history_size);
+      std::copy_n(c.history.begin() + k * h, h, saved.history.end() - h);
     }
     saved.close_owner();
   }
+  packing_.particles = std::move(p);
   contacts_ = std::move(saved);
+  communicator_.distribute(packing_.particles, &contacts_, packing_.box, packing_.layer_z,
+                           halo_width());
+  // Every owned side counted its entries' changes; the total is what matters.
+  const std::int64_t changes = communicator_.rank() == 0 ? c.entry_state_changes : 0;
   // The layer positions were measured on the reference state, which the checkpoint keeps.
   layer_z_ = reference_layer_z();
-  integrator_.resume(packing_.particles, contacts_, c.step, c.entry_state_changes);
+  integrator_.resume(packing_.particles, contacts_, c.step, changes);
 }
 
 }  // namespace granwave

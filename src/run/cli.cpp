@@ -94,18 +94,17 @@ RunArguments parse_run_arguments(int argc, char** argv) {
   return args;
 }
 
-int run_subcommand(int argc, char** argv) {
+int run_subcommand(int argc, char** argv, Communicator& communicator) {
   const RunArguments args = parse_run_arguments(argc, argv);
   if (args.help) {
-    std::fputs(kRunHelp, stdout);
+    if (communicator.rank() == 0) std::fputs(kRunHelp, stdout);
     return kOk;
   }
   const Input input = load_input(args.input, args.overrides);
-  SerialCommunicator communicator;
   Simulation simulation(input, communicator);
   const bool talk = communicator.rank() == 0;
   ProgressLine line(stderr);
-  const long particles = static_cast<long>(simulation.packing().particles.n_local());
+  const long particles = static_cast<long>(simulation.particle_count());
   Simulation::ProgressFn progress;
   if (talk && input.output.progress)
     progress = [&](long step, long steps, double wall) {
@@ -125,28 +124,32 @@ int run_subcommand(int argc, char** argv) {
 
 }  // namespace
 
-int cli_main(int argc, char** argv) {
+int cli_main(int argc, char** argv, Communicator& communicator) {
+  const bool talk = communicator.rank() == 0;
   try {
     if (argc < 2) throw UsageError{"missing SUBCOMMAND"};
     const std::string sub = argv[1];
     if (sub == "--help" || sub == "-h" || sub == "help") {
-      std::fputs(kMainHelp, stdout);
+      if (talk) std::fputs(kMainHelp, stdout);
       return kOk;
     }
     if (sub == "--version") {
-      std::printf("granwave %s\n", GRANWAVE_VERSION);
+      if (talk) std::printf("granwave %s\n", GRANWAVE_VERSION);
       return kOk;
     }
-    if (sub == "run") return run_subcommand(argc, argv);
+    if (sub == "run") return run_subcommand(argc, argv, communicator);
     throw UsageError{"unknown subcommand '" + sub + "'"};
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "granwave: usage error: %s\n\n%s", e.message.c_str(), kMainHelp);
+    // Usage and input are read alike on every rank, so every rank ends here.
+    if (talk) std::fprintf(stderr, "granwave: usage error: %s\n\n%s", e.message.c_str(), kMainHelp);
     return kBadInput;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "granwave: input error: %s\n", e.what());
+    if (talk) std::fprintf(stderr, "granwave: input error: %s\n", e.what());
     return kBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "granwave: runtime failure: %s\n", e.what());
+    std::fprintf(stderr, "granwave: runtime failure (rank %d): %s\n", communicator.rank(),
+                 e.what());
+    communicator.abort(kRuntimeFailure);
     return kRuntimeFailure;
   }
 }

@@ -1,39 +1,48 @@
-// What a Simulation hands to the run file: packing, contact network, snapshots.
+// What a Simulation hands to the run file: packing, contact network, snapshots. Each is
+// collective: rank 0 receives the whole bar, ordered by ids.
 #include <cmath>
 #include <numbers>
 
 #include "granwave/contact/pair_kernel.hpp"
+#include "granwave/run/gathered_table.hpp"
 #include "granwave/run/simulation.hpp"
 
 namespace granwave {
 
-PackingRecord Simulation::packing_record() const {
+PackingRecord Simulation::packing_record() {
   const ParticleStore& p = packing_.particles;
-  PackingRecord out;
-  const std::size_t n = p.n_local();
-  out.id.assign(p.id.begin(), p.id.begin() + n);
-  out.radius.assign(p.radius.begin(), p.radius.begin() + n);
-  out.layer.assign(p.layer.begin(), p.layer.begin() + n);
-  out.fixed.assign(p.fixed.begin(), p.fixed.begin() + n);
-  out.position0.resize(3 * n);
-  double solid = 0.0;
-  std::size_t mobile = 0, mobile_contacts = 0, touching = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) out.position0[3 * i + d] = p.r0[d][i];
-    solid += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
-    std::size_t c = 0;
+  Table local{3, 4, {}, {}};
+  std::int64_t counts[3] = {0, 0, 0};  // touching entries, mobile particles, their entries
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    local.add_row({p.id[i], p.layer[i], p.fixed[i]},
+                  {p.radius[i], p.r0[0][i], p.r0[1][i], p.r0[2][i]});
+    std::int64_t c = 0;
     for (std::size_t k = contacts_.begin(i); k < contacts_.end(i); ++k) c += contacts_.touching[k];
-    touching += c;
+    counts[0] += c;
     if (!p.fixed[i]) {
-      ++mobile;
-      mobile_contacts += c;
+      counts[1] += 1;
+      counts[2] += c;
     }
+  }
+  communicator_.sum_all(counts);
+  const Table all = gather_sorted(communicator_, local);
+
+  PackingRecord out;
+  double total_solid = 0.0;
+  for (std::size_t r = 0; r < all.rows(); ++r) {
+    out.id.push_back(all.ints[3 * r]);
+    out.layer.push_back(static_cast<std::int32_t>(all.ints[3 * r + 1]));
+    out.fixed.push_back(static_cast<std::uint8_t>(all.ints[3 * r + 2]));
+    const double* d = all.doubles.data() + 4 * r;
+    out.radius.push_back(d[0]);
+    out.position0.insert(out.position0.end(), d + 1, d + 4);
+    total_solid += 4.0 / 3.0 * std::numbers::pi * std::pow(d[0], 3);
   }
   const Box& box = packing_.box;
   const double volume = box.length(0) * box.length(1) * box.length(2);
-  out.coordination_number = mobile ? double(mobile_contacts) / double(mobile) : 0.0;
-  out.n_contacts = static_cast<std::int64_t>(touching / 2);
-  out.volume_fraction = solid / volume;
+  out.coordination_number = counts[1] ? double(counts[2]) / double(counts[1]) : 0.0;
+  out.n_contacts = counts[0] / 2;
+  out.volume_fraction = total_solid / volume;
   for (int d = 0; d < 3; ++d) {
     out.box_lo[d] = box.lo[d];
     out.box_hi[d] = box.hi[d];
@@ -42,14 +51,13 @@ PackingRecord Simulation::packing_record() const {
   return out;
 }
 
-ContactNetworkRecord Simulation::contact_network() const {
+ContactNetworkRecord Simulation::contact_network() {
   const ParticleStore& p = packing_.particles;
-  ContactNetworkRecord out;
-  const AnyContactLaw& law = integrator_.law();
+  Table local{2, 9, {}, {}};
   const double kt = input_.contact.kt;
   std::visit(
-      [&](const auto& l) {
-        using Law = std::decay_t<decltype(l)>;
+      [&](const auto& law) {
+        using Law = std::decay_t<decltype(law)>;
         std::vector<double> history(Law::history_size);
         for (std::size_t i = 0; i < p.n_local(); ++i)
           for (std::size_t k = contacts_.begin(i); k < contacts_.end(i); ++k) {
@@ -63,35 +71,45 @@ ContactNetworkRecord Simulation::contact_network() const {
             // Evaluate on a copy of the history: recording must not change the run.
             const double* h = contacts_.history.data() + k * Law::history_size;
             std::copy(h, h + Law::history_size, history.begin());
-            const PairOutput c = evaluate_pair(l, in, history.data(), 0.0);
-            out.pairs.insert(out.pairs.end(), {p.id[i], p.id[j]});
-            out.normal.insert(out.normal.end(), c.normal, c.normal + 3);
-            out.branch.insert(out.branch.end(), in.d, in.d + 3);
-            out.overlap.push_back(c.overlap);
-            out.kn.push_back(c.stiffness);
-            out.kt.push_back(kt);
+            const PairOutput c = evaluate_pair(law, in, history.data(), 0.0);
+            local.add_row({p.id[i], p.id[j]}, {c.normal[0], c.normal[1], c.normal[2], in.d[0],
+                                               in.d[1], in.d[2], c.overlap, c.stiffness, kt});
           }
       },
-      law);
+      integrator_.law());
+  const Table all = gather_sorted(communicator_, local);
+  ContactNetworkRecord out;
+  out.pairs = all.ints;
+  for (std::size_t r = 0; r < all.rows(); ++r) {
+    const double* d = all.doubles.data() + 9 * r;
+    out.normal.insert(out.normal.end(), d, d + 3);
+    out.branch.insert(out.branch.end(), d + 3, d + 6);
+    out.overlap.push_back(d[6]);
+    out.kn.push_back(d[7]);
+    out.kt.push_back(d[8]);
+  }
   return out;
 }
 
-SnapshotRecord Simulation::snapshot() const {
+SnapshotRecord Simulation::snapshot() {
   const ParticleStore& p = packing_.particles;
+  Table local{1, 13, {}, {}};
+  for (std::size_t i = 0; i < p.n_local(); ++i)
+    local.add_row({p.id[i]},
+                  {p.r[0][i], p.r[1][i], p.r[2][i], p.v[0][i], p.v[1][i], p.v[2][i], p.w[0][i],
+                   p.w[1][i], p.w[2][i], p.f[0][i], p.f[1][i], p.f[2][i], p.radius[i]});
+  const Table all = gather_sorted(communicator_, local);
   SnapshotRecord out;
   out.time = time();
-  const std::size_t n = p.n_local();
-  out.id.assign(p.id.begin(), p.id.begin() + n);
-  out.radius.assign(p.radius.begin(), p.radius.begin() + n);
-  for (auto* v : {&out.position, &out.velocity, &out.angular_velocity, &out.force})
-    v->resize(3 * n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d) {
-      out.position[3 * i + d] = p.r[d][i];
-      out.velocity[3 * i + d] = p.v[d][i];
-      out.angular_velocity[3 * i + d] = p.w[d][i];
-      out.force[3 * i + d] = p.f[d][i];
-    }
+  out.id = all.ints;
+  for (std::size_t r = 0; r < all.rows(); ++r) {
+    const double* d = all.doubles.data() + 13 * r;
+    out.position.insert(out.position.end(), d, d + 3);
+    out.velocity.insert(out.velocity.end(), d + 3, d + 6);
+    out.angular_velocity.insert(out.angular_velocity.end(), d + 6, d + 9);
+    out.force.insert(out.force.end(), d + 9, d + 12);
+    out.radius.push_back(d[12]);
+  }
   return out;
 }
 

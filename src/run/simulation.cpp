@@ -38,7 +38,18 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
       packing_(build_packing(input)),
       time_step_(choose_time_step(input, smallest_mass(packing_.particles))),
       integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
-      probe_(packing_.n_layers, layer_volume(packing_)) {}
+      probe_(packing_.n_layers, layer_volume(packing_)) {
+  const ParticleStore& p = packing_.particles;
+  const double max_radius = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
+  halo_width_ = 2.0 * max_radius + input_.neighbor.skin.value_or(0.1 * input_.packing.radius);
+  if (communicator_.size() > packing_.n_layers)
+    throw input_.error("packing.layers", "cannot split " + std::to_string(packing_.n_layers) +
+                                             " layers over " +
+                                             std::to_string(communicator_.size()) + " ranks");
+  // Every rank built the same whole bar; keep this rank's slab.
+  communicator_.distribute(packing_.particles, nullptr, packing_.box, packing_.layer_z,
+                           halo_width_);
+}
 
 std::int64_t Simulation::particle_count() {
   std::int64_t n = static_cast<std::int64_t>(packing_.particles.n_local());
@@ -149,14 +160,16 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     }
   } else {
     prepare();
+    const PackingRecord packing = packing_record();
+    const ContactNetworkRecord network = contact_network();
     if (writes) {
       const auto parent = std::filesystem::path(out_path).parent_path();
       if (!parent.empty()) std::filesystem::create_directories(parent);
       RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
       writer = std::make_unique<RunFileWriter>(
           out_path, header, SignalLayout{layer_field_names(), global_field_names(), layer_z_});
-      writer->write_packing(packing_record());
-      writer->write_contacts(contact_network());
+      writer->write_packing(packing);
+      writer->write_contacts(network);
     }
   }
   const int snapshot_every = input_.output.snapshot_every;
@@ -165,12 +178,15 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     const Sample s = sample();
     if (writes) writer->append_sample(time(), s.layers, s.globals);
     ++samples;
-    if (writes && snapshot_every > 0 && sample_index % snapshot_every == 0) {
-      writer->write_snapshot(snapshot());
+    if (snapshot_every > 0 && sample_index % snapshot_every == 0) {
+      const SnapshotRecord snap = snapshot();
+      if (writes) writer->write_snapshot(snap);
       ++snapshots;
     }
-    if (writes && checkpoint_every > 0 && sample_index % checkpoint_every == 0)
-      write_checkpoint(*writer, checkpoint_record(samples, snapshots));
+    if (checkpoint_every > 0 && sample_index % checkpoint_every == 0) {
+      const CheckpointRecord state = checkpoint_record(samples, snapshots);
+      if (writes) write_checkpoint(*writer, state);
+    }
   };
   if (!resume) record_sample(0);
 
@@ -188,12 +204,16 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   }
   wall_seconds_ = elapsed();
   const long steps_run = std::max(0L, steps - first_step + 1);
-  speed_ = wall_seconds_ > 0.0 ? double(particle_count()) * double(steps_run) / wall_seconds_ : 0.0;
+  const std::int64_t particles = particle_count();
+  speed_ = wall_seconds_ > 0.0 ? double(particles) * double(steps_run) / wall_seconds_ : 0.0;
+  if (checkpoint_every > 0) {
+    const CheckpointRecord state = checkpoint_record(samples, snapshots);
+    if (writes) write_checkpoint(*writer, state);
+  }
   if (writes) {
-    if (checkpoint_every > 0) write_checkpoint(*writer, checkpoint_record(samples, snapshots));
     PerfRecord perf;
     perf.steps = steps_run;
-    perf.particles = particle_count();
+    perf.particles = particles;
     perf.wall_seconds = wall_seconds_;
     perf.particle_steps_per_second = speed_;
     writer->write_perf(perf);

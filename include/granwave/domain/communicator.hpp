@@ -9,6 +9,7 @@
 
 #include "granwave/core/contact_list.hpp"
 #include "granwave/core/particles.hpp"
+#include "granwave/domain/box.hpp"
 
 namespace granwave {
 
@@ -25,6 +26,15 @@ class Communicator {
   virtual ~Communicator() = default;
   virtual int rank() const = 0;
   virtual int size() const = 0;
+  // Ends every rank after a failure on one of them (the others may be waiting in a
+  // collective); returns only on a single process.
+  virtual void abort(int exit_status) = 0;
+
+  // Once, after every rank built the same whole packing: keep this rank's slab (and, when
+  // given, the contact entries of the particles kept). `halo_width` is the interaction
+  // range 2 a_max + skin; layer_z the nominal z of each layer (increasing).
+  virtual void distribute(ParticleStore& particles, ContactList* contacts, const Box& box,
+                          const std::vector<double>& layer_z, double halo_width) = 0;
 
   // At neighbour-list rebuilds: hand particles that left this rank's slab (with their
   // contact entries) to their new owner, order the owned particles by id, and rebuild
@@ -62,6 +72,9 @@ class SerialCommunicator final : public Communicator {
  public:
   int rank() const override { return 0; }
   int size() const override { return 1; }
+  void abort(int) override {}
+  void distribute(ParticleStore&, ContactList*, const Box&, const std::vector<double>&,
+                  double) override {}
   void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) override;
   void update_halo(ParticleStore&) override {}
   const HaloBinning& binning() const override { return binning_; }

@@ -33,6 +33,8 @@ class Simulation {
   const TimeStepChoice& time_step() const { return time_step_; }
   // Owned particles over all ranks (collective).
   std::int64_t particle_count();
+  // Interaction range 2 a_max + skin: the halo a slab needs from its neighbours.
+  double halo_width() const { return halo_width_; }
   Integrator& integrator() { return integrator_; }
   double time() const { return integrator_.steps() * integrator_.dt(); }
 
@@ -52,17 +54,18 @@ class Simulation {
   void run(const std::string& out_path, const ProgressFn& progress, bool resume = false);
 
   // The restart state after the current step, and its inverse.
-  CheckpointRecord checkpoint_record(std::int64_t samples_written,
-                                     std::int64_t snapshots_written) const;
+  // Collective; complete on rank 0 only.
+  CheckpointRecord checkpoint_record(std::int64_t samples_written, std::int64_t snapshots_written);
   void restore(const CheckpointRecord& record);
 
   double last_wall_seconds() const { return wall_seconds_; }
   // Particle-steps per second of the last run() (steps integrated there, all ranks).
   double last_speed() const { return speed_; }
 
-  PackingRecord packing_record() const;
-  ContactNetworkRecord contact_network() const;
-  SnapshotRecord snapshot() const;
+  // Collective; complete on rank 0 only (ordered by ids), empty elsewhere.
+  PackingRecord packing_record();
+  ContactNetworkRecord contact_network();
+  SnapshotRecord snapshot();
   std::vector<double> measured_layer_z() const;   // mean z of each layer now
   std::vector<double> reference_layer_z() const;  // ... in the reference state
 
@@ -82,6 +85,7 @@ class Simulation {
   std::vector<double> layer_z_;
   double wall_seconds_ = 0.0;
   double speed_ = 0.0;
+  double halo_width_ = 0.0;
 };
 
 }  // namespace granwave

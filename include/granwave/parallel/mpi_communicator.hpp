@@ -1,0 +1,56 @@
+#pragma once
+// The bar split along z over MPI ranks: contiguous slabs of whole layers (balanced by
+// particle count), ghosts for the boundary layers, migration with contact history, and
+// the decomposition-independent reductions the Communicator interface promises.
+#include <mpi.h>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "granwave/domain/box.hpp"
+#include "granwave/domain/communicator.hpp"
+#include "granwave/domain/slab_decomposition.hpp"
+
+namespace granwave {
+
+class MpiCommunicator final : public Communicator {
+ public:
+  explicit MpiCommunicator(MPI_Comm comm);
+
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+  void abort(int exit_status) override { MPI_Abort(comm_, exit_status); }
+  void distribute(ParticleStore& particles, ContactList* contacts, const Box& box,
+                  const std::vector<double>& layer_z, double halo_width) override;
+  void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) override;
+  void update_halo(ParticleStore& particles) override;
+  const HaloBinning& binning() const override { return binning_; }
+  double max_all(double value) override;
+  void sum_all(std::span<std::int64_t> values) override;
+  std::vector<double> layer_sums(std::span<const double> rows, int width,
+                                 std::span<const std::int32_t> layer, std::span<const GlobalId> id,
+                                 int n_layers) override;
+  std::vector<double> gather_to_root(std::span<const double> values) override;
+  std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> values) override;
+
+  const SlabDecomposition& decomposition() const { return *decomposition_; }
+
+ private:
+  int owner_of(double z) const;
+  void migrate(ParticleStore& particles, ContactList& contacts);
+  void rebuild_halo(ParticleStore& particles);
+
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  std::optional<SlabDecomposition> decomposition_;
+  Box box_;
+  double halo_width_ = 0.0;
+  HaloBinning binning_{false, {}};
+  // Halo plan of the last rebuild: owned particles to send to each rank, ghosts expected
+  // from each rank (in that order after the owned particles).
+  std::vector<std::vector<std::uint32_t>> halo_send_;
+  std::vector<int> halo_receive_;
+};
+
+}  // namespace granwave
