@@ -12,51 +12,78 @@ void ContactRecord::resize(std::size_t n) {
 
 namespace {
 
+// Plain pointers, marked restrict: the contact-state bytes written in the loop could
+// otherwise alias every column and force the compiler to reload all of them per contact.
+struct Columns {
+  const double* __restrict rx;
+  const double* __restrict ry;
+  const double* __restrict rz;
+  const double* __restrict vx;
+  const double* __restrict vy;
+  const double* __restrict vz;
+  const double* __restrict wx;
+  const double* __restrict wy;
+  const double* __restrict wz;
+  const double* __restrict radius;
+  const std::uint32_t* __restrict begin;
+  const std::uint32_t* __restrict partner;
+  const double* __restrict sx;
+  const double* __restrict sy;
+  const double* __restrict sz;
+  std::uint8_t* __restrict touching;
+  double* __restrict history;
+};
+
 template <class Law, bool kRecord>
 ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, ContactList& list,
                           ContactRecord* record) {
-  ForcePassStats stats;
   constexpr int kHistory = Law::history_size;
   const std::size_t n = p.n_local();
-  const auto &rx = p.r[0], &ry = p.r[1], &rz = p.r[2];
-  const auto &vx = p.v[0], &vy = p.v[1], &vz = p.v[2];
-  const auto &wx = p.w[0], &wy = p.w[1], &wz = p.w[2];
+  const Columns c{p.r[0].data(),         p.r[1].data(),         p.r[2].data(),
+                  p.v[0].data(),         p.v[1].data(),         p.v[2].data(),
+                  p.w[0].data(),         p.w[1].data(),         p.w[2].data(),
+                  p.radius.data(),       list.offset.data(),    list.partner.data(),
+                  list.shift[0].data(),  list.shift[1].data(),  list.shift[2].data(),
+                  list.touching.data(),  list.history.data()};
+  double* __restrict fx = p.f[0].data();
+  double* __restrict fy = p.f[1].data();
+  double* __restrict fz = p.f[2].data();
+  double* __restrict tx = p.t[0].data();
+  double* __restrict ty = p.t[1].data();
+  double* __restrict tz = p.t[2].data();
+  std::int64_t changes = 0;
   for (std::size_t i = 0; i < n; ++i) {
     double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
     double energy = 0.0, moment[6] = {0, 0, 0, 0, 0, 0};
     std::int32_t touching = 0;
-    const GlobalId id_i = p.id[i];
-    for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
-      const std::size_t j = list.partner[k];
-      const bool i_is_lo = id_i < list.partner_id[k];
-      const std::size_t lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
-      PairInput in{{(rx[lo] - rx[hi]) + list.shift[0][k], (ry[lo] - ry[hi]) + list.shift[1][k],
-                    (rz[lo] - rz[hi]) + list.shift[2][k]},
-                   p.radius[lo],
-                   p.radius[hi],
-                   {vx[lo], vy[lo], vz[lo]},
-                   {vx[hi], vy[hi], vz[hi]},
-                   {wx[lo], wy[lo], wz[lo]},
-                   {wx[hi], wy[hi], wz[hi]}};
-      const PairOutput c = evaluate_pair(law, in, list.history.data() + k * kHistory, dt);
-      stats.state_changes += (c.touching ? 1 : 0) != list.touching[k];
-      list.touching[k] = c.touching ? 1 : 0;
-      if (!c.touching) continue;
-      const double sign = i_is_lo ? 1.0 : -1.0;
-      const double lever = i_is_lo ? c.lever_lo : c.lever_hi;
-      double t[3];
-      contact_torque(c, lever, t);
-      for (int d = 0; d < 3; ++d) {
-        force[d] += sign * c.force[d];
-        torque[d] += t[d];
+    const double xi = c.rx[i], yi = c.ry[i], zi = c.rz[i];
+    for (std::uint32_t k = c.begin[i], end = c.begin[i + 1]; k < end; ++k) {
+      const std::size_t j = c.partner[k];
+      const PairInput in{{(xi - c.rx[j]) + c.sx[k], (yi - c.ry[j]) + c.sy[k], (zi - c.rz[j]) + c.sz[k]},
+                         c.radius[i],
+                         c.radius[j],
+                         {c.vx[i], c.vy[i], c.vz[i]},
+                         {c.vx[j], c.vy[j], c.vz[j]},
+                         {c.wx[i], c.wy[i], c.wz[i]},
+                         {c.wx[j], c.wy[j], c.wz[j]}};
+      const PairOutput out = evaluate_pair(law, in, c.history + std::size_t{k} * kHistory, dt);
+      const std::uint8_t now = out.touching ? 1 : 0;
+      changes += now != c.touching[k];
+      c.touching[k] = now;
+      if (!out.touching) continue;
+      const double lever = out.lever_self;
+      for (int d = 0; d < 3; ++d) force[d] += out.force[d];
+      if constexpr (Law::TangentialType::is_active) {
+        double t[3];
+        contact_torque(out, lever, t);
+        for (int d = 0; d < 3; ++d) torque[d] += t[d];
       }
       if constexpr (kRecord) {
         ++touching;
-        energy += 0.5 * c.energy;
-        // Branch to the contact point is -a' n (own frame), force sign * f: the product
-        // is the same expression for both partners.
-        const double* nn = c.normal;
-        const double* f = c.force;
+        energy += 0.5 * out.energy;
+        // Branch from the centre to the contact point: -a' n.
+        const double* nn = out.normal;
+        const double* f = out.force;
         moment[0] += -lever * nn[0] * f[0];
         moment[1] += -lever * nn[1] * f[1];
         moment[2] += -lever * nn[2] * f[2];
@@ -65,17 +92,19 @@ ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, ContactLi
         moment[5] += -lever * nn[0] * f[1];
       }
     }
-    for (int d = 0; d < 3; ++d) {
-      p.f[d][i] = force[d];
-      p.t[d][i] = torque[d];
-    }
+    fx[i] = force[0];
+    fy[i] = force[1];
+    fz[i] = force[2];
+    tx[i] = torque[0];
+    ty[i] = torque[1];
+    tz[i] = torque[2];
     if constexpr (kRecord) {
       record->energy[i] = energy;
       record->contacts[i] = touching;
       for (int m = 0; m < 6; ++m) record->moment[m][i] = moment[m];
     }
   }
-  return stats;
+  return {changes};
 }
 
 void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p) {

@@ -159,7 +159,13 @@ void RunFileWriter::append_sample(double time, std::span<const double> layer_val
     h5::append_row(impl.global_fields[g].get(), row, global_values.subspan(g, 1));
   }
   impl.samples = row + 1;
-  impl.flush();  // a crash from here on still leaves every sample so far readable
+  // A flush costs about half a millisecond (as much as ~3e3 particle-steps); once a second
+  // keeps a crashed run's file readable with all but its last second of samples.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - impl.last_flush >= impl.flush_interval) {
+    impl.flush();
+    impl.last_flush = now;
+  }
 }
 
 void RunFileWriter::write_packing(const PackingRecord& packing) {
@@ -238,6 +244,10 @@ void RunFileWriter::write_snapshot(const SnapshotRecord& snapshot) {
   }
   impl.snapshots.push_back({index, snapshot.time, static_cast<std::int64_t>(n)});
   io_detail::write_xdmf_sidecar(impl.path, impl.snapshots);
+}
+
+void RunFileWriter::set_flush_interval(double seconds) {
+  impl_->flush_interval = std::chrono::duration<double>(seconds);
 }
 
 void RunFileWriter::update_input(const std::string& input_toml) {

@@ -15,12 +15,11 @@ struct Candidate {
   Vec3 shift;
 };
 
-// A pair candidate test in canonical orientation; fills `shift` when within reach.
+// A pair candidate test from i's side; fills `shift` (the image offset to add to
+// r_i - r_j, the exact negative of the one j sees) when within reach.
 bool within_reach(const ParticleStore& p, const Box& box, std::size_t i, std::size_t j, double skin,
                   Vec3& shift) {
-  const bool i_is_lo = p.id[i] < p.id[j];
-  const std::size_t lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
-  Vec3 d{p.r[0][lo] - p.r[0][hi], p.r[1][lo] - p.r[1][hi], p.r[2][lo] - p.r[2][hi]};
+  Vec3 d{p.r[0][i] - p.r[0][j], p.r[1][i] - p.r[1][j], p.r[2][i] - p.r[2][j]};
   shift = box.minimum_image_shift(d);
   d += shift;
   const double reach = p.radius[i] + p.radius[j] + skin;

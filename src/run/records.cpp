@@ -61,13 +61,13 @@ ContactNetworkRecord Simulation::contact_network() {
         std::vector<double> history(Law::history_size);
         for (std::size_t i = 0; i < p.n_local(); ++i)
           for (std::size_t k = contacts_.begin(i); k < contacts_.end(i); ++k) {
-            // Once per contact: from its lower-id side, which is then the canonical "lo".
+            // Once per contact, from its lower-id side (pairs are stored i < j by id).
             if (!contacts_.touching[k] || contacts_.partner_id[k] < p.id[i]) continue;
             const std::size_t j = contacts_.partner[k];
             PairInput in{};
             for (int d = 0; d < 3; ++d) in.d[d] = (p.r[d][i] - p.r[d][j]) + contacts_.shift[d][k];
-            in.radius_lo = p.radius[i];
-            in.radius_hi = p.radius[j];
+            in.radius_self = p.radius[i];
+            in.radius_other = p.radius[j];
             // Evaluate on a copy of the history: recording must not change the run.
             const double* h = contacts_.history.data() + k * Law::history_size;
             std::copy(h, h + Law::history_size, history.begin());

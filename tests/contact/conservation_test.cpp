@@ -50,12 +50,12 @@ TEST(ContactLaws, ConserveMomentumAndAngularMomentum) {
               c = evaluate_pair(law, test::pair_input(lo, hi), history.data(), 1e-7);
             ASSERT_TRUE(c.touching);
             double t_lo[3], t_hi[3];
-            contact_torque(c, c.lever_lo, t_lo);
-            contact_torque(c, c.lever_hi, t_hi);
+            contact_torque(c, c.lever_self, t_lo);
+            contact_torque(c, c.lever_other, t_hi);
             // About the contact point x_c = r_lo - a'_lo n = r_hi + a'_hi n:
             const Vec3 n{c.normal[0], c.normal[1], c.normal[2]};
             const Vec3 f{c.force[0], c.force[1], c.force[2]};
-            const Vec3 arm_lo = c.lever_lo * n, arm_hi = -c.lever_hi * n;
+            const Vec3 arm_lo = c.lever_self * n, arm_hi = -c.lever_other * n;
             const Vec3 total = cross(arm_lo, f) + cross(arm_hi, -f) +
                                Vec3{t_lo[0], t_lo[1], t_lo[2]} + Vec3{t_hi[0], t_hi[1], t_hi[2]};
             const double scale = norm(f) * lo.radius + 1e-300;

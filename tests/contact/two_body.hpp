@@ -26,21 +26,21 @@ inline PairInput pair_input(const Body& lo, const Body& hi) {
   PairInput in{};
   for (int d = 0; d < 3; ++d) {
     in.d[d] = lo.r[d] - hi.r[d];
-    in.v_lo[d] = lo.v[d];
-    in.v_hi[d] = hi.v[d];
-    in.w_lo[d] = lo.w[d];
-    in.w_hi[d] = hi.w[d];
+    in.v_self[d] = lo.v[d];
+    in.v_other[d] = hi.v[d];
+    in.w_self[d] = lo.w[d];
+    in.w_other[d] = hi.w[d];
   }
-  in.radius_lo = lo.radius;
-  in.radius_hi = hi.radius;
+  in.radius_self = lo.radius;
+  in.radius_other = hi.radius;
   return in;
 }
 
 // Applies the pair's force and torques to both bodies over dt/2 (a Verlet kick).
 inline void kick(Body& lo, Body& hi, const PairOutput& c, double half_dt) {
   double t_lo[3], t_hi[3];
-  contact_torque(c, c.lever_lo, t_lo);
-  contact_torque(c, c.lever_hi, t_hi);
+  contact_torque(c, c.lever_self, t_lo);
+  contact_torque(c, c.lever_other, t_hi);
   for (int d = 0; d < 3; ++d) {
     lo.v[d] += half_dt * c.force[d] / lo.mass;
     hi.v[d] -= half_dt * c.force[d] / hi.mass;

@@ -67,13 +67,13 @@ TEST(NeighborList, PartnersSortedByIdAndSymmetric) {
       if (k + 1 < c.end(i)) {
         EXPECT_LT(c.partner_id[k], c.partner_id[k + 1]);
       }
-      // The partner lists i back, with the same canonical shift.
+      // The partner lists i back, with the opposite shift.
       const std::size_t j = c.partner[k];
       bool found = false;
       for (std::size_t m = c.begin(j); m < c.end(j); ++m)
         if (c.partner_id[m] == p.id[i]) {
           found = true;
-          for (int d = 0; d < 3; ++d) EXPECT_EQ(c.shift[d][m], c.shift[d][k]);
+          for (int d = 0; d < 3; ++d) EXPECT_EQ(c.shift[d][m], -c.shift[d][k]);
         }
       EXPECT_TRUE(found);
       ++pairs_seen;

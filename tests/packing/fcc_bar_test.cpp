@@ -24,8 +24,7 @@ TEST(FccBar, TwelveEqualOverlapsPerParticle) {
     ASSERT_EQ(c.end(i) - c.begin(i), 12u) << "particle " << i;
     for (std::size_t k = c.begin(i); k < c.end(i); ++k) {
       const std::size_t j = c.partner[k];
-      const bool lo = p.id[i] < p.id[j];
-      Vec3 d = lo ? p.position(i) - p.position(j) : p.position(j) - p.position(i);
+      Vec3 d = p.position(i) - p.position(j);
       d += Vec3{c.shift[0][k], c.shift[1][k], c.shift[2][k]};
       EXPECT_NEAR(2e-3 - norm(d), 1e-6, 1e-15);
     }

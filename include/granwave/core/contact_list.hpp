@@ -1,9 +1,9 @@
 #pragma once
 // Full contact (Verlet) list in CSR form: every owned particle lists all its partners,
 // sorted by partner global id. Each pair therefore appears on both sides, and each side
-// keeps its own copy of the pair's history. Both copies evolve identically because the
-// pair is always evaluated in the canonical orientation (lower global id first), so the
-// forces on a particle are a sum in a fixed, decomposition-independent order.
+// keeps its own copy of the pair's history, seen from its side (the two copies are exact
+// negatives of each other). The forces on a particle are a sum in a fixed order that does
+// not depend on the decomposition.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -27,8 +27,8 @@ class ContactList {
   // Starts an empty list for the given owners (their ids, in store order).
   void reset(const std::vector<GlobalId>& owners);
   // Appends a partner of the owner currently being filled; owners are filled in order,
-  // partners in increasing partner id. `shift` is the canonical periodic-image offset:
-  // d = (r_lo - r_hi) + shift, with lo/hi the lower/higher id of the pair.
+  // partners in increasing partner id. `shift` is the periodic-image offset seen from the
+  // owner: d = (r_owner - r_partner) + shift.
   void add_partner(std::uint32_t partner_index, GlobalId partner_gid, const Vec3& shift);
   // Closes the current owner's range; call once per owner, in order.
   void close_owner();

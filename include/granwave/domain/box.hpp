@@ -13,9 +13,9 @@ struct Box {
 
   double length(int d) const { return hi[d] - lo[d]; }
 
-  // Offset to add to d_raw = r_lo - r_hi so that the pair uses its nearest image. Exact
-  // multiples of the box length, computed from the canonical orientation only, so both
-  // partners of a pair obtain the same bits.
+  // Offset to add to d_raw = r_i - r_j so that the pair uses its nearest image: whole
+  // multiples of the box length, and exactly the negative of the offset j sees (nearbyint
+  // is odd), so both partners of a pair see the same geometry to the bit.
   Vec3 minimum_image_shift(const Vec3& d_raw) const {
     Vec3 s;
     for (int d = 0; d < 3; ++d)

@@ -85,6 +85,9 @@ class RunFileWriter {
 
   void write_packing(const PackingRecord& packing);
   void write_contacts(const ContactNetworkRecord& contacts);
+  // Samples are flushed to disk at most this often (default 1 s; 0 = after every sample).
+  // A crash loses at most the samples of the last interval; the file stays readable.
+  void set_flush_interval(double seconds);
   // layer_values: [n_layer_fields * L], field-major (field f, layer l at f*L + l);
   // global_values: [n_global_fields].
   void append_sample(double time, std::span<const double> layer_values,

@@ -1,7 +1,7 @@
 #pragma once
 // Linked cells plus a Verlet list with skin. The list is the full contact list of
 // core/contact_list.hpp: every pair whose surfaces are closer than `skin`, on both sides,
-// partners sorted by global id, with the canonical periodic shift of the pair.
+// partners sorted by global id, with the periodic shift of the pair seen from its owner.
 #include <array>
 #include <cstddef>
 #include <vector>
