@@ -10,7 +10,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # No -ffast-math: bitwise reproducibility across builds and rank counts is a promise.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# -ffp-contract=off: no fused multiply-adds, so every build rounds the same way.
+# -fno-math-errno: sqrt needs no errno branch; results are unchanged (IEEE sqrt).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

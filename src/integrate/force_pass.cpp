@@ -12,99 +12,134 @@ void ContactRecord::resize(std::size_t n) {
 
 namespace {
 
-// Plain pointers, marked restrict: the contact-state bytes written in the loop could
-// otherwise alias every column and force the compiler to reload all of them per contact.
-struct Columns {
-  const double* __restrict rx;
-  const double* __restrict ry;
-  const double* __restrict rz;
-  const double* __restrict vx;
-  const double* __restrict vy;
-  const double* __restrict vz;
-  const double* __restrict wx;
-  const double* __restrict wy;
-  const double* __restrict wz;
-  const double* __restrict radius;
-  const std::uint32_t* __restrict begin;
-  const std::uint32_t* __restrict partner;
-  const double* __restrict sx;
-  const double* __restrict sy;
-  const double* __restrict sz;
-  std::uint8_t* __restrict touching;
-  double* __restrict history;
-};
-
 template <class Law, bool kRecord>
-ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, ContactList& list,
-                          ContactRecord* record) {
+void resize_results(PairResults& r, std::size_t items) {
+  for (auto* v : {&r.fx, &r.fy, &r.fz}) v->resize(items);
+  if constexpr (Law::TangentialType::is_active)
+    for (int d = 0; d < 3; ++d) {
+      r.tlo[d].resize(items);
+      r.thi[d].resize(items);
+    }
+  r.touching.resize(items);
+  if constexpr (kRecord)
+    for (auto* v : {&r.energy, &r.nx, &r.ny, &r.nz, &r.lever_lo, &r.lever_hi}) v->resize(items);
+}
+
+// Pass 1: every work item once, in canonical orientation. Plain pointers marked restrict:
+// the byte-sized contact flags written here could otherwise alias every column.
+template <class Law, bool kRecord>
+void evaluate_items(const Law& law, double dt, const ParticleStore& p, ContactList& list,
+                    const PairPlan& plan, PairResults& r) {
   constexpr int kHistory = Law::history_size;
-  const std::size_t n = p.n_local();
-  const Columns c{p.r[0].data(),         p.r[1].data(),         p.r[2].data(),
-                  p.v[0].data(),         p.v[1].data(),         p.v[2].data(),
-                  p.w[0].data(),         p.w[1].data(),         p.w[2].data(),
-                  p.radius.data(),       list.offset.data(),    list.partner.data(),
-                  list.shift[0].data(),  list.shift[1].data(),  list.shift[2].data(),
-                  list.touching.data(),  list.history.data()};
-  double* __restrict fx = p.f[0].data();
-  double* __restrict fy = p.f[1].data();
-  double* __restrict fz = p.f[2].data();
-  double* __restrict tx = p.t[0].data();
-  double* __restrict ty = p.t[1].data();
-  double* __restrict tz = p.t[2].data();
+  const double *__restrict rx = p.r[0].data(), *__restrict ry = p.r[1].data(),
+                          *__restrict rz = p.r[2].data();
+  const double *__restrict vx = p.v[0].data(), *__restrict vy = p.v[1].data(),
+                          *__restrict vz = p.v[2].data();
+  const double *__restrict wx = p.w[0].data(), *__restrict wy = p.w[1].data(),
+                          *__restrict wz = p.w[2].data();
+  const double* __restrict radius = p.radius.data();
+  const std::uint32_t *__restrict lo = plan.lo.data(), *__restrict hi = plan.hi.data(),
+                                 *__restrict entry = plan.entry.data();
+  const double *__restrict sx = plan.sx.data(), *__restrict sy = plan.sy.data(),
+                          *__restrict sz = plan.sz.data();
+  double* __restrict history = list.history.data();
+  std::uint8_t* __restrict touching = r.touching.data();
+  double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
+  const std::size_t items = plan.items();
+  for (std::size_t w = 0; w < items; ++w) {
+    const std::size_t a = lo[w], b = hi[w];
+    const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
+                       radius[a],
+                       radius[b],
+                       {vx[a], vy[a], vz[a]},
+                       {vx[b], vy[b], vz[b]},
+                       {wx[a], wy[a], wz[a]},
+                       {wx[b], wy[b], wz[b]}};
+    const PairOutput c = evaluate_pair(law, in, history + std::size_t{entry[w]} * kHistory, dt);
+    touching[w] = c.touching ? 1 : 0;
+    fx[w] = c.force[0];
+    fy[w] = c.force[1];
+    fz[w] = c.force[2];
+    if constexpr (Law::TangentialType::is_active) {
+      double t_lo[3], t_hi[3];
+      contact_torque(c, c.lever_self, t_lo);
+      contact_torque(c, c.lever_other, t_hi);
+      for (int d = 0; d < 3; ++d) {
+        r.tlo[d][w] = t_lo[d];
+        r.thi[d][w] = t_hi[d];
+      }
+    }
+    if constexpr (kRecord) {
+      r.energy[w] = c.energy;
+      r.nx[w] = c.normal[0];
+      r.ny[w] = c.normal[1];
+      r.nz[w] = c.normal[2];
+      r.lever_lo[w] = c.lever_self;
+      r.lever_hi[w] = c.lever_other;
+    }
+  }
+}
+
+// Pass 2: each owned particle sums its entries' items in partner-id order; the sign flip
+// for the hi side is exact, so the result is what the particle would compute itself.
+template <class Law, bool kRecord>
+std::int64_t gather(ParticleStore& p, ContactList& list, const PairPlan& plan, const PairResults& r,
+                    ContactRecord* record) {
   std::int64_t changes = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::uint32_t* __restrict item = plan.item_of_entry.data();
+  const std::uint8_t* __restrict owner_is_lo = plan.owner_is_lo.data();
+  std::uint8_t* __restrict state = list.touching.data();
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
     double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
     double energy = 0.0, moment[6] = {0, 0, 0, 0, 0, 0};
     std::int32_t touching = 0;
-    const double xi = c.rx[i], yi = c.ry[i], zi = c.rz[i];
-    for (std::uint32_t k = c.begin[i], end = c.begin[i + 1]; k < end; ++k) {
-      const std::size_t j = c.partner[k];
-      const PairInput in{{(xi - c.rx[j]) + c.sx[k], (yi - c.ry[j]) + c.sy[k], (zi - c.rz[j]) + c.sz[k]},
-                         c.radius[i],
-                         c.radius[j],
-                         {c.vx[i], c.vy[i], c.vz[i]},
-                         {c.vx[j], c.vy[j], c.vz[j]},
-                         {c.wx[i], c.wy[i], c.wz[i]},
-                         {c.wx[j], c.wy[j], c.wz[j]}};
-      const PairOutput out = evaluate_pair(law, in, c.history + std::size_t{k} * kHistory, dt);
-      const std::uint8_t now = out.touching ? 1 : 0;
-      changes += now != c.touching[k];
-      c.touching[k] = now;
-      if (!out.touching) continue;
-      const double lever = out.lever_self;
-      for (int d = 0; d < 3; ++d) force[d] += out.force[d];
-      if constexpr (Law::TangentialType::is_active) {
-        double t[3];
-        contact_torque(out, lever, t);
-        for (int d = 0; d < 3; ++d) torque[d] += t[d];
-      }
+    for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
+      const std::size_t w = item[k];
+      const std::uint8_t now = r.touching[w];
+      changes += now != state[k];
+      state[k] = now;
+      if (!now) continue;
+      const bool is_lo = owner_is_lo[k] != 0;
+      const double sign = is_lo ? 1.0 : -1.0;
+      const double f[3] = {sign * r.fx[w], sign * r.fy[w], sign * r.fz[w]};
+      for (int d = 0; d < 3; ++d) force[d] += f[d];
+      if constexpr (Law::TangentialType::is_active)
+        for (int d = 0; d < 3; ++d) torque[d] += is_lo ? r.tlo[d][w] : r.thi[d][w];
       if constexpr (kRecord) {
         ++touching;
-        energy += 0.5 * out.energy;
-        // Branch from the centre to the contact point: -a' n.
-        const double* nn = out.normal;
-        const double* f = out.force;
-        moment[0] += -lever * nn[0] * f[0];
-        moment[1] += -lever * nn[1] * f[1];
-        moment[2] += -lever * nn[2] * f[2];
-        moment[3] += -lever * nn[0] * f[2];
-        moment[4] += -lever * nn[1] * f[2];
-        moment[5] += -lever * nn[0] * f[1];
+        energy += 0.5 * r.energy[w];
+        // Branch from the centre to the contact point: -a' n_own, with n_own = sign n
+        // and f_own = sign f; the product is -a' n f for both partners.
+        const double lever = is_lo ? r.lever_lo[w] : r.lever_hi[w];
+        const double n[3] = {r.nx[w], r.ny[w], r.nz[w]};
+        const double fc[3] = {r.fx[w], r.fy[w], r.fz[w]};
+        moment[0] += -lever * n[0] * fc[0];
+        moment[1] += -lever * n[1] * fc[1];
+        moment[2] += -lever * n[2] * fc[2];
+        moment[3] += -lever * n[0] * fc[2];
+        moment[4] += -lever * n[1] * fc[2];
+        moment[5] += -lever * n[0] * fc[1];
       }
     }
-    fx[i] = force[0];
-    fy[i] = force[1];
-    fz[i] = force[2];
-    tx[i] = torque[0];
-    ty[i] = torque[1];
-    tz[i] = torque[2];
+    for (int d = 0; d < 3; ++d) {
+      p.f[d][i] = force[d];
+      p.t[d][i] = torque[d];
+    }
     if constexpr (kRecord) {
       record->energy[i] = energy;
       record->contacts[i] = touching;
       for (int m = 0; m < 6; ++m) record->moment[m][i] = moment[m];
     }
   }
-  return {changes};
+  return changes;
+}
+
+template <class Law, bool kRecord>
+ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, ContactList& list,
+                          const PairPlan& plan, PairResults& r, ContactRecord* record) {
+  resize_results<Law, kRecord>(r, plan.items());
+  evaluate_items<Law, kRecord>(law, dt, p, list, plan, r);
+  return {gather<Law, kRecord>(p, list, plan, r, record)};
 }
 
 void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p) {
@@ -121,19 +156,26 @@ void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p
 }  // namespace
 
 ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
-                              ParticleStore& particles, ContactList& contacts,
-                              ContactRecord* record) {
+                              ParticleStore& particles, ContactList& contacts, const PairPlan& plan,
+                              PairResults& results, ContactRecord* record) {
   if (record) record->resize(particles.n_local());
   const ForcePassStats stats = std::visit(
       [&](const auto& l) {
-        return record
-                   ? force_pass<std::decay_t<decltype(l)>, true>(l, dt, particles, contacts, record)
-                   : force_pass<std::decay_t<decltype(l)>, false>(l, dt, particles, contacts,
-                                                                  nullptr);
+        using Law = std::decay_t<decltype(l)>;
+        return record ? force_pass<Law, true>(l, dt, particles, contacts, plan, results, record)
+                      : force_pass<Law, false>(l, dt, particles, contacts, plan, results, nullptr);
       },
       law);
   apply_background_damping(damping, particles);
   return stats;
+}
+
+ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
+                              ParticleStore& particles, ContactList& contacts,
+                              ContactRecord* record) {
+  const PairPlan plan = plan_pairs(particles, contacts);
+  PairResults results;
+  return compute_forces(law, damping, dt, particles, contacts, plan, results, record);
 }
 
 }  // namespace granwave

@@ -45,23 +45,32 @@ void Integrator::refresh_neighbors(ParticleStore& particles, ContactList& contac
                                    bool force_rebuild) {
   const double moved2 = communicator_.max_all(neighbors_.max_displacement2(particles));
   if (force_rebuild || neighbors_.stale(moved2)) {
+    // Mirror entries travel and are matched by ids too: bring them up to date first.
+    if (plan_.history_source.size() == contacts.n_entries()) sync_mirrors(plan_, contacts);
     communicator_.migrate_and_rebuild_halo(particles, contacts);
     neighbors_.build(particles, box_, contacts, &communicator_.binning());
+    plan_ = plan_pairs(particles, contacts);
   } else {
     communicator_.update_halo(particles);
   }
+}
+
+ForcePassStats Integrator::forces(ParticleStore& particles, ContactList& contacts,
+                                  ContactRecord* record) {
+  return compute_forces(law_, damping_, dt_, particles, contacts, plan_, results_, record);
 }
 
 void Integrator::initialize(ParticleStore& particles, ContactList& contacts,
                             ContactRecord* record) {
   if (contacts.history_size() != history_size(law_)) contacts = ContactList(history_size(law_));
   refresh_neighbors(particles, contacts, true);
-  compute_forces(law_, damping_, dt_, particles, contacts, record);
+  forces(particles, contacts, record);
   state_changes_ = 0;
 }
 
 void Integrator::resume(ParticleStore& particles, ContactList& contacts, std::int64_t steps,
                         std::int64_t entry_state_changes) {
+  plan_ = PairPlan{};  // the restored list is complete; nothing to sync from
   refresh_neighbors(particles, contacts, true);
   steps_ = steps;
   state_changes_ = entry_state_changes;
@@ -71,7 +80,7 @@ void Integrator::step(ParticleStore& particles, ContactList& contacts, ContactRe
   kick(particles, 0.5 * dt_);
   drift(particles, dt_);
   refresh_neighbors(particles, contacts, false);
-  state_changes_ += compute_forces(law_, damping_, dt_, particles, contacts, record).state_changes;
+  state_changes_ += forces(particles, contacts, record).state_changes;
   kick(particles, 0.5 * dt_);
   ++steps_;
 }

@@ -20,6 +20,7 @@ std::vector<std::vector<double>*> checkpoint_arrays(CheckpointRecord& c) {
 
 CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
                                                std::int64_t snapshots_written) {
+  integrator_.sync_history(contacts_);
   const ParticleStore& p = packing_.particles;
   const ContactList& list = contacts_;
   const int h = list.history_size();

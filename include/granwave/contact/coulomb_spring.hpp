@@ -37,20 +37,23 @@ struct CoulombSpring {
     TangentialResult out;
     double test[3];
     for (int d = 0; d < 3; ++d) test[d] = -kt * xi[d] - gamma_t * vt[d];
-    const double test_norm = std::sqrt(test[0] * test[0] + test[1] * test[1] + test[2] * test[2]);
+    const double test2 = test[0] * test[0] + test[1] * test[1] + test[2] * test[2];
     const double normal = f_coulomb > 0.0 ? f_coulomb : 0.0;
     const double limit = (sliding != 0.0 ? mu_d : mu_s) * normal;
-    if (test_norm <= limit) {
+    // Compared squared: a sticking contact (the common case) needs no square root.
+    if (test2 <= limit * limit) {
       sliding = 0.0;
       for (int d = 0; d < 3; ++d) out.force[d] = test[d];
     } else {
       // Slide at the dynamic limit and shorten the spring to match it (eq. 4.7).
       sliding = 1.0;
       const double dynamic = mu_d * normal;
+      const double inv_norm = 1.0 / std::sqrt(test2);
+      const double inv_kt = kt > 0.0 ? 1.0 / kt : 0.0;
       for (int d = 0; d < 3; ++d) {
-        const double direction = test[d] / test_norm;
+        const double direction = test[d] * inv_norm;
         out.force[d] = dynamic * direction;
-        xi[d] = kt > 0.0 ? -(dynamic * direction + gamma_t * vt[d]) / kt : 0.0;
+        xi[d] = -(dynamic * direction + gamma_t * vt[d]) * inv_kt;
       }
     }
     out.energy = 0.5 * kt * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);

@@ -20,9 +20,9 @@ struct PairInput {
 
 struct PairOutput {
   bool touching = false;
-  double normal[3] = {0, 0, 0};  // unit, from other to self
-  double force[3] = {0, 0, 0};   // on self; the other gets the opposite
-  double tangential[3] = {0, 0, 0};       // tangential part of force
+  double normal[3] = {0, 0, 0};                // unit, from other to self
+  double force[3] = {0, 0, 0};                 // on self; the other gets the opposite
+  double tangential[3] = {0, 0, 0};            // tangential part of force
   double lever_self = 0.0, lever_other = 0.0;  // corrected radii a' = a - delta/2
   double overlap = 0.0;
   double energy = 0.0;
@@ -39,8 +39,10 @@ inline void contact_torque(const PairOutput& c, double lever, double* torque) {
   torque[2] = -lever * (n[0] * ft[1] - n[1] * ft[0]);
 }
 
+// Always inlined: returned through memory, the output struct costs more than the math.
 template <class Law>
-inline PairOutput evaluate_pair(const Law& law, const PairInput& in, double* history, double dt) {
+[[gnu::always_inline]] inline PairOutput evaluate_pair(const Law& law, const PairInput& in,
+                                                       double* history, double dt) {
   PairOutput out;
   const double dist2 = in.d[0] * in.d[0] + in.d[1] * in.d[1] + in.d[2] * in.d[2];
   const double reach = in.radius_self + in.radius_other;

@@ -1,7 +1,8 @@
 #pragma once
-// The force pass: contact forces and torques on every owned particle, summed over its
-// partners in increasing global id (the fixed, decomposition-independent order), then
-// background damping. One std::visit per pass selects the law's instantiation.
+// The force pass: every contact of the pair plan evaluated once, then the contact forces
+// and torques of every owned particle summed over its partners in increasing global id
+// (a fixed, decomposition-independent order), then background damping. One std::visit
+// per pass selects the law's instantiation.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "granwave/contact/laws.hpp"
 #include "granwave/core/contact_list.hpp"
 #include "granwave/core/particles.hpp"
+#include "granwave/integrate/pair_plan.hpp"
 
 namespace granwave {
 
@@ -25,10 +27,23 @@ struct ContactRecord {
   void resize(std::size_t n);
 };
 
-struct ForcePassStats {
-  std::int64_t state_changes = 0;  // entries that opened or closed in this pass
+// Results of the pair evaluations of one pass, kept between passes to avoid allocation.
+struct PairResults {
+  std::vector<double> fx, fy, fz;      // on lo
+  std::vector<double> tlo[3], thi[3];  // torques (tangential laws)
+  std::vector<std::uint8_t> touching;
+  std::vector<double> energy, nx, ny, nz, lever_lo, lever_hi;  // recording passes
 };
 
+struct ForcePassStats {
+  std::int64_t state_changes = 0;  // owned entries whose contact opened or closed
+};
+
+ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
+                              ParticleStore& particles, ContactList& contacts, const PairPlan& plan,
+                              PairResults& results, ContactRecord* record = nullptr);
+
+// Convenience for tests and one-off evaluations: plans the pairs itself.
 ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
                               ParticleStore& particles, ContactList& contacts,
                               ContactRecord* record = nullptr);

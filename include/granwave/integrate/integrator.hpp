@@ -51,12 +51,20 @@ class Integrator {
 
  private:
   void refresh_neighbors(ParticleStore& particles, ContactList& contacts, bool force_rebuild);
+  ForcePassStats forces(ParticleStore& particles, ContactList& contacts, ContactRecord* record);
 
+ public:
+  // Brings every contact-list entry's history up to date (before checkpoints).
+  void sync_history(ContactList& contacts) const { sync_mirrors(plan_, contacts); }
+
+ private:
   AnyContactLaw law_;
   BackgroundDamping damping_;
   double dt_;
   Box box_;
   NeighborList neighbors_;
+  PairPlan plan_;
+  PairResults results_;
   Communicator& communicator_;
   std::int64_t steps_ = 0;
   std::int64_t state_changes_ = 0;

@@ -1,0 +1,39 @@
+#pragma once
+// Which contacts this rank evaluates, once each. The full contact list names every pair
+// on both sides; the plan keeps one "work item" per pair with an owned particle: the pair
+// evaluated in its canonical orientation (lower global id first, "lo"). A pair of two
+// owned particles is one item; a pair with a ghost is an item on both ranks, computed
+// from bitwise equal inputs. Every entry of the list points at its item, so a particle
+// sums its contacts in partner-id order from the items, whatever the decomposition.
+//
+// Contact history lives in the list entry of the item (seen from lo); the other entry of
+// an owned-owned pair is a mirror whose history is refreshed by sync_mirrors().
+#include <cstdint>
+#include <vector>
+
+#include "granwave/core/contact_list.hpp"
+#include "granwave/core/particles.hpp"
+
+namespace granwave {
+
+struct PairPlan {
+  // Work items, structure of arrays.
+  std::vector<std::uint32_t> lo, hi;  // store indices
+  std::vector<double> sx, sy, sz;     // periodic shift for r_lo - r_hi
+  std::vector<std::uint32_t> entry;   // list entry holding the history
+  // Per list entry: its item, and whether the owner is the item's lo particle.
+  std::vector<std::uint32_t> item_of_entry;
+  std::vector<std::uint8_t> owner_is_lo;
+  // Per list entry that is a mirror: the entry it copies history from (else itself).
+  std::vector<std::uint32_t> history_source;
+
+  std::size_t items() const { return lo.size(); }
+};
+
+PairPlan plan_pairs(const ParticleStore& particles, const ContactList& contacts);
+
+// Copies each item's history and contact state into the mirror entries, so that every
+// entry holds the pair's current history (before migration, rebuilds and checkpoints).
+void sync_mirrors(const PairPlan& plan, ContactList& contacts);
+
+}  // namespace granwave
