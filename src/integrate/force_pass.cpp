@@ -4,10 +4,17 @@
 
 namespace granwave {
 
+// Every element is overwritten by the pass, so no clearing is needed.
 void ContactRecord::resize(std::size_t n) {
-  energy.assign(n, 0.0);
-  for (auto& m : moment) m.assign(n, 0.0);
-  contacts.assign(n, 0);
+  energy.resize(n);
+  for (auto& m : moment) m.resize(n);
+  contacts.resize(n);
+}
+
+void start_results(const PairPlan& plan, const ContactList& contacts, PairResults& results) {
+  results.touching.resize(plan.items());
+  for (std::size_t w = 0; w < plan.items(); ++w)
+    results.touching[w] = contacts.touching[plan.entry[w]];
 }
 
 namespace {
@@ -20,7 +27,6 @@ void resize_results(PairResults& r, std::size_t items) {
       r.tlo[d].resize(items);
       r.thi[d].resize(items);
     }
-  r.touching.resize(items);
   if constexpr (kRecord)
     for (auto* v : {&r.energy, &r.nx, &r.ny, &r.nz, &r.lever_lo, &r.lever_hi}) v->resize(items);
 }
@@ -28,8 +34,8 @@ void resize_results(PairResults& r, std::size_t items) {
 // Pass 1: every work item once, in canonical orientation. Plain pointers marked restrict:
 // the byte-sized contact flags written here could otherwise alias every column.
 template <class Law, bool kRecord>
-void evaluate_items(const Law& law, double dt, const ParticleStore& p, ContactList& list,
-                    const PairPlan& plan, PairResults& r) {
+std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, ContactList& list,
+                            const PairPlan& plan, PairResults& r) {
   constexpr int kHistory = Law::history_size;
   const double *__restrict rx = p.r[0].data(), *__restrict ry = p.r[1].data(),
                           *__restrict rz = p.r[2].data();
@@ -45,7 +51,9 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, ContactLi
   double* __restrict history = list.history.data();
   std::uint8_t* __restrict touching = r.touching.data();
   double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
+  const std::uint8_t* __restrict weight = plan.owned_entries.data();
   const std::size_t items = plan.items();
+  std::int64_t changes = 0;
   for (std::size_t w = 0; w < items; ++w) {
     const std::size_t a = lo[w], b = hi[w];
     const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
@@ -56,7 +64,9 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, ContactLi
                        {wx[a], wy[a], wz[a]},
                        {wx[b], wy[b], wz[b]}};
     const PairOutput c = evaluate_pair(law, in, history + std::size_t{entry[w]} * kHistory, dt);
-    touching[w] = c.touching ? 1 : 0;
+    const std::uint8_t now = c.touching ? 1 : 0;
+    changes += weight[w] * (now != touching[w]);  // counted once per owned entry
+    touching[w] = now;
     fx[w] = c.force[0];
     fy[w] = c.force[1];
     fz[w] = c.force[2];
@@ -78,41 +88,41 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, ContactLi
       r.lever_hi[w] = c.lever_other;
     }
   }
+  return changes;
 }
 
 // Pass 2: each owned particle sums its entries' items in partner-id order; the sign flip
 // for the hi side is exact, so the result is what the particle would compute itself.
+// Items that do not touch carry zero force, so no test is needed.
 template <class Law, bool kRecord>
-std::int64_t gather(ParticleStore& p, ContactList& list, const PairPlan& plan, const PairResults& r,
-                    ContactRecord* record) {
-  std::int64_t changes = 0;
+void gather(ParticleStore& p, ContactList& list, const PairPlan& plan, const PairResults& r,
+            ContactRecord* record) {
   const std::uint32_t* __restrict item = plan.item_of_entry.data();
-  const std::uint8_t* __restrict owner_is_lo = plan.owner_is_lo.data();
+  const double* __restrict sign = plan.sign.data();
+  const std::uint8_t* __restrict now = r.touching.data();
   std::uint8_t* __restrict state = list.touching.data();
+  const double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
   for (std::size_t i = 0; i < p.n_local(); ++i) {
     double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
     double energy = 0.0, moment[6] = {0, 0, 0, 0, 0, 0};
     std::int32_t touching = 0;
     for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
       const std::size_t w = item[k];
-      const std::uint8_t now = r.touching[w];
-      changes += now != state[k];
-      state[k] = now;
-      if (!now) continue;
-      const bool is_lo = owner_is_lo[k] != 0;
-      const double sign = is_lo ? 1.0 : -1.0;
-      const double f[3] = {sign * r.fx[w], sign * r.fy[w], sign * r.fz[w]};
-      for (int d = 0; d < 3; ++d) force[d] += f[d];
+      const double s = sign[k];
+      state[k] = now[w];
+      force[0] += s * fx[w];
+      force[1] += s * fy[w];
+      force[2] += s * fz[w];
       if constexpr (Law::TangentialType::is_active)
-        for (int d = 0; d < 3; ++d) torque[d] += is_lo ? r.tlo[d][w] : r.thi[d][w];
+        for (int d = 0; d < 3; ++d) torque[d] += s > 0.0 ? r.tlo[d][w] : r.thi[d][w];
       if constexpr (kRecord) {
-        ++touching;
+        touching += now[w];
         energy += 0.5 * r.energy[w];
         // Branch from the centre to the contact point: -a' n_own, with n_own = sign n
         // and f_own = sign f; the product is -a' n f for both partners.
-        const double lever = is_lo ? r.lever_lo[w] : r.lever_hi[w];
+        const double lever = s > 0.0 ? r.lever_lo[w] : r.lever_hi[w];
         const double n[3] = {r.nx[w], r.ny[w], r.nz[w]};
-        const double fc[3] = {r.fx[w], r.fy[w], r.fz[w]};
+        const double fc[3] = {fx[w], fy[w], fz[w]};
         moment[0] += -lever * n[0] * fc[0];
         moment[1] += -lever * n[1] * fc[1];
         moment[2] += -lever * n[2] * fc[2];
@@ -131,15 +141,15 @@ std::int64_t gather(ParticleStore& p, ContactList& list, const PairPlan& plan, c
       for (int m = 0; m < 6; ++m) record->moment[m][i] = moment[m];
     }
   }
-  return changes;
 }
 
 template <class Law, bool kRecord>
 ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, ContactList& list,
                           const PairPlan& plan, PairResults& r, ContactRecord* record) {
   resize_results<Law, kRecord>(r, plan.items());
-  evaluate_items<Law, kRecord>(law, dt, p, list, plan, r);
-  return {gather<Law, kRecord>(p, list, plan, r, record)};
+  const std::int64_t changes = evaluate_items<Law, kRecord>(law, dt, p, list, plan, r);
+  gather<Law, kRecord>(p, list, plan, r, record);
+  return {changes};
 }
 
 void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p) {
@@ -175,6 +185,7 @@ ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping&
                               ContactRecord* record) {
   const PairPlan plan = plan_pairs(particles, contacts);
   PairResults results;
+  start_results(plan, contacts, results);
   return compute_forces(law, damping, dt, particles, contacts, plan, results, record);
 }
 

@@ -50,6 +50,7 @@ void Integrator::refresh_neighbors(ParticleStore& particles, ContactList& contac
     communicator_.migrate_and_rebuild_halo(particles, contacts);
     neighbors_.build(particles, box_, contacts, &communicator_.binning());
     plan_ = plan_pairs(particles, contacts);
+    start_results(plan_, contacts, results_);
   } else {
     communicator_.update_halo(particles);
   }

@@ -10,6 +10,7 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   const std::size_t entries = list.n_entries(), n_local = p.n_local();
   plan.item_of_entry.assign(entries, 0);
   plan.owner_is_lo.assign(entries, 0);
+  plan.sign.assign(entries, 1.0);
   plan.history_source.resize(entries);
   for (std::size_t k = 0; k < entries; ++k) plan.history_source[k] = static_cast<std::uint32_t>(k);
   constexpr std::uint32_t kMirror = 0xffffffffu;
@@ -19,6 +20,7 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       const std::uint32_t j = list.partner[k];
       const bool owner_is_lo = p.id[i] < list.partner_id[k];
       plan.owner_is_lo[k] = owner_is_lo;
+      plan.sign[k] = owner_is_lo ? 1.0 : -1.0;
       if (!owner_is_lo && j < n_local) {
         plan.item_of_entry[k] = kMirror;
         continue;
@@ -31,6 +33,7 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       plan.sy.push_back(sign * list.shift[1][k]);
       plan.sz.push_back(sign * list.shift[2][k]);
       plan.entry.push_back(static_cast<std::uint32_t>(k));
+      plan.owned_entries.push_back(j < n_local ? 2 : 1);
     }
   // Mirrors: the partner (owned, lower id) lists this owner; partner lists are sorted.
   for (std::size_t i = 0; i < list.n_owners(); ++i)

@@ -1,6 +1,8 @@
 // Contact duration and restitution of the linear spring-dashpot (validation.md).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "granwave/contact/laws.hpp"
 #include "two_body.hpp"
 
@@ -42,12 +44,14 @@ CollisionResult collide(const LinearFrictionless& law, double dt) {
 
 TEST(LinearCollision, ElasticDurationMatchesValidation) {
   const CollisionResult r = collide(LinearFrictionless{{1e5, 0.0}, {}}, 2e-9);
+  std::printf("elastic: t_c = %.6e s, r = %.6f\n", r.duration, r.restitution);
   EXPECT_NEAR(r.duration, 2.03327e-5, 2.03327e-5 * 0.002);
   EXPECT_NEAR(r.restitution, 1.0, 1e-4);
 }
 
 TEST(LinearCollision, DampedDurationAndRestitutionMatchValidation) {
   const CollisionResult r = collide(LinearFrictionless{{1e5, 0.1}, {}}, 2e-9);
+  std::printf("gamma_n = 0.1: t_c = %.6e s, r = %.6f\n", r.duration, r.restitution);
   EXPECT_NEAR(r.duration, 2.03936e-5, 2.03936e-5 * 0.002);
   EXPECT_NEAR(r.restitution, 0.7839, 0.7839 * 0.005);
 }

@@ -31,9 +31,14 @@ struct ContactRecord {
 struct PairResults {
   std::vector<double> fx, fy, fz;      // on lo
   std::vector<double> tlo[3], thi[3];  // torques (tangential laws)
+  // Contact state of each item after the last pass; must start as the entries' state
+  // (start_results) so that opening and closing contacts are counted right.
   std::vector<std::uint8_t> touching;
   std::vector<double> energy, nx, ny, nz, lever_lo, lever_hi;  // recording passes
 };
+
+// Sizes `results` for `plan` and takes the items' contact state from the list entries.
+void start_results(const PairPlan& plan, const ContactList& contacts, PairResults& results);
 
 struct ForcePassStats {
   std::int64_t state_changes = 0;  // owned entries whose contact opened or closed
