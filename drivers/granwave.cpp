@@ -2,12 +2,29 @@
 // Under mpirun the bar is split along z over the ranks; one process runs serially.
 #include <mpi.h>
 
+#include <cstdlib>
 #include <memory>
 
 #include "granwave/parallel/mpi_communicator.hpp"
 #include "granwave/run/cli.hpp"
 
+namespace {
+
+// Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips
+// MPI_Init, which would spawn Open MPI's singleton daemon to compete for the cores.
+bool launched_by_mpi() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(name)) return true;
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (!launched_by_mpi()) {
+    granwave::SerialCommunicator serial;
+    return granwave::cli_main(argc, argv, serial);
+  }
   MPI_Init(&argc, &argv);
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
