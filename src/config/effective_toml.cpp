@@ -79,7 +79,10 @@ namespace granwave {
 
 std::string trajectory_toml(const std::string& toml_text) {
   toml::table root = toml::parse(toml_text);
+  // The sampling interval stays: it also sets the default time step.
+  const auto interval = root["output"]["interval"].value<double>();
   root.erase("output");
+  if (interval) root.insert("output", toml::table{{"interval", *interval}});
   if (toml::table* run = root["run"].as_table()) run->erase("duration");
   std::ostringstream text;
   text << root;

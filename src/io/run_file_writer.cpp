@@ -250,9 +250,12 @@ void RunFileWriter::set_flush_interval(double seconds) {
   impl_->flush_interval = std::chrono::duration<double>(seconds);
 }
 
-void RunFileWriter::update_input(const std::string& input_toml) {
+void RunFileWriter::update_header(const RunFileHeader& header) {
   impl_->require_open();
-  h5::write_string_attribute(impl_->file.get(), "input", input_toml);
+  const hid_t root = impl_->file.get();
+  h5::write_string_attribute(root, "granwave_version", header.granwave_version);
+  h5::write_string_attribute(root, "input", header.input_toml);
+  h5::write_int_attribute(root, "mpi_ranks", header.mpi_ranks);
   impl_->flush();
 }
 

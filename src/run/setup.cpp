@@ -72,8 +72,8 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
   out.steps = std::lround(input.run.duration / out.dt);
   if (out.steps < 1) {
     std::ostringstream msg;
-    msg << "run.duration = " << input.run.duration << " s is shorter than one time step (" << out.dt
-        << " s)";
+    msg << "run.duration = " << input.run.duration << " s is less than half a time step (" << out.dt
+        << " s): the run would take no step";
     throw input.error("run.duration", msg.str());
   }
   return out;

@@ -156,7 +156,7 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     snapshots = saved.snapshots_written;
     if (writes) {
       writer = RunFileWriter::reopen(out_path, samples, snapshots);
-      writer->update_input(input_.toml_text);
+      writer->update_header({GRANWAVE_VERSION, input_.toml_text, communicator_.size()});
     }
   } else {
     prepare();
@@ -200,7 +200,8 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     step(record);
     if (!record) continue;
     record_sample(s / per_sample);
-    if (progress) progress(s, steps, elapsed());
+    // Counted from the start of this segment, so that rate and ETA hold after a resume.
+    if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
   }
   wall_seconds_ = elapsed();
   const long steps_run = std::max(0L, steps - first_step + 1);

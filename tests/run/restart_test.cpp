@@ -4,9 +4,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 
 #include "granwave/config/input.hpp"
+#include "granwave/io/checkpoint.hpp"
 #include "granwave/io/run_file.hpp"
 #include "granwave/run/simulation.hpp"
 
@@ -58,6 +60,21 @@ TEST_F(Restart, ExtendingAFinishedRunIsBitwiseIdentical) {
   run(short_frictional_run(dir_ / "pieces.h5", 1.1e-4), false);
   run(short_frictional_run(dir_ / "pieces.h5", 2e-4), true);
   expect_same_signals(dir_ / "whole.h5", dir_ / "pieces.h5");
+  // The final states too, contact history included, to the bit.
+  const CheckpointRecord a = read_checkpoint((dir_ / "whole.h5").string());
+  const CheckpointRecord b = read_checkpoint((dir_ / "pieces.h5").string());
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(a.id, b.id);
+  for (auto member :
+       {&CheckpointRecord::position, &CheckpointRecord::velocity,
+        &CheckpointRecord::angular_velocity, &CheckpointRecord::force, &CheckpointRecord::torque,
+        &CheckpointRecord::rotation, &CheckpointRecord::shift, &CheckpointRecord::history}) {
+    const auto &x = a.*member, &y = b.*member;
+    ASSERT_EQ(x.size(), y.size());
+    EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(double)));
+  }
+  EXPECT_EQ(a.partner_id, b.partner_id);
+  EXPECT_EQ(a.touching, b.touching);
 }
 
 TEST_F(Restart, ResumingACrashedRunIsBitwiseIdentical) {

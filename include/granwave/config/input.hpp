@@ -131,8 +131,9 @@ struct Input {
 Input load_input(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // The part of an input's TOML text (as stored in a run file) that fixes the trajectory:
-// everything but [output] and run.duration. Two runs whose texts agree here produce the
-// same bits, so one may continue the other.
+// everything but run.duration and [output] other than output.interval (which also sets
+// the default time step). Two runs whose texts agree here produce the same bits, so one
+// may continue the other.
 std::string trajectory_toml(const std::string& toml_text);
 
 }  // namespace granwave

@@ -1,9 +1,9 @@
 #pragma once
 // Full contact (Verlet) list in CSR form: every owned particle lists all its partners,
 // sorted by partner global id. Each pair therefore appears on both sides, and each side
-// keeps its own copy of the pair's history, seen from its side (the two copies are exact
-// negatives of each other). The forces on a particle are a sum in a fixed order that does
-// not depend on the decomposition.
+// keeps a copy of the pair's history, seen from the pair's lower-id particle (the force
+// pass keeps the copies equal, integrate/pair_plan.hpp). The forces on a particle are a
+// sum in a fixed order that does not depend on the decomposition.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -14,12 +14,17 @@ struct Box {
   double length(int d) const { return hi[d] - lo[d]; }
 
   // Offset to add to d_raw = r_i - r_j so that the pair uses its nearest image: whole
-  // multiples of the box length, and exactly the negative of the offset j sees (nearbyint
-  // is odd), so both partners of a pair see the same geometry to the bit.
+  // multiples of the box length, and the negative of the offset j sees (nearbyint is odd;
+  // both use +0.0 for no image), so both partners of a pair see the same geometry.
   Vec3 minimum_image_shift(const Vec3& d_raw) const {
     Vec3 s;
     for (int d = 0; d < 3; ++d)
-      if (periodic[d]) s[d] = -length(d) * std::nearbyint(d_raw[d] / length(d));
+      if (periodic[d]) {
+        const double images = std::nearbyint(d_raw[d] / length(d));
+        // +0.0 for "no image" whatever the sign of d_raw, so the stored offsets do not
+        // depend on where a particle stood at the last rebuild.
+        s[d] = images == 0.0 ? 0.0 : -length(d) * images;
+      }
     return s;
   }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The HDF5 run file of ../shared/spec/interfaces.md ("Run file"), written by one process.
 // Crash safety: the root attribute `complete` is 0 from creation and set to 1 only by
-// finish(), after everything is written; the file is flushed after every append so that a
-// crash leaves a readable but obviously incomplete file.
+// finish(), after everything is written; the file is flushed at least once a second while
+// samples are appended (set_flush_interval) so that a crash leaves a readable but
+// obviously incomplete file.
 
 #include <cstdint>
 #include <memory>
@@ -95,8 +96,8 @@ class RunFileWriter {
   // Stored under /snapshots/NNNNNN; also rewrites the XDMF sidecar (path + ".xdmf").
   void write_snapshot(const SnapshotRecord& snapshot);
   void write_perf(const PerfRecord& perf);
-  // Replaces the root `input` attribute (a resumed run records the input it ran with).
-  void update_input(const std::string& input_toml);
+  // Replaces the root attributes (a resumed run records its input, version and ranks).
+  void update_header(const RunFileHeader& header);
   // Sets complete = 1 and closes the file. Without it the file stays complete = 0.
   void finish();
 
