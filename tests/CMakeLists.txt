@@ -50,3 +50,14 @@ foreach(ranks 1 2 3 4)
     LABELS mpi TIMEOUT 600 PROCESSORS ${ranks}
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endforeach()
+
+# The same at the level of the run file a user gets, for a frictional S wave.
+foreach(ranks 2 3 4)
+  add_test(NAME run_file_bitwise_${ranks}_ranks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/run_file_ranks.sh $<TARGET_FILE:granwave>
+                   ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml ${ranks}
+                   ${CMAKE_CURRENT_BINARY_DIR}/run_file_ranks)
+  set_tests_properties(run_file_bitwise_${ranks}_ranks PROPERTIES
+    LABELS mpi TIMEOUT 300 PROCESSORS ${ranks} RESOURCE_LOCK run_file_ranks
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()

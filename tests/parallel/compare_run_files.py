@@ -1,0 +1,41 @@
+#!/usr/bin/python3
+"""Exits 0 when two granwave run files hold bitwise identical /signals and /packing."""
+import sys
+
+import h5py
+import numpy as np
+
+
+def datasets(group, prefix=""):
+    for name, item in group.items():
+        path = f"{prefix}/{name}"
+        if isinstance(item, h5py.Group):
+            yield from datasets(item, path)
+        else:
+            yield path, item[()]
+
+
+def main(a_path, b_path):
+    with h5py.File(a_path, "r") as a, h5py.File(b_path, "r") as b:
+        if int(a.attrs["complete"]) != 1 or int(b.attrs["complete"]) != 1:
+            print("incomplete run file")
+            return 1
+        differences = 0
+        for group in ("signals", "packing"):
+            left = dict(datasets(a[group], "/" + group))
+            right = dict(datasets(b[group], "/" + group))
+            if left.keys() != right.keys():
+                print(f"{group}: different datasets")
+                return 1
+            for path, value in left.items():
+                other = right[path]
+                same = value.shape == other.shape and value.tobytes() == other.tobytes()
+                if not same:
+                    print(f"differs: {path}")
+                    differences += 1
+        print(f"{b_path} ({b.attrs['mpi_ranks']} ranks) vs {a_path}: {differences} datasets differ")
+        return 1 if differences else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))
