@@ -27,6 +27,18 @@ void ContactList::add_partner(std::uint32_t partner_index, GlobalId partner_gid,
   history.resize(history.size() + history_size_, 0.0);
 }
 
+void ContactList::add_saved_partner(GlobalId partner_gid, const Vec3& s, std::uint8_t state,
+                                    const double* saved_history) {
+  add_partner(0, partner_gid, s);
+  touching.back() = state;
+  std::copy_n(saved_history, history_size_, history.end() - history_size_);
+}
+
+void ContactList::add_saved_partner_from(const ContactList& from, std::size_t k) {
+  add_saved_partner(from.partner_id[k], {from.shift[0][k], from.shift[1][k], from.shift[2][k]},
+                    from.touching[k], from.history.data() + k * from.history_size_);
+}
+
 void ContactList::close_owner() {
   const std::size_t k = owner_id.size();
   if (k >= pending_owners_.size()) throw std::logic_error("ContactList: too many owners");

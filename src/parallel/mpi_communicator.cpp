@@ -35,16 +35,12 @@ void MpiCommunicator::distribute(ParticleStore& particles, ContactList* contacts
     std::vector<GlobalId> owners(particles.id.begin(), particles.id.end());
     std::sort(owners.begin(), owners.end());
     kept.reset(owners);
-    const int h = contacts->history_size();
     std::size_t o = 0;
     for (GlobalId owner : owners) {
       while (o < contacts->n_owners() && contacts->owner_id[o] < owner) ++o;
       if (o < contacts->n_owners() && contacts->owner_id[o] == owner)
         for (std::size_t k = contacts->begin(o); k < contacts->end(o); ++k) {
-          kept.add_partner(0, contacts->partner_id[k],
-                           {contacts->shift[0][k], contacts->shift[1][k], contacts->shift[2][k]});
-          kept.touching.back() = contacts->touching[k];
-          std::copy_n(contacts->history.begin() + k * h, h, kept.history.end() - h);
+          kept.add_saved_partner_from(*contacts, k);
         }
       kept.close_owner();
     }

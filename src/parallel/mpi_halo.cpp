@@ -88,10 +88,7 @@ void MpiCommunicator::migrate(ParticleStore& p, ContactList& contacts) {
     const auto it = owner_of_id.find(p.id[i]);
     if (it != owner_of_id.end())
       for (std::size_t k = contacts.begin(it->second); k < contacts.end(it->second); ++k) {
-        carried.add_partner(0, contacts.partner_id[k],
-                            {contacts.shift[0][k], contacts.shift[1][k], contacts.shift[2][k]});
-        carried.touching.back() = contacts.touching[k];
-        std::copy_n(contacts.history.begin() + k * h, h, carried.history.end() - h);
+        carried.add_saved_partner_from(contacts, k);
       }
     carried.close_owner();
   }
@@ -99,9 +96,8 @@ void MpiCommunicator::migrate(ParticleStore& p, ContactList& contacts) {
   for (std::size_t k = 0; k < arrivals; ++k) {
     for (std::int64_t e = 0; e < in_ints[kInts * k + 3]; ++e, ++entry) {
       const double* v = in_values.data() + entry * entry_doubles;
-      carried.add_partner(0, in_keys[2 * entry], {v[0], v[1], v[2]});
-      carried.touching.back() = static_cast<std::uint8_t>(in_keys[2 * entry + 1]);
-      std::copy_n(v + 3, h, carried.history.end() - h);
+      carried.add_saved_partner(in_keys[2 * entry], {v[0], v[1], v[2]},
+                                static_cast<std::uint8_t>(in_keys[2 * entry + 1]), v + 3);
     }
     carried.close_owner();
   }

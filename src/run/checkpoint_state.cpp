@@ -102,10 +102,9 @@ void Simulation::restore(const CheckpointRecord& record) {
   std::size_t k = 0;
   for (GlobalId owner : owners) {
     for (; k < c.owner_id.size() && c.owner_id[k] == owner; ++k) {
-      saved.add_partner(0, c.partner_id[k],
-                        {c.shift[3 * k], c.shift[3 * k + 1], c.shift[3 * k + 2]});
-      saved.touching.back() = c.touching[k];
-      std::copy_n(c.history.begin() + k * h, h, saved.history.end() - h);
+      saved.add_saved_partner(c.partner_id[k],
+                              {c.shift[3 * k], c.shift[3 * k + 1], c.shift[3 * k + 2]},
+                              c.touching[k], c.history.data() + k * h);
     }
     saved.close_owner();
   }

@@ -11,16 +11,6 @@
 namespace granwave {
 namespace {
 
-double wave_energy_drift(const test::WaveRecord& r) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t k = 0; k < r.ekin.size(); ++k) {
-    const double e = r.ekin[k] + (r.epot[k] - r.epot[0]);
-    lo = std::min(lo, e);
-    hi = std::max(hi, e);
-  }
-  return (hi - lo) / r.ekin[0];
-}
-
 struct FrictionalCase {
   const char* input;
   int field;
@@ -36,9 +26,9 @@ TEST_P(FrictionalFcc, SpeedScalesWithTangentialStiffness) {
   const test::WaveRecord run = test::run_wave(c.input, c.field);
   const double speed = run.first_lobe_speed(10, 150);
   std::printf("%s: first-lobe speed %.2f m/s, expected %.2f m/s, energy drift %.2e\n", c.input,
-              speed, expected, wave_energy_drift(run));
+              speed, expected, test::wave_energy_drift(run));
   EXPECT_NEAR(speed, expected, 0.02 * expected);
-  EXPECT_LT(wave_energy_drift(run), 1e-3);
+  EXPECT_LT(test::wave_energy_drift(run), 1e-3);
 }
 
 INSTANTIATE_TEST_SUITE_P(KtOverKn02, FrictionalFcc,

@@ -19,26 +19,15 @@ TEST(FrictionlessFcc, StiffnessTensorRatiosAndSpeeds) {
   EXPECT_NEAR(v.s, 154.51, 154.51 * 1e-3);
 }
 
-// Wave energy E_kin + E_pot - E_pot(t=0) relative to its initial value (all kinetic).
-double wave_energy_drift(const test::WaveRecord& r) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t k = 0; k < r.ekin.size(); ++k) {
-    const double e = r.ekin[k] + (r.epot[k] - r.epot[0]);
-    lo = std::min(lo, e);
-    hi = std::max(hi, e);
-  }
-  return (hi - lo) / r.ekin[0];
-}
-
 TEST(FrictionlessFcc, PWaveTimeOfFlightAndEnergy) {
   const test::ContinuumSpeeds v = test::continuum_speeds("fcc_p_wave.toml");
   const test::WaveRecord run = test::run_wave("fcc_p_wave.toml", kVx + 2);
   const double speed = run.first_lobe_speed(10, 150);
   RecordProperty("p_speed", std::to_string(speed));
   std::printf("P wave: first-lobe speed %.2f m/s, V_pz %.2f m/s, energy drift %.2e\n", speed, v.p,
-              wave_energy_drift(run));
+              test::wave_energy_drift(run));
   EXPECT_NEAR(speed, v.p, 0.02 * v.p);
-  EXPECT_LT(wave_energy_drift(run), 1e-3);
+  EXPECT_LT(test::wave_energy_drift(run), 1e-3);
 }
 
 TEST(FrictionlessFcc, SWaveTimeOfFlightAndEnergy) {
@@ -46,9 +35,9 @@ TEST(FrictionlessFcc, SWaveTimeOfFlightAndEnergy) {
   const test::WaveRecord run = test::run_wave("fcc_s_wave.toml", kVx);
   const double speed = run.first_lobe_speed(10, 150);
   std::printf("S wave: first-lobe speed %.2f m/s, V_sz %.2f m/s, energy drift %.2e\n", speed, v.s,
-              wave_energy_drift(run));
+              test::wave_energy_drift(run));
   EXPECT_NEAR(speed, v.s, 0.02 * v.s);
-  EXPECT_LT(wave_energy_drift(run), 1e-3);
+  EXPECT_LT(test::wave_energy_drift(run), 1e-3);
 }
 
 }  // namespace

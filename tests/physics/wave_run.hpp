@@ -62,6 +62,18 @@ inline WaveRecord run_wave(const std::string& input, int field_index,
   return out;
 }
 
+// Wave energy E_kin + E_pot - E_pot(t=0): its spread over the run relative to its
+// initial value (all kinetic, from the pulse).
+inline double wave_energy_drift(const WaveRecord& r) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t k = 0; k < r.ekin.size(); ++k) {
+    const double e = r.ekin[k] + (r.epot[k] - r.epot[0]);
+    lo = std::min(lo, e);
+    hi = std::max(hi, e);
+  }
+  return (hi - lo) / r.ekin[0];
+}
+
 // Continuum speeds from the stiffness tensor of the bar's own contact network, made
 // periodic along z so that every particle has its 12 contacts.
 struct ContinuumSpeeds {

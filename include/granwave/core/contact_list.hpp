@@ -30,6 +30,12 @@ class ContactList {
   // partners in increasing partner id. `shift` is the periodic-image offset seen from the
   // owner: d = (r_owner - r_partner) + shift.
   void add_partner(std::uint32_t partner_index, GlobalId partner_gid, const Vec3& shift);
+  // Appends a partner known only by id (partner index 0 until the next neighbour build)
+  // with its contact state and history: entries that travel (migration, restarts).
+  void add_saved_partner(GlobalId partner_gid, const Vec3& shift, std::uint8_t touching_state,
+                         const double* saved_history);
+  // The same, copying entry k of `from`.
+  void add_saved_partner_from(const ContactList& from, std::size_t k);
   // Closes the current owner's range; call once per owner, in order.
   void close_owner();
 
