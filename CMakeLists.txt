@@ -40,3 +40,10 @@ if(GRANWAVE_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+# Benchmarks (docs/performance.md): built when Google Benchmark is there, never run by ctest.
+find_package(benchmark QUIET)
+option(GRANWAVE_BUILD_BENCHMARKS "Build the benchmarks" ${benchmark_FOUND})
+if(GRANWAVE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
