@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The Google Benchmark kernels (benchmarks/bench_kernels.cpp) with repetitions; prints
-# the median of each case (docs/performance.md, "Kernel benchmarks").
+# the median of each case (docs/performance.md, "Kernel benchmarks"). Repetitions of
+# all cases are run in random interleaved order, so that a slow spell of the shared
+# machine spreads over the cases instead of hitting one.
 #
 #   scripts/bench_kernels.sh [--build DIR] [REPETITIONS] [extra --benchmark_* flags]
 # Also writes the full results as JSON to $KERNELS_JSON (default
@@ -27,6 +29,7 @@ fi
 echo "granwave commit: $COMMIT; binary $FROZEN"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc --all) cores; $(date -Iseconds); load $(cut -d' ' -f1-3 /proc/loadavg)"
 GRANWAVE_INPUTS="$ROOT/inputs" "$FROZEN" --benchmark_repetitions="$REPS" \
+  --benchmark_enable_random_interleaving=true \
   --benchmark_report_aggregates_only=true --benchmark_display_aggregates_only=true \
   --benchmark_out="$KERNELS_JSON" --benchmark_out_format=json "$@" \
   | grep -E '^(Benchmark|---|BM_.*_median)|Run on|Load'

@@ -45,15 +45,31 @@ CASES = {
 LOOP_RE = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
+def cpu_busy_seconds():
+    """CPU seconds spent busy on all cores since boot (/proc/stat)."""
+    with open("/proc/stat") as f:
+        v = [int(x) for x in f.readline().split()[1:]]
+    return (sum(v) - v[3] - v[4]) / os.sysconf("SC_CLK_TCK")
+
+
+LAST = {"others_cores": 0.0}
+
+
 def sh(cmd, log_path, env=None):
-    t0 = time.monotonic()
+    """Runs cmd; also records in LAST["others_cores"] how many cores other work kept busy
+    on average meanwhile (all busy CPU time minus our children's, over the wall time)."""
+    t0, b0, c0 = time.monotonic(), cpu_busy_seconds(), os.times()
     with open(log_path, "w") as log:
         proc = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
+    wall = time.monotonic() - t0
+    c1 = os.times()
+    ours = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    LAST["others_cores"] = max(0.0, (cpu_busy_seconds() - b0 - ours) / max(wall, 1e-9))
     if proc.returncode != 0:
         with open(log_path) as log:
             tail = "".join(log.readlines()[-20:])
         raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}), log {log_path}:\n{tail}")
-    return time.monotonic() - t0
+    return wall
 
 
 def loadavg():
@@ -75,7 +91,26 @@ def busy_cores(seconds=1.0):
     return ncpu * (b1 - b0) / max(1, t1 - t0)
 
 
-QUIET = {"threshold": None, "timeout": 0.0}
+QUIET = {"threshold": None, "timeout": 0.0, "max_others": None, "retries": 0}
+
+
+def measured_pair(run_a, run_b, label):
+    """Runs a then b (each after wait_quiet); with --max-others, repeats the pair (up to
+    --retries times) while other work kept more cores busy than that during either run.
+    Returns (a, b, rejected attempts)."""
+    rejected = []
+    for attempt in range(1 + QUIET["retries"]):
+        wait_quiet()
+        a = run_a()
+        wait_quiet()
+        b = run_b()
+        worst = max(a["others_cores"], b["others_cores"])
+        if QUIET["max_others"] is None or worst <= QUIET["max_others"]:
+            return a, b, rejected
+        rejected.append({"a": a, "b": b})
+        print(f"    ({label}: other work kept {worst:.2f} cores busy meanwhile; "
+              f"{'repeating' if attempt < QUIET['retries'] else 'keeping'} the pair)", flush=True)
+    return a, b, rejected
 
 
 def wait_quiet():
@@ -115,6 +150,7 @@ def granwave_run(args, input_path, out, log, overrides=(), ranks=None):
     with h5py.File(out, "r") as f:
         perf = {k: float(v) for k, v in f["perf"].attrs.items()}
     perf["printed_particle_steps_per_second"] = float(m.group(1)) if m else None
+    perf["others_cores"] = LAST["others_cores"]
     return perf
 
 
@@ -170,7 +206,7 @@ def lammps_run(args, data, par, workdir, tag, ranks=None, record=True):
         raise RuntimeError(f"no 'Loop time' line in {log}")
     loop, procs, steps, atoms = float(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))
     return {"loop_seconds": loop, "procs": procs, "steps": steps, "atoms": atoms,
-            "particle_steps_per_second": atoms * steps / loop}
+            "particle_steps_per_second": atoms * steps / loop, "others_cores": LAST["others_cores"]}
 
 
 # ---------------------------------------------------------------- reporting
@@ -196,17 +232,20 @@ def single_core(args, results):
         data, par, atoms = setups[name]
         print(f"{name}: {atoms} particles, {par['nsteps']} steps, LAMMPS {par['pair']} "
               f"kn={par['kn']} kt={par['kt']} xmu={par['xmu']} skin={par['skin']}")
-    runs = {name: {"granwave": [], "lammps": [], "busy_cores_before": []} for name in args.cases}
+    runs = {name: {"granwave": [], "lammps": [], "others_cores": [], "rejected": []}
+            for name in args.cases}
     for rep in range(args.reps):
         for name in args.cases:
             case = CASES[name]
             data, par, _ = setups[name]
             out = os.path.join(args.workdir, f"gw_{name}.h5")
-            runs[name]["busy_cores_before"].append(wait_quiet())
-            g = granwave_run(args, os.path.join(ROOT, case["input"]), out,
-                             os.path.join(args.workdir, f"gw_{name}_{rep}.log"))
-            runs[name]["busy_cores_before"].append(wait_quiet())
-            l = lammps_run(args, data, par, args.workdir, f"lmp_{name}_{rep}")
+            g, l, rej = measured_pair(
+                lambda: granwave_run(args, os.path.join(ROOT, case["input"]), out,
+                                     os.path.join(args.workdir, f"gw_{name}_{rep}.log")),
+                lambda: lammps_run(args, data, par, args.workdir, f"lmp_{name}_{rep}"),
+                f"{name} rep {rep}")
+            runs[name]["others_cores"].append([g["others_cores"], l["others_cores"]])
+            runs[name]["rejected"].extend(rej)
             if int(g["steps"]) != l["steps"] or int(g["particles"]) != l["atoms"]:
                 raise RuntimeError(f"{name}: granwave {g['steps']} steps x {g['particles']} "
                                    f"vs LAMMPS {l['steps']} x {l['atoms']}")
@@ -214,7 +253,8 @@ def single_core(args, results):
             runs[name]["lammps"].append(l["particle_steps_per_second"])
             print(f"  rep {rep}: {name:12s} granwave {fmt(g['particle_steps_per_second'])}  "
                   f"LAMMPS {fmt(l['particle_steps_per_second'])}  (wall {g['wall_seconds']:.2f} s "
-                  f"/ loop {l['loop_seconds']:.2f} s)", flush=True)
+                  f"/ loop {l['loop_seconds']:.2f} s; others {g['others_cores']:.2f}/"
+                  f"{l['others_cores']:.2f} cores)", flush=True)
     print()
     print("| case | granwave median [p-steps/s] | LAMMPS median [p-steps/s] | ratio of medians "
           "| median of paired ratios (min-max) |")
@@ -236,17 +276,23 @@ def mpi_scaling(args, results):
     print(f"== granwave 8x8x800 frictionless, mpirun -n 1 vs -n 2, {args.mpi_reps} repetitions, "
           f"run.duration={args.mpi_duration} ==")
     out = os.path.join(args.workdir, "gw_mpi.h5")
-    runs = {"granwave_1": [], "granwave_2": [], "wall_1": [], "wall_2": [], "busy_cores_before": []}
+    runs = {"granwave_1": [], "granwave_2": [], "wall_1": [], "wall_2": [], "others_cores": [],
+            "rejected": []}
     for rep in range(args.mpi_reps):
-        for n in (1, 2):
-            runs["busy_cores_before"].append(wait_quiet())
-            g = granwave_run(args, inp, out, os.path.join(args.workdir, f"gw_mpi{n}_{rep}.log"),
-                             overrides=ov, ranks=n)
+        pair = measured_pair(
+            *[(lambda n=n: granwave_run(args, inp, out,
+                                        os.path.join(args.workdir, f"gw_mpi{n}_{rep}.log"),
+                                        overrides=ov, ranks=n)) for n in (1, 2)],
+            f"granwave 8x8x800 rep {rep}")
+        runs["rejected"].extend(pair[2])
+        for n, g in zip((1, 2), pair[:2]):
             runs[f"granwave_{n}"].append(g["particle_steps_per_second"])
             runs[f"wall_{n}"].append(g["wall_seconds"])
+            runs["others_cores"].append(g["others_cores"])
             print(f"  rep {rep}: {n} rank(s) {fmt(g['particle_steps_per_second'])} p-steps/s "
                   f"(wall {g['wall_seconds']:.1f} s, {int(g['steps'])} steps, "
-                  f"{int(g['particles'])} particles)", flush=True)
+                  f"{int(g['particles'])} particles; others {g['others_cores']:.2f} cores)",
+                  flush=True)
     g1, g2 = med(runs["granwave_1"]), med(runs["granwave_2"])
     pairs = [b / a for a, b in zip(runs["granwave_1"], runs["granwave_2"])]
     runs.update(median_1=g1, median_2=g2, speedup=g2 / g1, paired_speedups=pairs,
@@ -260,12 +306,17 @@ def mpi_scaling(args, results):
               f"{par['nsteps']} steps ==")
         runs["lammps_1"], runs["lammps_2"] = [], []
         for rep in range(args.mpi_reps):
-            for n in (1, 2):
-                runs["busy_cores_before"].append(wait_quiet())
-                l = lammps_run(args, data, par, args.workdir, f"lmp_mpi{n}_{rep}", ranks=n)
+            pair = measured_pair(
+                *[(lambda n=n: lammps_run(args, data, par, args.workdir, f"lmp_mpi{n}_{rep}",
+                                          ranks=n)) for n in (1, 2)],
+                f"LAMMPS 8x8x800 rep {rep}")
+            runs["rejected"].extend(pair[2])
+            for n, l in zip((1, 2), pair[:2]):
                 runs[f"lammps_{n}"].append(l["particle_steps_per_second"])
+                runs["others_cores"].append(l["others_cores"])
                 print(f"  rep {rep}: {n} rank(s) {fmt(l['particle_steps_per_second'])} p-steps/s "
-                      f"(loop {l['loop_seconds']:.1f} s)", flush=True)
+                      f"(loop {l['loop_seconds']:.1f} s; others {l['others_cores']:.2f} cores)",
+                      flush=True)
         l1, l2 = med(runs["lammps_1"]), med(runs["lammps_2"])
         pairs = [b / a for a, b in zip(runs["lammps_1"], runs["lammps_2"])]
         runs.update(lammps_median_1=l1, lammps_median_2=l2, lammps_speedup=l2 / l1,
@@ -311,11 +362,17 @@ def phases(args, results):
     for rep in range(args.phase_reps):
         for name, n, extra in PHASE_CONFIGS:
             inp = CASES["frictional" if name.startswith("kt02") else "frictionless"]["input"]
-            wait_quiet()
             log = os.path.join(args.workdir, f"phases_{name}_{rep}.log")
-            sh(mpirun(n) + [args.phases, os.path.join(ROOT, inp)] + extra, log)
+            for attempt in range(1 + QUIET["retries"]):
+                wait_quiet()
+                sh(mpirun(n) + [args.phases, os.path.join(ROOT, inp)] + extra, log)
+                if QUIET["max_others"] is None or LAST["others_cores"] <= QUIET["max_others"]:
+                    break
+                print(f"    ({name}: other work kept {LAST['others_cores']:.2f} cores busy; "
+                      f"{'repeating' if attempt < QUIET['retries'] else 'keeping it'})", flush=True)
             with open(log) as f:
                 raw[name].append(json.loads([ln for ln in f if ln.startswith("{")][-1]))
+            raw[name][-1]["others_cores"] = LAST["others_cores"]
         wait_quiet()
         log = os.path.join(args.workdir, f"collectives_{rep}.log")
         sh(mpirun(2) + [args.phases, "--collectives", "200,800,2000,20000"], log)
@@ -371,8 +428,12 @@ def main():
     ap.add_argument("--quiet-below", type=float, default=None,
                     help="before each run wait until other work keeps fewer cores busy")
     ap.add_argument("--quiet-timeout", type=float, default=120.0)
+    ap.add_argument("--max-others", type=float, default=None,
+                    help="repeat a measurement if other work kept more cores busy meanwhile")
+    ap.add_argument("--retries", type=int, default=3)
     args = ap.parse_args()
-    QUIET.update(threshold=args.quiet_below, timeout=args.quiet_timeout)
+    QUIET.update(threshold=args.quiet_below, timeout=args.quiet_timeout,
+                 max_others=args.max_others, retries=args.retries)
     args.cases = [c for c in args.cases.split(",") if c]
     for c in args.cases:
         if c not in CASES:

@@ -10,9 +10,11 @@
 #
 #   scripts/bench_vs_lammps.sh [--build DIR] [--workdir DIR] [bench_vs_lammps.py options]
 #   e.g. scripts/bench_vs_lammps.sh --reps 5 --mpi-reps 3 --lammps-mpi
-# Default options: --reps 5 --mpi --quiet-below 0.3 --phases <bench_mpi_phases>; any option replaces
-# the defaults (then pass --mpi / --phases yourself; the frozen bench_mpi_phases is
-# $FROZEN/bench_mpi_phases, available to the options as @PHASES@).
+# Default options: --reps 5 --mpi --quiet-below 0.3 --max-others 0.1 --phases
+# <bench_mpi_phases>. Any option given replaces all the defaults (then pass --mpi and
+# --phases yourself; the frozen bench_mpi_phases is available to the options as @PHASES@).
+# --quiet-below: wait before each run until other work keeps fewer cores busy;
+# --max-others: repeat a measurement (pair) if other work was busy meanwhile.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="$ROOT/build"
@@ -36,7 +38,7 @@ if [[ -x "$BUILD/bin/bench_mpi_phases" ]]; then
   HAVE_PHASES=1
 fi
 if [[ ${#ARGS[@]} -eq 0 ]]; then
-  ARGS=(--reps 5 --mpi --quiet-below 0.3)
+  ARGS=(--reps 5 --mpi --quiet-below 0.3 --max-others 0.1)
   [[ $HAVE_PHASES == 1 ]] && ARGS+=(--phases "$FROZEN/bench_mpi_phases")
 else
   for i in "${!ARGS[@]}"; do ARGS[$i]="${ARGS[$i]//@PHASES@/$FROZEN/bench_mpi_phases}"; done
@@ -45,18 +47,11 @@ fi
 # Open MPI refuses root without these; LAMMPS's OpenMP styles must not take the 2nd core.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 
-SRC="$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$BUILD/CMakeCache.txt" 2>/dev/null || true)"
-if [[ -n "$SRC" ]] && git -C "$SRC" rev-parse --git-dir > /dev/null 2>&1; then
-  COMMIT="$(git -C "$SRC" log -1 --format='%h %ad' --date=iso)"
-  [[ -z "$(git -C "$SRC" status --porcelain -- src include drivers CMakeLists.txt)" ]] ||
-    COMMIT+=" (working tree differs in src/, include/, drivers/ or CMakeLists.txt)"
-else
-  COMMIT="unknown: $BUILD was configured from ${SRC:-?}, not a git checkout"
-  [[ -f "$SRC/.bench-commit" ]] && COMMIT="$(cat "$SRC/.bench-commit") (export in $SRC)"
-fi
+source "$ROOT/scripts/bench_common.sh"
+describe_build "$BUILD"
 echo "granwave commit: $COMMIT"
 echo "binaries frozen in $FROZEN (from $BUILD/bin); work directory $WORKDIR"
-echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc --all) cores; $(date -Iseconds); load $(cut -d' ' -f1-3 /proc/loadavg)"
+machine_line
 echo "LAMMPS: $(/usr/bin/lmp -h | sed -n '2p' | sed 's/^ *//')"
 echo
 exec /usr/bin/python3 "$ROOT/scripts/bench_vs_lammps.py" --granwave "$FROZEN/granwave" \
