@@ -230,10 +230,12 @@ CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
                        "--resume: '" + path + "' has no checkpoint (set output.checkpoint_every)");
   const RunFileContents stored = read_run_file(path);
   if (trajectory_toml(stored.input_toml) != trajectory_toml(input_.toml_text))
-    throw input_.error("output.file",
-                       "--resume: '" + path +
-                           "' was made from a different input; only run.duration and [output] "
-                           "may change");
+    throw input_.error(
+        "output.file",
+        "--resume: '" + path +
+            "' was made from a different input; only run.duration and [output] other than "
+            "output.interval "
+            "may change");
   CheckpointRecord saved = read_checkpoint(path);
   if (saved.step > time_step_.steps)
     throw input_.error("run.duration", "--resume: the checkpoint is already past run.duration");
