@@ -108,6 +108,15 @@ TEST_F(Restart, RefusesAnotherTrajectory) {
   SerialCommunicator comm;
   Simulation sim(other, comm);
   EXPECT_THROW(sim.run(other.output.file, {}, true), InputError);
+  // The sampling interval fixes the default time step: it may not change either.
+  Input resampled = short_frictional_run(dir_ / "a.h5", 2e-4);
+  resampled.toml_text =
+      load_input(std::string(GRANWAVE_SOURCE_DIR) + "/inputs/fcc_s_wave_kt02.toml",
+                 {"packing.layers=40", "output.interval=2e-6"})
+          .toml_text;
+  Simulation again(resampled, comm);
+  EXPECT_THROW(again.run(resampled.output.file, {}, true), InputError);
+  // A longer duration and other [output] keys are fine (the extension test runs one).
 }
 
 }  // namespace
