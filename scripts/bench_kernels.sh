@@ -17,20 +17,15 @@ STAMP="$(date +%Y%m%d-%H%M%S)"
 FROZEN="/tmp/bench-kernels-$STAMP"
 KERNELS_JSON="${KERNELS_JSON:-/tmp/granwave-kernels-$STAMP.json}"
 cp "$BUILD/bin/bench_kernels" "$FROZEN"
-SRC="$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$BUILD/CMakeCache.txt" 2>/dev/null || true)"
-if [[ -n "$SRC" ]] && git -C "$SRC" rev-parse --git-dir > /dev/null 2>&1; then
-  COMMIT="$(git -C "$SRC" log -1 --format='%h %ad' --date=iso)"
-  [[ -z "$(git -C "$SRC" status --porcelain -- src include drivers CMakeLists.txt)" ]] ||
-    COMMIT+=" (working tree differs in src/, include/, drivers/ or CMakeLists.txt)"
-else
-  COMMIT="unknown: $BUILD was configured from ${SRC:-?}, not a git checkout"
-  [[ -f "$SRC/.bench-commit" ]] && COMMIT="$(cat "$SRC/.bench-commit") (export in $SRC)"
-fi
+source "$ROOT/scripts/bench_common.sh"
+describe_build "$BUILD"
 echo "granwave commit: $COMMIT; binary $FROZEN"
-echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc --all) cores; $(date -Iseconds); load $(cut -d' ' -f1-3 /proc/loadavg)"
-GRANWAVE_INPUTS="$ROOT/inputs" "$FROZEN" --benchmark_repetitions="$REPS" \
+machine_line
+OUT="$(GRANWAVE_INPUTS="$ROOT/inputs" "$FROZEN" --benchmark_repetitions="$REPS" \
   --benchmark_enable_random_interleaving=true \
   --benchmark_report_aggregates_only=true --benchmark_display_aggregates_only=true \
-  --benchmark_out="$KERNELS_JSON" --benchmark_out_format=json "$@" \
-  | grep -E '^(Benchmark|---|BM_.*_median)|Run on|Load'
+  --benchmark_out="$KERNELS_JSON" --benchmark_out_format=json "$@" 2>&1)"
+grep -E '^(Benchmark|---)|Run on|Load|WARNING' <<< "$OUT"
+# With repetitions, the medians; a single repetition has no aggregates.
+if [[ "$REPS" -gt 1 ]]; then grep -E '^BM_.*_median' <<< "$OUT" | sort; else grep -E '^BM_' <<< "$OUT" | sort; fi
 echo "JSON: $KERNELS_JSON"

@@ -297,8 +297,11 @@ def mpi_scaling(args, results):
     pairs = [b / a for a, b in zip(runs["granwave_1"], runs["granwave_2"])]
     runs.update(median_1=g1, median_2=g2, speedup=g2 / g1, paired_speedups=pairs,
                 paired_speedup_median=med(pairs))
+    best = max(runs["granwave_2"]) / max(runs["granwave_1"])
+    runs["speedup_of_bests"] = best
     print(f"granwave: 1 rank {fmt(g1)}, 2 ranks {fmt(g2)}, speed-up of medians {g2 / g1:.2f}, "
-          f"median of paired speed-ups {med(pairs):.2f} ({min(pairs):.2f}-{max(pairs):.2f})")
+          f"median of paired speed-ups {med(pairs):.2f} ({min(pairs):.2f}-{max(pairs):.2f}), "
+          f"of the best runs {best:.2f}")
     if args.lammps_mpi:
         data, par, atoms = lammps_setup(out, args.workdir, "lmp_mpi")
         par["nsteps"] = str(round(args.lammps_mpi_duration / float(par["dt"])))
@@ -321,8 +324,11 @@ def mpi_scaling(args, results):
         pairs = [b / a for a, b in zip(runs["lammps_1"], runs["lammps_2"])]
         runs.update(lammps_median_1=l1, lammps_median_2=l2, lammps_speedup=l2 / l1,
                     lammps_paired_speedups=pairs, lammps_paired_speedup_median=med(pairs))
+        best = max(runs["lammps_2"]) / max(runs["lammps_1"])
+        runs["lammps_speedup_of_bests"] = best
         print(f"LAMMPS: 1 rank {fmt(l1)}, 2 ranks {fmt(l2)}, speed-up of medians {l2 / l1:.2f}, "
-              f"median of paired speed-ups {med(pairs):.2f} ({min(pairs):.2f}-{max(pairs):.2f})")
+              f"median of paired speed-ups {med(pairs):.2f} ({min(pairs):.2f}-{max(pairs):.2f}), "
+              f"of the best runs {best:.2f}")
     if os.path.exists(out):
         os.remove(out)
     print()
@@ -391,7 +397,8 @@ def phases(args, results):
               f"halo {iso['update_halo'] * 1e6:.2f} us, max_all {iso['max_all'] * 1e6:.2f} us, "
               f"sample {iso['sample'] * 1e6:.1f} us (layer_sums {iso['sample_layer_sums'] * 1e6:.1f} "
               f"us), migrate {iso['migrate_rebuild'] * 1e6:.1f} us, neighbour build "
-              f"{iso['neighbor_build'] * 1e6:.1f} us", flush=True)
+              f"{iso['neighbor_build'] * 1e6:.1f} us; compute max/min rank "
+              f"{m['compute_per_step_max_s'] / m['compute_per_step_min_s']:.2f}", flush=True)
     # Paired (same round) ratios of the step loop, 1 rank against 2.
     for a, b in (("4x4x200_1rank", "4x4x200_2ranks"), ("kt02_4x4x200_1rank", "kt02_4x4x200_2ranks"),
                  ("8x8x800_1rank", "8x8x800_2ranks")):

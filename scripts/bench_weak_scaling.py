@@ -47,7 +47,7 @@ def kernel_medians(path):
 
 
 def find(kernels, prefix):
-    hits = [v for k, v in kernels.items() if k.startswith(prefix)]
+    hits = [v for k, v in kernels.items() if k == prefix or k.startswith(prefix + "/")]
     if not hits:
         raise SystemExit(f"no kernel benchmark {prefix}* in the JSON")
     return hits[0]
@@ -87,8 +87,14 @@ def main():
     write_L_lo = find(k, f"BM_AppendSample/{L}/0")
     write_L_hi = find(k, f"BM_AppendSample/{L}/1")
 
-    # Measured on 2 ranks (per rank: 1600 particles, 100 layers).
-    compute = two["compute_per_step_max_s"]           # everything outside the communicator
+    # Measured on 2 ranks (per rank: 1600 particles, 100 layers). Both ranks do the same
+    # work; on this shared machine one core is at times slower than the other (per-rank
+    # compute differs by up to 1.5x with identical slabs, and 1-rank runs of 3200 particles
+    # take twice the faster rank's time), so the faster rank's compute is the code's cost.
+    # Median over the rounds of the faster rank.
+    compute = statistics.median(r["compute_per_step_min_s"] for r in two["repetitions"])
+    compute_slow = statistics.median(r["compute_per_step_max_s"] for r in two["repetitions"])
+    serial = ph.get("4x4x200_1rank")
     t_force = compute - probe_200 / per_sample        # minus the probe's local work
     iso = two["isolated_per_call_s"]
     halo2 = iso["update_halo"]
@@ -128,21 +134,29 @@ def main():
             reb * (mig_lo + rebuild_local), reb * (mig_hi + rebuild_local))
         return t
 
-    # Reference: the measured 2-rank run of 4x4x200 (same work per rank), step loop plus
-    # its own rank-0 append of 200 layers per sample. Efficiency = reference / T.
+    # Reference: 4x4x200 on 2 ranks (the same work per rank) priced the same way, from
+    # the measured pieces: compute, halo, max_all, and per sample the layer sums (measured
+    # on 2 ranks), sum_all and rank 0's append of 200 layers. Efficiency = reference / T.
     write_200 = find(k, "BM_AppendSample/200/0")
-    ideal = two["seconds_per_step"] + write_200 / per_sample
+    ideal = (compute + halo2 + iso["max_all"]
+             + (iso["sample_layer_sums"] + iso["sample_sum_all"] + write_200) / per_sample)
     print(f"# Weak scaling estimate: 4x4x{L} ({16 * L} particles) on {P} ranks, "
           f"{16 * L // P} particles and {L // P} layers per rank, sample every {per_sample} steps")
     print()
+    if serial:
+        print(f"measured (1 rank, 4x4x200): compute {serial['compute_per_step_max_s'] * 1e6:.1f} "
+              f"us/step for 3200 particles")
     print(f"measured (2 ranks, 4x4x200): step loop {two['seconds_per_step'] * 1e6:.1f} us/step, "
-          f"compute {compute * 1e6:.1f} us/step per rank, of which "
+          f"compute of the faster rank {compute * 1e6:.1f} us/step (slower rank "
+          f"{compute_slow * 1e6:.1f}), of which "
           f"probe local work {probe_200 / per_sample * 1e6:.1f} us/step; update_halo "
           f"{halo2 * 1e6:.2f} us; neighbour builds {builds:.0f} in {steps} steps; "
           f"list build {rebuild_local * 1e3:.2f} ms")
     print(f"measured kernels: probe sample of a 1600-particle slab, L=200 {probe_200 * 1e6:.1f} us, "
           f"L={L} {probe_L * 1e6:.1f} us; rank-0 append L={L}: {write_L_lo * 1e6:.0f} us "
           f"(no flush) - {write_L_hi * 1e6:.0f} us (flush each sample)")
+    print(f"measured layer_sums on 2 ranks (200 layers): {iso['sample_layer_sums'] * 1e6:.1f} us "
+          f"per sample")
     print(f"MPI here (2 ranks): alpha = {a_here * 1e6:.2f} us (Allreduce of one double), "
           f"beta = {b_here / 1e9:.1f} GB/s (Allgatherv slope {small}->{big} layers)")
     print()
