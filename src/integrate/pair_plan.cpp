@@ -9,7 +9,6 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   PairPlan plan;
   const std::size_t entries = list.n_entries(), n_local = p.n_local();
   plan.item_of_entry.assign(entries, 0);
-  plan.owner_is_lo.assign(entries, 0);
   plan.sign.assign(entries, 1.0);
   plan.history_source.resize(entries);
   for (std::size_t k = 0; k < entries; ++k) plan.history_source[k] = static_cast<std::uint32_t>(k);
@@ -19,14 +18,13 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
     for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
       const std::uint32_t j = list.partner[k];
       const bool owner_is_lo = p.id[i] < list.partner_id[k];
-      plan.owner_is_lo[k] = owner_is_lo;
       plan.sign[k] = owner_is_lo ? 1.0 : -1.0;
       if (!owner_is_lo && j < n_local) {
         plan.item_of_entry[k] = kMirror;
         continue;
       }
       plan.item_of_entry[k] = static_cast<std::uint32_t>(plan.lo.size());
-      const double sign = owner_is_lo ? 1.0 : -1.0;  // shift seen from lo, exactly
+      const double sign = plan.sign[k];  // shift seen from lo, exactly
       plan.lo.push_back(owner_is_lo ? static_cast<std::uint32_t>(i) : j);
       plan.hi.push_back(owner_is_lo ? j : static_cast<std::uint32_t>(i));
       plan.sx.push_back(sign * list.shift[0][k]);

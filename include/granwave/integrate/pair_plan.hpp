@@ -22,10 +22,10 @@ struct PairPlan {
   std::vector<double> sx, sy, sz;           // periodic shift for r_lo - r_hi
   std::vector<std::uint32_t> entry;         // list entry holding the history
   std::vector<std::uint8_t> owned_entries;  // entries of owned particles naming the item
-  // Per list entry: its item, and whether the owner is the item's lo particle.
+  // Per list entry: its item, and +1 where the owner is the item's lo particle, -1 where
+  // it is hi.
   std::vector<std::uint32_t> item_of_entry;
-  std::vector<std::uint8_t> owner_is_lo;
-  std::vector<double> sign;  // +1 where the owner is lo, -1 where it is hi
+  std::vector<double> sign;
   // Per list entry that is a mirror: the entry it copies history from (else itself).
   std::vector<std::uint32_t> history_source;
 
