@@ -10,6 +10,12 @@
 
 namespace {
 
+// Every subcommand of the command line; a new one is one line here.
+constexpr granwave::Subcommand kSubcommands[] = {
+    {"run", "INPUT.toml      build, excite, integrate and record a wave run",
+     granwave::run_subcommand},
+};
+
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips
 // MPI_Init, which would spawn Open MPI's singleton daemon to compete for the cores.
 bool launched_by_mpi() {
@@ -23,7 +29,7 @@ bool launched_by_mpi() {
 int main(int argc, char** argv) {
   if (!launched_by_mpi()) {
     granwave::SerialCommunicator serial;
-    return granwave::cli_main(argc, argv, serial);
+    return granwave::cli_main(argc, argv, serial, kSubcommands);
   }
   MPI_Init(&argc, &argv);
   int ranks = 1;
@@ -35,7 +41,7 @@ int main(int argc, char** argv) {
       communicator = std::make_unique<granwave::MpiCommunicator>(MPI_COMM_WORLD);
     else
       communicator = std::make_unique<granwave::SerialCommunicator>();
-    status = granwave::cli_main(argc, argv, *communicator);
+    status = granwave::cli_main(argc, argv, *communicator, kSubcommands);
   }
   MPI_Finalize();
   return status;

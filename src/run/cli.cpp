@@ -1,48 +1,27 @@
 #include "granwave/run/cli.hpp"
 
+#include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <string>
-#include <vector>
 
 #include "granwave/config/input.hpp"
-#include "granwave/domain/communicator.hpp"
-#include "granwave/run/progress.hpp"
-#include "granwave/run/simulation.hpp"
 
 namespace granwave {
 
 namespace {
 
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
+std::string main_help(std::span<const Subcommand> subcommands) {
+  std::string help = "usage: granwave SUBCOMMAND [options]\n\nsubcommands:\n";
+  for (const Subcommand& s : subcommands)
+    help += "  " + std::string(s.name) + " " + s.summary + "\n";
+  help +=
+      "\n`granwave SUBCOMMAND --help` describes each. Exit status: 0 success, 2 bad input or\n"
+      "usage, 1 runtime failure.\n";
+  return help;
+}
 
-const char* kMainHelp =
-    "usage: granwave SUBCOMMAND [options]\n"
-    "\n"
-    "subcommands:\n"
-    "  run INPUT.toml   build, excite, integrate and record a wave run\n"
-    "\n"
-    "`granwave SUBCOMMAND --help` describes each. Exit status: 0 success, 2 bad input or\n"
-    "usage, 1 runtime failure.\n";
-
-const char* kRunHelp =
-    "usage: granwave run INPUT.toml [--out FILE.h5] [--set key=value]... [--resume]\n"
-    "\n"
-    "Builds the packing of INPUT.toml, relaxes it if [relax] asks, excites the wave and\n"
-    "integrates for run.duration, recording per-layer signals to the HDF5 run file.\n"
-    "\n"
-    "  --out FILE.h5      output file (overrides output.file)\n"
-    "  --set key=value    override any input key by its dotted path, value read as TOML\n"
-    "                     (a bare word is a string); repeatable\n"
-    "  --resume           continue the run file from its last checkpoint (written every\n"
-    "                     output.checkpoint_every samples) up to run.duration; the input\n"
-    "                     may differ only in run.duration and [output]\n"
-    "  --help             this text\n";
-
-struct UsageError {
-  std::string message;
-};
+}  // namespace
 
 std::string toml_string(const std::string& s) {
   std::string out = "\"";
@@ -53,104 +32,93 @@ std::string toml_string(const std::string& s) {
   return out + "\"";
 }
 
-struct RunArguments {
-  std::string input;
-  std::vector<std::string> overrides;
-  bool help = false;
-  bool resume = false;
-};
+bool has_flag(const CommonArguments& args, const std::string& flag) {
+  return std::find(args.flags.begin(), args.flags.end(), flag) != args.flags.end();
+}
 
-RunArguments parse_run_arguments(int argc, char** argv) {
-  RunArguments args;
-  std::string out;
+CommonArguments parse_common_arguments(int argc, char** argv,
+                                       std::span<const char* const> extra_flags,
+                                       std::span<const char* const> extra_valued) {
+  CommonArguments args;
+  auto listed = [](std::span<const char* const> names, const std::string& a) {
+    return std::any_of(names.begin(), names.end(), [&](const char* n) { return a == n; });
+  };
   for (int k = 2; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&](const char* option) -> std::string {
-      if (k + 1 >= argc) throw UsageError{std::string(option) + " needs a value"};
+    std::string a = argv[k];
+    std::string inline_value;
+    bool has_inline = false;
+    if (a.rfind("--", 0) == 0) {
+      if (const auto eq = a.find('='); eq != std::string::npos) {
+        inline_value = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        has_inline = true;
+      }
+    }
+    auto value = [&]() -> std::string {
+      if (has_inline) return inline_value;
+      if (k + 1 >= argc) throw UsageError{a + " needs a value"};
       return argv[++k];
     };
+    auto no_value = [&] {
+      if (has_inline) throw UsageError{a + " takes no value"};
+    };
     if (a == "--help" || a == "-h") {
+      no_value();
       args.help = true;
-    } else if (a == "--resume") {
-      args.resume = true;
+    } else if (a == "--json") {
+      no_value();
+      args.json = true;
     } else if (a == "--set") {
-      args.overrides.push_back(value("--set"));
-    } else if (a.rfind("--set=", 0) == 0) {
-      args.overrides.push_back(a.substr(6));
+      args.overrides.push_back(value());
     } else if (a == "--out") {
-      out = value("--out");
-    } else if (a.rfind("--out=", 0) == 0) {
-      out = a.substr(6);
+      args.out = value();
+    } else if (listed(extra_flags, a)) {
+      no_value();
+      args.flags.push_back(a);
+    } else if (listed(extra_valued, a)) {
+      args.valued.emplace_back(a, value());
     } else if (!a.empty() && a[0] == '-') {
-      throw UsageError{"unknown option '" + a + "'"};
-    } else if (args.input.empty()) {
-      args.input = a;
+      throw UsageError{"unknown option '" + std::string(argv[k]) + "'"};
+    } else if (args.file.empty()) {
+      args.file = a;
     } else {
-      throw UsageError{"more than one input file ('" + args.input + "', '" + a + "')"};
+      throw UsageError{"more than one input file ('" + args.file + "', '" + a + "')"};
     }
   }
-  if (!out.empty()) args.overrides.push_back("output.file=" + toml_string(out));
-  if (!args.help && args.input.empty()) throw UsageError{"run needs an INPUT.toml"};
   return args;
 }
 
-int run_subcommand(int argc, char** argv, Communicator& communicator) {
-  const RunArguments args = parse_run_arguments(argc, argv);
-  if (args.help) {
-    if (communicator.rank() == 0) std::fputs(kRunHelp, stdout);
-    return kOk;
-  }
-  const Input input = load_input(args.input, args.overrides);
-  Simulation simulation(input, communicator);
-  const bool talk = communicator.rank() == 0;
-  ProgressLine line(stderr);
-  const long particles = static_cast<long>(simulation.particle_count());
-  Simulation::ProgressFn progress;
-  if (talk && input.output.progress)
-    progress = [&](long step, long steps, double wall) {
-      line.update(step, steps, wall, particles);
-    };
-  simulation.run(input.output.file, progress, args.resume);
-  line.finish();
-  if (talk) {
-    const auto& ts = simulation.time_step();
-    std::printf("granwave: wrote %s (%ld samples, %ld particles, %ld steps of %.4g s)\n",
-                input.output.file.c_str(), ts.steps / ts.steps_per_sample + 1, particles, ts.steps,
-                ts.dt);
-    std::printf("granwave: %.4g particle-steps per second\n", simulation.last_speed());
-  }
-  return kOk;
-}
-
-}  // namespace
-
-int cli_main(int argc, char** argv, Communicator& communicator) {
+int cli_main(int argc, char** argv, Communicator& communicator,
+             std::span<const Subcommand> subcommands) {
   const bool talk = communicator.rank() == 0;
   try {
     if (argc < 2) throw UsageError{"missing SUBCOMMAND"};
     const std::string sub = argv[1];
     if (sub == "--help" || sub == "-h" || sub == "help") {
-      if (talk) std::fputs(kMainHelp, stdout);
-      return kOk;
+      if (talk) std::fputs(main_help(subcommands).c_str(), stdout);
+      return kExitOk;
     }
     if (sub == "--version") {
       if (talk) std::printf("granwave %s\n", GRANWAVE_VERSION);
-      return kOk;
+      return kExitOk;
     }
-    if (sub == "run") return run_subcommand(argc, argv, communicator);
+    for (const Subcommand& s : subcommands)
+      if (sub == s.name) return s.main(argc, argv, communicator);
     throw UsageError{"unknown subcommand '" + sub + "'"};
   } catch (const UsageError& e) {
     // Usage and input are read alike on every rank, so every rank ends here.
-    if (talk) std::fprintf(stderr, "granwave: usage error: %s\n\n%s", e.message.c_str(), kMainHelp);
-    return kBadInput;
+    if (talk)
+      std::fprintf(stderr, "granwave: usage error: %s\n\n%s", e.message.c_str(),
+                   main_help(subcommands).c_str());
+    return kExitBadInput;
   } catch (const InputError& e) {
     if (talk) std::fprintf(stderr, "granwave: input error: %s\n", e.what());
-    return kBadInput;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "granwave: runtime failure (rank %d): %s\n", communicator.rank(),
                  e.what());
-    communicator.abort(kRuntimeFailure);
-    return kRuntimeFailure;
+    communicator.abort(kExitRuntimeFailure);
+    return kExitRuntimeFailure;
   }
 }
 

@@ -1,11 +1,57 @@
 #pragma once
 // The granwave command line (interfaces.md "Command line"). Exit status: 0 success,
 // 2 bad input or usage, 1 runtime failure.
+#include <span>
+#include <string>
+#include <vector>
+
 #include "granwave/domain/communicator.hpp"
 
 namespace granwave {
 
-// Runs on every rank of `communicator`; only rank 0 prints.
-int cli_main(int argc, char** argv, Communicator& communicator);
+inline constexpr int kExitOk = 0, kExitRuntimeFailure = 1, kExitBadInput = 2;
+
+// Thrown for a malformed command line; cli_main prints it with the main help, exit 2.
+struct UsageError {
+  std::string message;
+};
+
+// One subcommand: `main` gets the whole argv (argv[1] is the subcommand's name) and
+// runs on every rank; only rank 0 should print.
+struct Subcommand {
+  const char* name;
+  const char* summary;  // "ARGS   what it does", printed after the name in the main help
+  int (*main)(int argc, char** argv, Communicator& communicator);
+};
+
+// Dispatches argv[1] to the matching subcommand; turns UsageError and InputError into
+// exit status 2 and any other exception into 1 (aborting all ranks).
+int cli_main(int argc, char** argv, Communicator& communicator,
+             std::span<const Subcommand> subcommands);
+
+// The arguments most subcommands share: one positional file, `--set key=value`
+// (repeatable), `--out FILE`, `--json`, `--help`, plus flags and valued options of the
+// subcommand's own. Unknown options are a UsageError.
+struct CommonArguments {
+  std::string file;
+  std::vector<std::string> overrides;
+  std::string out;
+  bool json = false;
+  bool help = false;
+  std::vector<std::string> flags;                           // given flags, as named
+  std::vector<std::pair<std::string, std::string>> valued;  // (option, value)
+};
+
+CommonArguments parse_common_arguments(int argc, char** argv,
+                                       std::span<const char* const> extra_flags = {},
+                                       std::span<const char* const> extra_valued = {});
+
+bool has_flag(const CommonArguments& args, const std::string& flag);
+
+// TOML string literal of `s`, to pass a path as an override value.
+std::string toml_string(const std::string& s);
+
+// The `run` subcommand (src/run/run_command.cpp).
+int run_subcommand(int argc, char** argv, Communicator& communicator);
 
 }  // namespace granwave
