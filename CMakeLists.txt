@@ -12,7 +12,18 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # -ffp-contract=off: no fused multiply-adds, so every build rounds the same way.
 # -fno-math-errno: sqrt needs no errno branch; results are unchanged (IEEE sqrt).
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
+# -fopenmp-simd: honours `#pragma omp simd` (the force pass) without OpenMP threads.
+# -fno-trapping-math: floating-point operations never trap (the default environment), so
+# the branch-free contact kernel may compute both sides of a select; values are unchanged.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -fno-trapping-math
+                    -fopenmp-simd)
+# The force pass vectorises to the widest vectors the build machine has (AVX-512 here).
+# Vector lanes round exactly like scalar code (no contraction, no reassociation), so the
+# results are the same bits either way; turn this off to build for other machines.
+option(GRANWAVE_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+if(GRANWAVE_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

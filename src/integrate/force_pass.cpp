@@ -1,5 +1,7 @@
 #include "granwave/integrate/force_pass.hpp"
 
+#include <stdexcept>
+
 #include "granwave/contact/pair_kernel.hpp"
 
 namespace granwave {
@@ -12,9 +14,24 @@ void ContactRecord::resize(std::size_t n) {
 }
 
 void start_results(const PairPlan& plan, const ContactList& contacts, PairResults& results) {
-  results.touching.resize(plan.items());
-  for (std::size_t w = 0; w < plan.items(); ++w)
+  const std::size_t items = plan.items(), h = static_cast<std::size_t>(contacts.history_size());
+  results.touching.resize(items);
+  results.history.resize(items * h);
+  for (std::size_t w = 0; w < items; ++w) {
     results.touching[w] = contacts.touching[plan.entry[w]];
+    for (std::size_t k = 0; k < h; ++k)
+      results.history[k * items + w] = contacts.history[plan.entry[w] * h + k];
+  }
+}
+
+void store_history(const PairPlan& plan, const PairResults& results, ContactList& contacts) {
+  const std::size_t items = plan.items(), h = static_cast<std::size_t>(contacts.history_size());
+  if (results.history.size() != items * h)
+    throw std::logic_error("store_history: results do not belong to this plan");
+  for (std::size_t w = 0; w < items; ++w)
+    for (std::size_t k = 0; k < h; ++k)
+      contacts.history[plan.entry[w] * h + k] = results.history[k * items + w];
+  sync_mirrors(plan, contacts);
 }
 
 namespace {
@@ -32,11 +49,12 @@ void resize_results(PairResults& r, std::size_t items) {
 }
 
 // Pass 1: every work item once, in canonical orientation. Plain pointers marked restrict:
-// the byte-sized contact flags written here could otherwise alias every column.
+// the byte-sized contact flags written here could otherwise alias every column. The
+// kernel has no branches and the history is item-ordered, so the loop vectorises; lanes
+// compute exactly what the scalar code would (no reassociation, no contraction).
 template <class Law, bool kRecord>
-std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, ContactList& list,
-                            const PairPlan& plan, PairResults& r) {
-  constexpr int kHistory = Law::history_size;
+void evaluate_items(const Law& law, double dt, const ParticleStore& p, const PairPlan& plan,
+                    PairResults& r) {
   const double *__restrict rx = p.r[0].data(), *__restrict ry = p.r[1].data(),
                           *__restrict rz = p.r[2].data();
   const double *__restrict vx = p.v[0].data(), *__restrict vy = p.v[1].data(),
@@ -44,16 +62,26 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, C
   const double *__restrict wx = p.w[0].data(), *__restrict wy = p.w[1].data(),
                           *__restrict wz = p.w[2].data();
   const double* __restrict radius = p.radius.data();
-  const std::uint32_t *__restrict lo = plan.lo.data(), *__restrict hi = plan.hi.data(),
-                                 *__restrict entry = plan.entry.data();
+  const std::uint32_t* __restrict lo = plan.lo.data(), * __restrict hi = plan.hi.data();
   const double *__restrict sx = plan.sx.data(), *__restrict sy = plan.sy.data(),
                           *__restrict sz = plan.sz.data();
-  double* __restrict history = list.history.data();
+  double* __restrict history = r.history.data();
   std::uint8_t* __restrict touching = r.touching.data();
   double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
-  const std::uint8_t* __restrict weight = plan.owned_entries.data();
+  // One named pointer per column: an array of pointers would be reloaded in the loop.
+  const bool spins = Law::TangentialType::is_active;
+  double *__restrict tlo_x = spins ? r.tlo[0].data() : nullptr,
+                    *__restrict tlo_y = spins ? r.tlo[1].data() : nullptr,
+                    *__restrict tlo_z = spins ? r.tlo[2].data() : nullptr,
+                    *__restrict thi_x = spins ? r.thi[0].data() : nullptr,
+                    *__restrict thi_y = spins ? r.thi[1].data() : nullptr,
+                    *__restrict thi_z = spins ? r.thi[2].data() : nullptr;
+  double *__restrict energy = r.energy.data(), *__restrict nx = r.nx.data(),
+                    *__restrict ny = r.ny.data(), *__restrict nz = r.nz.data(),
+                    *__restrict lever_lo = r.lever_lo.data(),
+                    *__restrict lever_hi = r.lever_hi.data();
   const std::size_t items = plan.items();
-  std::int64_t changes = 0;
+#pragma omp simd
   for (std::size_t w = 0; w < items; ++w) {
     const std::size_t a = lo[w], b = hi[w];
     const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
@@ -63,45 +91,46 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, C
                        {vx[b], vy[b], vz[b]},
                        {wx[a], wy[a], wz[a]},
                        {wx[b], wy[b], wz[b]}};
-    const PairOutput c = evaluate_pair(law, in, history + std::size_t{entry[w]} * kHistory, dt);
-    const std::uint8_t now = c.touching ? 1 : 0;
-    changes += weight[w] * (now != touching[w]);  // counted once per owned entry
-    touching[w] = now;
+    const PairOutput c = evaluate_pair(law, in, History{history + w, items}, dt);
+    touching[w] = c.touching ? 1 : 0;
     fx[w] = c.force[0];
     fy[w] = c.force[1];
     fz[w] = c.force[2];
     if constexpr (Law::TangentialType::is_active) {
-      double t_lo[3], t_hi[3];
-      contact_torque(c, c.lever_self, t_lo);
-      contact_torque(c, c.lever_other, t_hi);
-      for (int d = 0; d < 3; ++d) {
-        r.tlo[d][w] = t_lo[d];
-        r.thi[d][w] = t_hi[d];
-      }
+      // contact_torque() for both partners, written out so that c stays in registers.
+      const double n0 = c.normal[0], n1 = c.normal[1], n2 = c.normal[2];
+      const double t0 = c.tangential[0], t1 = c.tangential[1], t2 = c.tangential[2];
+      const double cross[3] = {n1 * t2 - n2 * t1, n2 * t0 - n0 * t2, n0 * t1 - n1 * t0};
+      tlo_x[w] = -c.lever_self * cross[0];
+      tlo_y[w] = -c.lever_self * cross[1];
+      tlo_z[w] = -c.lever_self * cross[2];
+      thi_x[w] = -c.lever_other * cross[0];
+      thi_y[w] = -c.lever_other * cross[1];
+      thi_z[w] = -c.lever_other * cross[2];
     }
     if constexpr (kRecord) {
-      r.energy[w] = c.energy;
-      r.nx[w] = c.normal[0];
-      r.ny[w] = c.normal[1];
-      r.nz[w] = c.normal[2];
-      r.lever_lo[w] = c.lever_self;
-      r.lever_hi[w] = c.lever_other;
+      energy[w] = c.energy;
+      nx[w] = c.normal[0];
+      ny[w] = c.normal[1];
+      nz[w] = c.normal[2];
+      lever_lo[w] = c.lever_self;
+      lever_hi[w] = c.lever_other;
     }
   }
-  return changes;
 }
 
 // Pass 2: each owned particle sums its entries' items in partner-id order; the sign flip
 // for the hi side is exact, so the result is what the particle would compute itself.
 // Items that do not touch carry zero force, so no test is needed.
 template <class Law, bool kRecord>
-void gather(ParticleStore& p, ContactList& list, const PairPlan& plan, const PairResults& r,
-            ContactRecord* record) {
+std::int64_t gather(ParticleStore& p, ContactList& list, const PairPlan& plan, const PairResults& r,
+                    ContactRecord* record) {
   const std::uint32_t* __restrict item = plan.item_of_entry.data();
   const double* __restrict sign = plan.sign.data();
   const std::uint8_t* __restrict now = r.touching.data();
   std::uint8_t* __restrict state = list.touching.data();
   const double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
+  std::int64_t changes = 0;
   for (std::size_t i = 0; i < p.n_local(); ++i) {
     double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
     double energy = 0.0, moment[6] = {0, 0, 0, 0, 0, 0};
@@ -109,6 +138,7 @@ void gather(ParticleStore& p, ContactList& list, const PairPlan& plan, const Pai
     for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
       const std::size_t w = item[k];
       const double s = sign[k];
+      changes += state[k] != now[w];  // each owned entry whose contact opened or closed
       state[k] = now[w];
       force[0] += s * fx[w];
       force[1] += s * fy[w];
@@ -141,15 +171,15 @@ void gather(ParticleStore& p, ContactList& list, const PairPlan& plan, const Pai
       for (int m = 0; m < 6; ++m) record->moment[m][i] = moment[m];
     }
   }
+  return changes;
 }
 
 template <class Law, bool kRecord>
 ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, ContactList& list,
                           const PairPlan& plan, PairResults& r, ContactRecord* record) {
   resize_results<Law, kRecord>(r, plan.items());
-  const std::int64_t changes = evaluate_items<Law, kRecord>(law, dt, p, list, plan, r);
-  gather<Law, kRecord>(p, list, plan, r, record);
-  return {changes};
+  evaluate_items<Law, kRecord>(law, dt, p, plan, r);
+  return {gather<Law, kRecord>(p, list, plan, r, record)};
 }
 
 void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p) {
@@ -186,7 +216,10 @@ ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping&
   const PairPlan plan = plan_pairs(particles, contacts);
   PairResults results;
   start_results(plan, contacts, results);
-  return compute_forces(law, damping, dt, particles, contacts, plan, results, record);
+  const ForcePassStats stats =
+      compute_forces(law, damping, dt, particles, contacts, plan, results, record);
+  store_history(plan, results, contacts);
+  return stats;
 }
 
 }  // namespace granwave

@@ -46,7 +46,8 @@ void Integrator::refresh_neighbors(ParticleStore& particles, ContactList& contac
   const double moved2 = communicator_.max_all(neighbors_.max_displacement2(particles));
   if (force_rebuild || neighbors_.stale(moved2)) {
     // Mirror entries travel and are matched by ids too: bring them up to date first.
-    if (plan_.history_source.size() == contacts.n_entries()) sync_mirrors(plan_, contacts);
+    if (plan_.history_source.size() == contacts.n_entries())
+      store_history(plan_, results_, contacts);
     communicator_.migrate_and_rebuild_halo(particles, contacts);
     neighbors_.build(particles, box_, contacts, &communicator_.binning());
     plan_ = plan_pairs(particles, contacts);
@@ -72,6 +73,7 @@ void Integrator::initialize(ParticleStore& particles, ContactList& contacts,
 void Integrator::resume(ParticleStore& particles, ContactList& contacts, std::int64_t steps,
                         std::int64_t entry_state_changes) {
   plan_ = PairPlan{};  // the restored list is complete; nothing to sync from
+  results_ = PairResults{};
   refresh_neighbors(particles, contacts, true);
   steps_ = steps;
   state_changes_ = entry_state_changes;

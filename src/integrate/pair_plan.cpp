@@ -31,7 +31,6 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       plan.sy.push_back(sign * list.shift[1][k]);
       plan.sz.push_back(sign * list.shift[2][k]);
       plan.entry.push_back(static_cast<std::uint32_t>(k));
-      plan.owned_entries.push_back(j < n_local ? 2 : 1);
     }
   // Mirrors: the partner (owned, lower id) lists this owner; partner lists are sorted.
   for (std::size_t i = 0; i < list.n_owners(); ++i)

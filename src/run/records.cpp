@@ -53,6 +53,7 @@ PackingRecord Simulation::packing_record() {
 
 ContactNetworkRecord Simulation::contact_network() {
   const ParticleStore& p = packing_.particles;
+  integrator_.sync_history(contacts_);
   Table local{2, 9, {}, {}};
   const double kt = input_.contact.kt;
   std::visit(

@@ -8,7 +8,7 @@ struct Frictionless {
   static constexpr int history_size = 0;
   static constexpr bool is_active = false;
 
-  TangentialResult force(const double*, const double*, double, double, double*) const { return {}; }
+  TangentialResult force(const double*, const double*, double, double, History) const { return {}; }
 };
 
 }  // namespace granwave

@@ -11,7 +11,7 @@ struct HertzNormal {
   double kh = 0.0;
   double gamma_n = 0.0;
 
-  NormalResult force(double delta, double delta_dot, double, double*) const {
+  NormalResult force(double delta, double delta_dot, double, History) const {
     const double root = std::sqrt(delta);
     const double elastic = kh * delta * root;
     return {elastic + gamma_n * delta_dot, elastic, 0.4 * elastic * delta, 1.5 * kh * root};

@@ -9,7 +9,7 @@ struct LinearNormal {
   double kn = 0.0;
   double gamma_n = 0.0;
 
-  NormalResult force(double delta, double delta_dot, double, double*) const {
+  NormalResult force(double delta, double delta_dot, double, History) const {
     const double elastic = kn * delta;
     return {elastic + gamma_n * delta_dot, elastic, 0.5 * kn * delta * delta, kn};
   }

@@ -32,7 +32,7 @@ struct LudingNormal {
     return below < delta_p ? below : (k2 + kc) * delta / (k2 - k1);
   }
 
-  NormalResult force(double delta, double delta_dot, double reduced_radius, double* history) const {
+  NormalResult force(double delta, double delta_dot, double reduced_radius, History history) const {
     const double delta_p = plastic_limit(reduced_radius);
     double& delta_max = history[0];
     double k_star = unloading_stiffness(delta_max, delta_p);

@@ -40,25 +40,22 @@ inline void contact_torque(const PairOutput& c, double lever, double* torque) {
 }
 
 // Always inlined: returned through memory, the output struct costs more than the math.
+// Without branches: an open pair is evaluated like a touching one and its results are
+// replaced by zeros at the end (its history too: an open contact forgets), so that a
+// loop over pairs vectorises. Touching pairs get exactly the values of the plain code.
 template <class Law>
 [[gnu::always_inline]] inline PairOutput evaluate_pair(const Law& law, const PairInput& in,
-                                                       double* history, double dt) {
-  PairOutput out;
+                                                       History history, double dt) {
   const double dist2 = in.d[0] * in.d[0] + in.d[1] * in.d[1] + in.d[2] * in.d[2];
   const double reach = in.radius_self + in.radius_other;
-  if (dist2 >= reach * reach) {
-    for (int k = 0; k < Law::history_size; ++k) history[k] = 0.0;  // an open contact forgets
-    return out;
-  }
+  const bool touching = dist2 < reach * reach;
   const double dist = std::sqrt(dist2);
   const double inv_dist = 1.0 / dist;
   const double delta = reach - dist;
-  double* n = out.normal;
+  double n[3];
   for (int k = 0; k < 3; ++k) n[k] = in.d[k] * inv_dist;
-  out.touching = true;
-  out.overlap = delta;
-  out.lever_self = in.radius_self - 0.5 * delta;
-  out.lever_other = in.radius_other - 0.5 * delta;
+  const double lever_self = in.radius_self - 0.5 * delta;
+  const double lever_other = in.radius_other - 0.5 * delta;
 
   // Surface relative velocity v_ij = v_self - v_other + n x (a'_self w_self + a'_other w_other);
   // spins do not change its normal part, so frictionless laws skip them.
@@ -67,30 +64,43 @@ template <class Law>
   if constexpr (Law::TangentialType::is_active) {
     for (int k = 0; k < 3; ++k) {
       const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-      const double spin = out.lever_self * in.w_self[k2] + out.lever_other * in.w_other[k2];
-      const double spin_other = out.lever_self * in.w_self[k1] + out.lever_other * in.w_other[k1];
+      const double spin = lever_self * in.w_self[k2] + lever_other * in.w_other[k2];
+      const double spin_other = lever_self * in.w_self[k1] + lever_other * in.w_other[k1];
       vrel[k] += n[k1] * spin - n[k2] * spin_other;
     }
   }
   const double vn = vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2];
   const double reduced_radius = in.radius_self * in.radius_other / reach;
   const NormalResult normal = law.normal.force(delta, -vn, reduced_radius, history);
-  out.energy = normal.energy;
-  out.stiffness = normal.stiffness;
-  for (int k = 0; k < 3; ++k) out.force[k] = normal.force * n[k];
+  double energy = normal.energy;
+  double force[3], tangential[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) force[k] = normal.force * n[k];
 
   if constexpr (Law::TangentialType::is_active) {
     double vt[3];
     for (int k = 0; k < 3; ++k) vt[k] = vrel[k] - vn * n[k];
-    const TangentialResult t =
-        law.tangential.force(n, vt, normal.coulomb, dt, history + Law::tangential_offset);
-    out.energy += t.energy;
+    const History tangential_history{&history[Law::tangential_offset], history.stride};
+    const TangentialResult t = law.tangential.force(n, vt, normal.coulomb, dt, tangential_history);
+    energy += t.energy;
     for (int k = 0; k < 3; ++k) {
-      out.tangential[k] = t.force[k];
-      out.force[k] += t.force[k];
+      tangential[k] = t.force[k];
+      force[k] += t.force[k];
     }
   }
-  return out;
+
+  for (int k = 0; k < Law::history_size; ++k) history[k] = touching ? history[k] : 0.0;
+  // Built whole, not field by field: a zero-initialised local then filled in is a memset
+  // the vectoriser gives up on.
+  const auto open_is_zero = [touching](double x) { return touching ? x : 0.0; };
+  return {touching,
+          {open_is_zero(n[0]), open_is_zero(n[1]), open_is_zero(n[2])},
+          {open_is_zero(force[0]), open_is_zero(force[1]), open_is_zero(force[2])},
+          {open_is_zero(tangential[0]), open_is_zero(tangential[1]), open_is_zero(tangential[2])},
+          open_is_zero(lever_self),
+          open_is_zero(lever_other),
+          open_is_zero(delta),
+          open_is_zero(energy),
+          open_is_zero(normal.stiffness)};
 }
 
 }  // namespace granwave

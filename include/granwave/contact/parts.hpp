@@ -4,8 +4,19 @@
 // owns `history_size` doubles of per-contact history, which the contact list stores and
 // zeroes when the contact opens.
 #include <concepts>
+#include <cstddef>
 
 namespace granwave {
+
+// One contact's history values: consecutive in a contact-list entry (stride 1), or one
+// column per value in the force pass's item-ordered arrays (stride = number of items),
+// where consecutive contacts are consecutive in memory and the pass vectorises.
+struct History {
+  double* data;
+  std::size_t stride = 1;
+  History(double* values, std::size_t value_stride = 1) : data(values), stride(value_stride) {}
+  double& operator[](int k) const { return data[static_cast<std::size_t>(k) * stride]; }
+};
 
 struct NormalResult {
   double force = 0.0;      // along n (positive = repulsive), dashpot included
@@ -14,8 +25,12 @@ struct NormalResult {
   double stiffness = 0.0;  // tangent stiffness d f/d delta of the elastic part
 };
 
+// Parts are evaluated for every candidate pair, touching or not, and their results are
+// discarded for open pairs. They should not branch on their inputs (write `a ? b : c`
+// with both sides computed), or the force pass stays scalar for their law, and must not
+// trap on the meaningless inputs of an open pair (negative overlap).
 template <class P>
-concept NormalPart = requires(const P part, double* history) {
+concept NormalPart = requires(const P part, History history) {
   { P::history_size } -> std::convertible_to<int>;
   // force(overlap, overlap rate, reduced radius a_i a_j/(a_i+a_j), history)
   { part.force(1.0, 0.0, 1.0, history) } -> std::same_as<NormalResult>;
@@ -28,7 +43,7 @@ struct TangentialResult {
 
 template <class P>
 concept TangentialPart = requires(const P part, const double* n, const double* vt,
-                                  double* history) {
+                                  History history) {
   { P::history_size } -> std::convertible_to<int>;
   { P::is_active } -> std::convertible_to<bool>;
   // force(unit normal, tangential relative velocity, Coulomb normal force, dt, history)

@@ -34,11 +34,21 @@ struct PairResults {
   // Contact state of each item after the last pass; must start as the entries' state
   // (start_results) so that opening and closing contacts are counted right.
   std::vector<std::uint8_t> touching;
+  // The items' contact history while the plan lasts, one column per history value
+  // (value k of item w at k * items + w), so that consecutive items are consecutive in
+  // memory. The list entries are brought up to date by store_history().
+  std::vector<double> history;
   std::vector<double> energy, nx, ny, nz, lever_lo, lever_hi;  // recording passes
 };
 
-// Sizes `results` for `plan` and takes the items' contact state from the list entries.
+// Sizes `results` for `plan` and takes the items' contact state and history from the
+// list entries.
 void start_results(const PairPlan& plan, const ContactList& contacts, PairResults& results);
+
+// Writes the items' history back into their list entries and their mirrors, so that
+// every entry holds its pair's current history (before migration, rebuilds, checkpoints
+// and anything else that reads the list's history).
+void store_history(const PairPlan& plan, const PairResults& results, ContactList& contacts);
 
 struct ForcePassStats {
   std::int64_t state_changes = 0;  // owned entries whose contact opened or closed

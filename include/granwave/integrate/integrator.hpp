@@ -54,8 +54,9 @@ class Integrator {
   ForcePassStats forces(ParticleStore& particles, ContactList& contacts, ContactRecord* record);
 
  public:
-  // Brings every contact-list entry's history up to date (before checkpoints).
-  void sync_history(ContactList& contacts) const { sync_mirrors(plan_, contacts); }
+  // Brings every contact-list entry's history up to date (before checkpoints and
+  // anything else that reads the list's history).
+  void sync_history(ContactList& contacts) const { store_history(plan_, results_, contacts); }
 
  private:
   AnyContactLaw law_;

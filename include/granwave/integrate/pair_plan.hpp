@@ -21,7 +21,6 @@ struct PairPlan {
   std::vector<std::uint32_t> lo, hi;        // store indices
   std::vector<double> sx, sy, sz;           // periodic shift for r_lo - r_hi
   std::vector<std::uint32_t> entry;         // list entry holding the history
-  std::vector<std::uint8_t> owned_entries;  // entries of owned particles naming the item
   // Per list entry: its item, and +1 where the owner is the item's lo particle, -1 where
   // it is hi.
   std::vector<std::uint32_t> item_of_entry;
