@@ -9,7 +9,7 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   PairPlan plan;
   const std::size_t entries = list.n_entries(), n_local = p.n_local();
   plan.item_of_entry.assign(entries, 0);
-  plan.sign.assign(entries, 1.0);
+  std::vector<double> sign(entries, 1.0);  // +1 where the owner is lo
   plan.history_source.resize(entries);
   for (std::size_t k = 0; k < entries; ++k) plan.history_source[k] = static_cast<std::uint32_t>(k);
   constexpr std::uint32_t kMirror = 0xffffffffu;
@@ -18,18 +18,18 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
     for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
       const std::uint32_t j = list.partner[k];
       const bool owner_is_lo = p.id[i] < list.partner_id[k];
-      plan.sign[k] = owner_is_lo ? 1.0 : -1.0;
+      sign[k] = owner_is_lo ? 1.0 : -1.0;
       if (!owner_is_lo && j < n_local) {
         plan.item_of_entry[k] = kMirror;
         continue;
       }
       plan.item_of_entry[k] = static_cast<std::uint32_t>(plan.lo.size());
-      const double sign = plan.sign[k];  // shift seen from lo, exactly
+      const double s = sign[k];  // shift seen from lo, exactly
       plan.lo.push_back(owner_is_lo ? static_cast<std::uint32_t>(i) : j);
       plan.hi.push_back(owner_is_lo ? j : static_cast<std::uint32_t>(i));
-      plan.sx.push_back(sign * list.shift[0][k]);
-      plan.sy.push_back(sign * list.shift[1][k]);
-      plan.sz.push_back(sign * list.shift[2][k]);
+      plan.sx.push_back(s * list.shift[0][k]);
+      plan.sy.push_back(s * list.shift[1][k]);
+      plan.sz.push_back(s * list.shift[2][k]);
       plan.entry.push_back(static_cast<std::uint32_t>(k));
     }
   // Mirrors: the partner (owned, lower id) lists this owner; partner lists are sorted.
@@ -46,6 +46,10 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       plan.item_of_entry[k] = plan.item_of_entry[m];
       plan.history_source[k] = static_cast<std::uint32_t>(m);
     }
+  const auto items = static_cast<std::uint32_t>(plan.items());
+  plan.side_of_entry.resize(entries);
+  for (std::size_t k = 0; k < entries; ++k)
+    plan.side_of_entry[k] = plan.item_of_entry[k] + (sign[k] > 0.0 ? 0 : items);
   return plan;
 }
 

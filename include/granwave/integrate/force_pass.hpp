@@ -28,17 +28,19 @@ struct ContactRecord {
 };
 
 // Results of the pair evaluations of one pass, kept between passes to avoid allocation.
+// Columns "per side" hold the lo values of all items, then the hi values (index
+// items + w), so that each list entry reads its own (PairPlan::side_of_entry).
 struct PairResults {
-  std::vector<double> fx, fy, fz;      // on lo
-  std::vector<double> tlo[3], thi[3];  // torques (tangential laws)
-  // Contact state of each item after the last pass; must start as the entries' state
-  // (start_results) so that opening and closing contacts are counted right.
+  std::vector<double> fx, fy, fz;  // force, per side
+  std::vector<double> torque[3];   // per side (tangential laws)
+  // Contact state of each item after the last pass.
   std::vector<std::uint8_t> touching;
   // The items' contact history while the plan lasts, one column per history value
   // (value k of item w at k * items + w), so that consecutive items are consecutive in
   // memory. The list entries are brought up to date by store_history().
   std::vector<double> history;
-  std::vector<double> energy, nx, ny, nz, lever_lo, lever_hi;  // recording passes
+  std::vector<double> energy, nx, ny, nz;  // recording passes; normal seen from lo
+  std::vector<double> lever;               // recording passes, per side
 };
 
 // Sizes `results` for `plan` and takes the items' contact state and history from the

@@ -18,13 +18,14 @@ namespace granwave {
 
 struct PairPlan {
   // Work items, structure of arrays.
-  std::vector<std::uint32_t> lo, hi;        // store indices
-  std::vector<double> sx, sy, sz;           // periodic shift for r_lo - r_hi
-  std::vector<std::uint32_t> entry;         // list entry holding the history
-  // Per list entry: its item, and +1 where the owner is the item's lo particle, -1 where
-  // it is hi.
+  std::vector<std::uint32_t> lo, hi;  // store indices
+  std::vector<double> sx, sy, sz;     // periodic shift for r_lo - r_hi
+  std::vector<std::uint32_t> entry;   // list entry holding the history
+  // Per list entry: its item, and its side: an index into the force pass's per-side
+  // columns, which hold every item's value for lo followed by the value for hi (side w
+  // where the owner is the item's lo particle, items + w where it is hi).
   std::vector<std::uint32_t> item_of_entry;
-  std::vector<double> sign;
+  std::vector<std::uint32_t> side_of_entry;
   // Per list entry that is a mirror: the entry it copies history from (else itself).
   std::vector<std::uint32_t> history_source;
 

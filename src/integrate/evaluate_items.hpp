@@ -1,0 +1,77 @@
+#pragma once
+// Pass 1 of the force pass (force_pass.cpp): every work item of the plan once, in
+// canonical orientation. The kernel has no branches and the history is item-ordered, so
+// the loop vectorises (`omp simd`); lanes compute exactly what scalar code would (no
+// reassociation, no contraction). Plain pointers marked restrict: the byte-sized contact
+// flags written here could otherwise alias every column.
+#include "granwave/contact/pair_kernel.hpp"
+#include "granwave/core/particles.hpp"
+#include "granwave/integrate/force_pass.hpp"
+
+namespace granwave::detail {
+
+template <class Law, bool kRecord>
+void evaluate_items(const Law& law, double dt, const ParticleStore& p, const PairPlan& plan,
+                    PairResults& r) {
+  const double *__restrict rx = p.r[0].data(), *__restrict ry = p.r[1].data(),
+                          *__restrict rz = p.r[2].data();
+  const double *__restrict vx = p.v[0].data(), *__restrict vy = p.v[1].data(),
+                          *__restrict vz = p.v[2].data();
+  const double *__restrict wx = p.w[0].data(), *__restrict wy = p.w[1].data(),
+                          *__restrict wz = p.w[2].data();
+  const double* __restrict radius = p.radius.data();
+  const std::uint32_t* __restrict lo = plan.lo.data(), * __restrict hi = plan.hi.data();
+  const double *__restrict sx = plan.sx.data(), *__restrict sy = plan.sy.data(),
+                          *__restrict sz = plan.sz.data();
+  const std::size_t items = plan.items();
+  double* __restrict history = r.history.data();
+  std::uint8_t* __restrict touching = r.touching.data();
+  double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
+  // One named pointer per column: an array of pointers would be reloaded in the loop.
+  double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
+                    *__restrict tz = r.torque[2].data();
+  double *__restrict energy = r.energy.data(), *__restrict nx = r.nx.data(),
+                    *__restrict ny = r.ny.data(), *__restrict nz = r.nz.data(),
+                    *__restrict lever = r.lever.data();
+#pragma omp simd simdlen(8)
+  for (std::size_t w = 0; w < items; ++w) {
+    const std::size_t a = lo[w], b = hi[w];
+    const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
+                       radius[a],
+                       radius[b],
+                       {vx[a], vy[a], vz[a]},
+                       {vx[b], vy[b], vz[b]},
+                       {wx[a], wy[a], wz[a]},
+                       {wx[b], wy[b], wz[b]}};
+    const PairOutput c = evaluate_pair(law, in, History{history + w, items}, dt);
+    touching[w] = c.touching ? 1 : 0;
+    fx[w] = c.force[0];
+    fy[w] = c.force[1];
+    fz[w] = c.force[2];
+    fx[items + w] = -c.force[0];  // exact: hi's sum adds what hi would compute itself
+    fy[items + w] = -c.force[1];
+    fz[items + w] = -c.force[2];
+    if constexpr (Law::TangentialType::is_active) {
+      // contact_torque() for both partners, written out so that c stays in registers.
+      const double n0 = c.normal[0], n1 = c.normal[1], n2 = c.normal[2];
+      const double t0 = c.tangential[0], t1 = c.tangential[1], t2 = c.tangential[2];
+      const double cross[3] = {n1 * t2 - n2 * t1, n2 * t0 - n0 * t2, n0 * t1 - n1 * t0};
+      tx[w] = -c.lever_self * cross[0];
+      ty[w] = -c.lever_self * cross[1];
+      tz[w] = -c.lever_self * cross[2];
+      tx[items + w] = -c.lever_other * cross[0];
+      ty[items + w] = -c.lever_other * cross[1];
+      tz[items + w] = -c.lever_other * cross[2];
+    }
+    if constexpr (kRecord) {
+      energy[w] = c.energy;
+      nx[w] = c.normal[0];
+      ny[w] = c.normal[1];
+      nz[w] = c.normal[2];
+      lever[w] = c.lever_self;
+      lever[items + w] = c.lever_other;
+    }
+  }
+}
+
+}  // namespace granwave::detail
