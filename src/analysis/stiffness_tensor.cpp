@@ -1,13 +1,25 @@
 #include "granwave/analysis/stiffness_tensor.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 namespace granwave {
 
 StiffnessTensor stiffness_tensor(std::span<const double> branch, std::span<const double> kn,
                                  std::span<const double> kt, double volume) {
+  const std::vector<double> ones(kn.size(), 1.0);
+  return stiffness_tensor(branch, kn, kt, ones, volume);
+}
+
+StiffnessTensor stiffness_tensor(std::span<const double> branch, std::span<const double> kn,
+                                 std::span<const double> kt, std::span<const double> weights,
+                                 double volume) {
+  if (branch.size() != 3 * kn.size() || kt.size() != kn.size() || weights.size() != kn.size())
+    throw std::invalid_argument("stiffness_tensor: arrays of different lengths");
   StiffnessTensor out;
   for (std::size_t k = 0; k < kn.size(); ++k) {
+    if (weights[k] == 0.0) continue;
     const double* l = &branch[3 * k];
     const double l2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2];
     const double inv = 1.0 / std::sqrt(l2);
@@ -18,10 +30,17 @@ StiffnessTensor stiffness_tensor(std::span<const double> branch, std::span<const
           for (int d = 0; d < 3; ++d) {
             const double projector = (b == d ? 1.0 : 0.0) - n[b] * n[d];
             out.c[((a * 3 + b) * 3 + e) * 3 + d] +=
-                l2 * (kn[k] * n[a] * n[b] * n[e] * n[d] + kt[k] * n[a] * projector * n[e]) / volume;
+                weights[k] * l2 *
+                (kn[k] * n[a] * n[b] * n[e] * n[d] + kt[k] * n[a] * projector * n[e]) / volume;
           }
   }
   return out;
+}
+
+ElasticWaveSpeeds elastic_wave_speeds(const StiffnessTensor& c, double rho) {
+  constexpr int x = 0, z = 2;
+  return {std::sqrt(c(z, z, z, z) / rho), std::sqrt(c(z, x, z, x) / rho),
+          std::sqrt(c(x, x, x, x) / rho), std::sqrt(c(x, z, x, z) / rho)};
 }
 
 }  // namespace granwave

@@ -89,5 +89,7 @@ void check_unknown_keys(const toml::table& root, const Diagnostics& diag);
 void read_fields(const toml::table& root, Input& in, const Diagnostics& diag);
 // The range and consistency rules; `in` holds the values after read_fields.
 void validate(const Input& in, const Diagnostics& diag);
+// The rules of [analysis] alone (part of validate; also used by load_analysis_settings).
+void validate_analysis(const AnalysisInput& analysis, const Diagnostics& diag);
 
 }  // namespace granwave::config_detail

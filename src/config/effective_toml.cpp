@@ -82,6 +82,7 @@ std::string trajectory_toml(const std::string& toml_text) {
   // The sampling interval stays: it also sets the default time step.
   const auto interval = root["output"]["interval"].value<double>();
   root.erase("output");
+  root.erase("analysis");
   if (interval) root.insert("output", toml::table{{"interval", *interval}});
   if (toml::table* run = root["run"].as_table()) run->erase("duration");
   std::ostringstream text;

@@ -142,6 +142,24 @@ void validate(const Input& in, const Diagnostics& diag) {
   }
   r.require("output.snapshot_every", in.output.snapshot_every >= 0, "must be >= 0");
   r.require("output.checkpoint_every", in.output.checkpoint_every >= 0, "must be >= 0");
+  validate_analysis(in.analysis, diag);
+}
+
+void validate_analysis(const AnalysisInput& a, const Diagnostics& diag) {
+  const Rules r(diag);
+  // Layer ranges are checked against the run file's layer count by analyze itself.
+  r.require("analysis.fit_layers", a.fit_layers.size() == 2, "must list two layers [first, last]");
+  r.require("analysis.dispersion_layers", a.dispersion_layers.size() == 2,
+            "must list two layers [first, last]");
+  r.require("analysis.srt_layers", a.srt_layers.size() == 2,
+            "must list two receiver layers [near, far]");
+  r.require("analysis.window", a.window >= 0, "must be >= 0 (0 = up to the reflection)");
+  r.require("analysis.phi", a.phi > 0, "must be > 0");
+  r.require("analysis.cutoff_factor", a.cutoff_factor > 0, "must be > 0");
+  r.require("analysis.noise_floor", a.noise_floor > 0 && a.noise_floor < 1, "must lie in (0, 1)");
+  r.require("analysis.arrival_threshold", a.arrival_threshold > 0 && a.arrival_threshold < 1,
+            "must lie in (0, 1)");
+  r.require("analysis.field", !a.field.empty(), "must not be empty");
 }
 
 }  // namespace granwave::config_detail

@@ -11,11 +11,11 @@
 namespace granwave::config_detail {
 namespace {
 
-constexpr std::array<std::string_view, 10> kTables = {
+constexpr std::array<std::string_view, 11> kTables = {
     "particles", "packing",    "packing.polydispersity",
     "contact",   "background", "relax",
     "source",    "run",        "neighbor",
-    "output"};
+    "output",    "analysis"};
 
 // Reads one key's node into one kind of target, reporting type errors for that key.
 class FieldReader {
@@ -165,6 +165,15 @@ std::vector<Field> fields_of(Input& in) {
       {"output.snapshot_every", &in.output.snapshot_every},
       {"output.checkpoint_every", &in.output.checkpoint_every},
       {"output.progress", &in.output.progress},
+      {"analysis.field", &in.analysis.field},
+      {"analysis.fit_layers", &in.analysis.fit_layers},
+      {"analysis.window", &in.analysis.window},
+      {"analysis.dispersion_layers", &in.analysis.dispersion_layers},
+      {"analysis.phi", &in.analysis.phi},
+      {"analysis.cutoff_factor", &in.analysis.cutoff_factor},
+      {"analysis.srt_layers", &in.analysis.srt_layers},
+      {"analysis.noise_floor", &in.analysis.noise_floor},
+      {"analysis.arrival_threshold", &in.analysis.arrival_threshold},
   };
 }
 

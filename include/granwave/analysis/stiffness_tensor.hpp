@@ -6,6 +6,7 @@
 // contact with no preferred tangent.
 #include <array>
 #include <span>
+#include <vector>
 
 namespace granwave {
 
@@ -17,5 +18,19 @@ struct StiffnessTensor {
 // branch [C,3], kn [C], kt [C] as stored under /packing/contacts.
 StiffnessTensor stiffness_tensor(std::span<const double> branch, std::span<const double> kn,
                                  std::span<const double> kt, double volume);
+// The same with a weight per contact: its share inside the representative volume (e.g.
+// 1/2 for a contact between a bulk particle and a boundary particle left out of it).
+StiffnessTensor stiffness_tensor(std::span<const double> branch, std::span<const double> kn,
+                                 std::span<const double> kt, std::span<const double> weights,
+                                 double volume);
+
+// Long-wavelength speeds of an elastic continuum with this tensor and bulk density
+// rho_bulk (mass per volume of the packing): V_p along z sqrt(C_zzzz/rho), V_s along z
+// (polarised along x) sqrt(C_zxzx/rho), and the same along x: sqrt(C_xxxx/rho),
+// sqrt(C_xzxz/rho).
+struct ElasticWaveSpeeds {
+  double vp_z = 0.0, vs_z = 0.0, vp_x = 0.0, vs_x = 0.0;
+};
+ElasticWaveSpeeds elastic_wave_speeds(const StiffnessTensor& c, double bulk_density);
 
 }  // namespace granwave

@@ -104,6 +104,20 @@ struct OutputInput {
   bool progress = true;      // progress line on rank 0
 };
 
+// [analysis]: settings of `granwave analyze` (docs/analysis.md). Layer indices may be
+// negative, counting from the end (-1 = last layer).
+struct AnalysisInput {
+  std::string field = "auto";            // per-layer field; "auto": v_<axis of the source velocity>
+  std::vector<int> fit_layers{10, 150};  // first and last layer of the speed fits
+  double window = 0.0;                   // s; 0 = up to the reflection (auto)
+  std::vector<int> dispersion_layers{0, -1};  // first and last layer of the 2D transform
+  double phi = 4.0;                           // exponent of the ridge weight F^phi
+  double cutoff_factor = 6.0;                 // mean-wave-number cut-off / mean |F|
+  std::vector<int> srt_layers{10, 30};        // the two receivers of the spectral ratio
+  double noise_floor = 1.0e-2;                // usable SRT band: both |A| above this * max
+  double arrival_threshold = 0.1;             // first lobe: after |s| > this * max|s|
+};
+
 struct Input {
   // An InputError about `key` found after loading (a check that needs the engine, e.g.
   // the time-step guard), pointing at the key's line (0 if it came from --set or is
@@ -123,6 +137,7 @@ struct Input {
   RunInput run;
   NeighborInput neighbor;
   OutputInput output;
+  AnalysisInput analysis;
 };
 
 // Reads, overrides ("dotted.key=value", value read as a TOML value, a bare word as a
@@ -130,8 +145,15 @@ struct Input {
 // unreadable file, syntax error, unknown key, wrong type, out-of-range value.
 Input load_input(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// The [analysis] settings stored in a run file's input (its TOML text, `stored_toml`)
+// with `analysis.key=value` overrides applied and checked, for `granwave analyze`. Only
+// keys of [analysis] may be overridden; errors name `origin` (the run file). Other tables
+// of the stored input are not looked at.
+AnalysisInput load_analysis_settings(const std::string& stored_toml, const std::string& origin,
+                                     const std::vector<std::string>& overrides);
+
 // The part of an input's TOML text (as stored in a run file) that fixes the trajectory:
-// everything but run.duration and [output] other than output.interval (which also sets
+// everything but run.duration, [analysis] and [output] other than output.interval (which also sets
 // the default time step). Two runs whose texts agree here produce the same bits, so one
 // may continue the other.
 std::string trajectory_toml(const std::string& toml_text);

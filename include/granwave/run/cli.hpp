@@ -53,5 +53,7 @@ std::string toml_string(const std::string& s);
 
 // The `run` subcommand (src/run/run_command.cpp).
 int run_subcommand(int argc, char** argv, Communicator& communicator);
+// The `analyze` subcommand (src/run/analyze_command.cpp).
+int analyze_subcommand(int argc, char** argv, Communicator& communicator);
 
 }  // namespace granwave
