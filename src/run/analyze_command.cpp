@@ -1,5 +1,6 @@
 // `granwave analyze FILE.h5`: the analysis products of a run file, written to /analysis.
 #include <cstdio>
+#include <filesystem>
 
 #include "granwave/config/input.hpp"
 #include "granwave/io/run_file.hpp"
@@ -35,6 +36,9 @@ int analyze_subcommand(int argc, char** argv, Communicator& communicator) {
   // The analysis is serial and small: rank 0 does it all. The other ranks have nothing to
   // wait for (and must not block, so that an error on rank 0 cannot hang them).
   if (communicator.rank() == 0) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(args.file, error))
+      throw InputError(args.file, 0, "", "cannot open run file: no such file");
     const RunFileContents run = read_run_file(args.file);
     const AnalysisInput settings =
         load_analysis_settings(run.input_toml, args.file, args.overrides);
