@@ -152,6 +152,8 @@ void write_analysis(const std::string& path, const AnalysisReport& r) {
     h5::write_int_attribute(g.get(), "damping_receiver", r.damping_receiver);
     put_attribute(g.get(), "damping_ratio", r.damping_ratio);
     h5::write_int_attribute(g.get(), "run_complete", r.run_complete ? 1 : 0);
+    put_attribute(g.get(), "layer_spacing", r.layer_spacing);
+    put_attribute(g.get(), "sample_interval", r.sample_interval);
     write_tof(g.get(), r);
     write_dispersion(g.get(), r);
     write_frequency_space(g.get(), r);

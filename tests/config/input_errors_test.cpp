@@ -216,11 +216,11 @@ TEST(SetErrors, UnknownKeySaysItCameFromSet) {
 
 TEST(SetErrors, UnknownTableSaysItCameFromSet) {
   const TempDir dir;
-  const InputError error = load_error(dir.write("in.toml", ""), {"analysis.window=3"});
-  EXPECT_EQ(error.key(), "analysis");
+  const InputError error = load_error(dir.write("in.toml", ""), {"plotting.window=3"});
+  EXPECT_EQ(error.key(), "plotting");
   EXPECT_EQ(error.line(), 0);
   EXPECT_TRUE(Contains(error.what(), "unknown table"));
-  EXPECT_TRUE(Contains(error.what(), "--set analysis.window=3"));
+  EXPECT_TRUE(Contains(error.what(), "--set plotting.window=3"));
 }
 
 TEST(SetErrors, FileErrorsComeBeforeSetErrors) {
