@@ -36,13 +36,10 @@ AnalysisReport run_and_analyze(const std::string& input, const std::vector<std::
   return analyze_run(run, path, run_facts(run.input_toml, path), settings);
 }
 
-const AnalysisReport& p_wave() {
-  static const AnalysisReport r = run_and_analyze("fcc_p_wave.toml", {});
-  return r;
-}
-
-TEST(AnalyzeReference, PWaveDispersionAndStiffness) {
-  const AnalysisReport& r = p_wave();
+// One test for everything of the reference P run: ctest runs every test in a process of
+// its own, so each test pays for its run.
+TEST(AnalyzeReference, PWaveDispersionStiffnessAndSpectralRatio) {
+  const AnalysisReport r = run_and_analyze("fcc_p_wave.toml", {});
   const ElasticWaveSpeeds& v = r.stiffness.speed;
   std::printf("P: omega0 %.1f rad/s (2V/l0 %.1f), v(k->0) %.3f, V_pz %.3f, V_sz %.3f m/s\n",
               r.dispersion.omega0, 2 * v.vp_z / r.layer_spacing, r.dispersion.speed_k0, v.vp_z,
@@ -58,6 +55,17 @@ TEST(AnalyzeReference, PWaveDispersionAndStiffness) {
   EXPECT_NEAR(c(2, 0, 2, 0) / c(1, 0, 1, 0), 2.0, 1e-6);
   EXPECT_NEAR(c(2, 2, 2, 2) / c(2, 0, 2, 0), 2.0, 1e-6);
   EXPECT_NEAR(r.tof.speed.peak, v.vp_z, 0.02 * v.vp_z);
+
+  // Spectral ratio of the lossless P wave (thesis Fig. 2.2).
+  ASSERT_EQ(r.srt_layers[0], 10);
+  ASSERT_EQ(r.srt_layers[1], 30);
+  ASSERT_GT(r.srt.frequency.size(), 20u);
+  std::printf("SRT P: band %.0f..%.0f Hz, v_p(low) %.2f m/s, mean 1/Q %.2e\n",
+              r.srt.frequency.front(), r.srt.frequency.back(), r.srt_vp_low, r.srt_inv_q_mean);
+  EXPECT_NEAR(r.srt_vp_low, v.vp_z, 0.02 * v.vp_z);
+  EXPECT_LT(std::abs(r.srt_inv_q_mean), 0.01);
+  // The band reaches the top of the branch, about 49 kHz (thesis: ~50 kHz).
+  EXPECT_GT(r.srt.frequency.back(), 45e3);
 }
 
 TEST(AnalyzeReference, SWaveDispersion) {
@@ -72,21 +80,11 @@ TEST(AnalyzeReference, SWaveDispersion) {
   EXPECT_NEAR(r.tof.speed.peak, v.vs_z, 0.02 * v.vs_z);
 }
 
-TEST(AnalyzeReference, SpectralRatioOfTheLosslessPWave) {
-  const AnalysisReport& r = p_wave();
-  ASSERT_EQ(r.srt_layers[0], 10);
-  ASSERT_EQ(r.srt_layers[1], 30);
-  ASSERT_GT(r.srt.frequency.size(), 20u);
-  std::printf("SRT P: band %.0f..%.0f Hz, v_p(low) %.2f m/s, mean 1/Q %.2e\n",
-              r.srt.frequency.front(), r.srt.frequency.back(), r.srt_vp_low, r.srt_inv_q_mean);
-  EXPECT_NEAR(r.srt_vp_low, r.stiffness.speed.vp_z, 0.02 * r.stiffness.speed.vp_z);
-  EXPECT_LT(std::abs(r.srt_inv_q_mean), 0.01);
-  // The band reaches the top of the branch, about 49 kHz (thesis: ~50 kHz).
-  EXPECT_GT(r.srt.frequency.back(), 45e3);
-}
-
 TEST(AnalyzeReference, SpectralRatioOfTheDampedPWave) {
-  const AnalysisReport r = run_and_analyze("fcc_p_wave.toml", {"contact.gamma_n=0.1"});
+  // 100 layers for 1 ms: the reflection from the far end is not back at layer 30 yet.
+  const AnalysisReport r = run_and_analyze(
+      "fcc_p_wave.toml", {"contact.gamma_n=0.1", "packing.layers=100", "run.duration=1e-3"},
+      {"analysis.fit_layers=[10,80]"});
   ASSERT_GT(r.srt.frequency.size(), 20u);
   std::printf("SRT damped P: band %.0f..%.0f Hz, mean 1/Q %.3f, Im k %.3g..%.3g rad/m\n",
               r.srt.frequency.front(), r.srt.frequency.back(), r.srt_inv_q_mean, r.srt.im_k.front(),
