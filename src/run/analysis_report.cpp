@@ -76,37 +76,6 @@ double theory_speed(const std::string& field, const ElasticWaveSpeeds& v) {
   return kNaN;
 }
 
-StiffnessReport stiffness_of(const RunFileContents& run, double density) {
-  const PackingRecord& p = run.packing;
-  const std::size_t n = p.id.size();
-  // Rows are in id order, ids 0..N-1; fixed particles are outside the representative
-  // volume, so a contact counts with the mean of its two particles' weights.
-  std::vector<double> weight(n);
-  int max_layer = -1;
-  for (std::size_t i = 0; i < n; ++i) max_layer = std::max(max_layer, p.layer[i]);
-  std::vector<char> mobile_layer(static_cast<std::size_t>(max_layer + 1), 0);
-  double solid = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    weight[i] = p.fixed[i] ? 0.0 : 1.0;
-    if (!p.fixed[i]) mobile_layer[static_cast<std::size_t>(p.layer[i])] = 1;
-    solid += weight[i] * 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
-  }
-  const ContactNetworkRecord& c = run.contacts;
-  std::vector<double> contact_weight(c.kn.size());
-  for (std::size_t k = 0; k < c.kn.size(); ++k)
-    contact_weight[k] = 0.5 * (weight[static_cast<std::size_t>(c.pairs[2 * k])] +
-                               weight[static_cast<std::size_t>(c.pairs[2 * k + 1])]);
-  const double area = (p.box_hi[0] - p.box_lo[0]) * (p.box_hi[1] - p.box_lo[1]);
-  const double mobile_layers =
-      static_cast<double>(std::count(mobile_layer.begin(), mobile_layer.end(), 1));
-  StiffnessReport out;
-  out.volume = area * p.layer_spacing * mobile_layers;
-  out.bulk_density = density * solid / out.volume;
-  out.c = stiffness_tensor(c.branch, c.kn, c.kt, contact_weight, out.volume);
-  out.speed = elastic_wave_speeds(out.c, out.bulk_density);
-  return out;
-}
-
 }  // namespace
 
 RunFacts run_facts(const std::string& stored_toml, const std::string& origin) {
@@ -283,7 +252,11 @@ AnalysisReport analyze_run(const RunFileContents& run, const std::string& file,
     r.srt_inv_q_mean = sum / static_cast<double>(r.srt.inv_q.size());
   }
 
-  r.stiffness = stiffness_of(run, facts.density);
+  const PackingRecord& p = run.packing;
+  r.stiffness = bulk_stiffness(p.radius, p.layer, p.fixed, run.contacts.pairs, run.contacts.branch,
+                               run.contacts.kn, run.contacts.kt,
+                               (p.box_hi[0] - p.box_lo[0]) * (p.box_hi[1] - p.box_lo[1]),
+                               p.layer_spacing, facts.density);
   d.omega0_theory = 2.0 * theory_speed(r.field, r.stiffness.speed) / r.layer_spacing;
 
   // Damping ratio: first-lobe amplitude at the source over that at the last fitted layer.

@@ -42,5 +42,33 @@ TEST(StiffnessTensor, WeightsScaleEachContact) {
                std::invalid_argument);
 }
 
+TEST(BulkStiffness, FixedEndLayersDoNotDiluteTheBulk) {
+  // A simple cubic column of four layers, one particle each, periodic in x and y (contacts
+  // with its own images), layers 0 and 3 fixed: the bulk is that of the infinite lattice.
+  const double d = 2e-3, kn = 1e5, a = 1e-3, rho = 2000.0;
+  const std::vector<double> radius(4, a);
+  const std::vector<std::int32_t> layer{0, 1, 2, 3};
+  const std::vector<std::uint8_t> fixed{1, 0, 0, 1};
+  std::vector<std::int64_t> pairs;
+  std::vector<double> branch;
+  for (std::int64_t i = 0; i < 4; ++i) {
+    pairs.insert(pairs.end(), {i, i, i, i});
+    branch.insert(branch.end(), {d, 0, 0, 0, d, 0});
+  }
+  for (std::int64_t i = 0; i < 3; ++i) {
+    pairs.insert(pairs.end(), {i, i + 1});
+    branch.insert(branch.end(), {0, 0, -d});
+  }
+  const std::vector<double> kn_list(pairs.size() / 2, kn), kt_list(pairs.size() / 2, 0.0);
+  const BulkStiffness b =
+      bulk_stiffness(radius, layer, fixed, pairs, branch, kn_list, kt_list, d * d, d, rho);
+  EXPECT_NEAR(b.volume, 2 * d * d * d, 1e-20);
+  EXPECT_NEAR(b.c(2, 2, 2, 2), kn / d, 1e-9 * kn / d);
+  EXPECT_NEAR(b.c(0, 0, 0, 0), kn / d, 1e-9 * kn / d);
+  const double bulk = rho * 4.0 / 3.0 * M_PI * a * a * a / (d * d * d);
+  EXPECT_NEAR(b.bulk_density, bulk, 1e-9 * bulk);
+  EXPECT_NEAR(b.speed.vp_z, std::sqrt(kn / d / bulk), 1e-9);
+}
+
 }  // namespace
 }  // namespace granwave

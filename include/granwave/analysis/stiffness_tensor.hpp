@@ -5,6 +5,7 @@
 // both tangent directions, which is what eq. 4.10's n_a t_b n_c t_d means for a 3D
 // contact with no preferred tangent.
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -32,5 +33,22 @@ struct ElasticWaveSpeeds {
   double vp_z = 0.0, vs_z = 0.0, vp_x = 0.0, vs_x = 0.0;
 };
 ElasticWaveSpeeds elastic_wave_speeds(const StiffnessTensor& c, double bulk_density);
+
+// The bulk of a bar of layers (arrays as under /packing and /packing/contacts): the tensor
+// over the mobile part only. Fixed particles lie outside the representative volume, so a
+// contact weighs 1/2 for each of its particles that is not fixed, and
+// V = cross_section x layer_spacing x (number of layers with a mobile particle). The bulk
+// density is density x (volume of the mobile spheres) / V. Particle rows are indexed by
+// the ids in `pairs`.
+struct BulkStiffness {
+  StiffnessTensor c;
+  ElasticWaveSpeeds speed;
+  double bulk_density = 0.0, volume = 0.0;
+};
+BulkStiffness bulk_stiffness(std::span<const double> radius, std::span<const std::int32_t> layer,
+                             std::span<const std::uint8_t> fixed,
+                             std::span<const std::int64_t> pairs, std::span<const double> branch,
+                             std::span<const double> kn, std::span<const double> kt,
+                             double cross_section, double layer_spacing, double density);
 
 }  // namespace granwave

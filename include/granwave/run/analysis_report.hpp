@@ -50,11 +50,7 @@ struct FrequencySpaceReport {
   std::vector<double> power;      // [F, L] row-major
 };
 
-struct StiffnessReport {
-  StiffnessTensor c;
-  ElasticWaveSpeeds speed;
-  double bulk_density = 0.0, volume = 0.0;
-};
+using StiffnessReport = BulkStiffness;
 
 struct AnalysisReport {
   std::string file, field;
