@@ -83,7 +83,7 @@ TEST(AnalyzeReference, SWaveDispersion) {
 TEST(AnalyzeReference, SpectralRatioOfTheDampedPWave) {
   // 100 layers for 1 ms: the reflection from the far end is not back at layer 30 yet.
   const AnalysisReport r = run_and_analyze(
-      "fcc_p_wave.toml", {"contact.gamma_n=0.1", "packing.layers=100", "run.duration=1e-3"},
+      "fcc_p_wave_damped.toml", {"packing.layers=100", "run.duration=1e-3"},
       {"analysis.fit_layers=[10,80]"});
   ASSERT_GT(r.srt.frequency.size(), 20u);
   std::printf("SRT damped P: band %.0f..%.0f Hz, mean 1/Q %.3f, Im k %.3g..%.3g rad/m\n",
