@@ -135,6 +135,12 @@ AnalysisReport analyze_run(const RunFileContents& run, const std::string& file,
   int last_mobile = layers - 1;
   while (last_mobile > 0 && !mobile[static_cast<std::size_t>(last_mobile)]) --last_mobile;
 
+  const PackingRecord& p = run.packing;
+  r.stiffness = bulk_stiffness(p.radius, p.layer, p.fixed, run.contacts.pairs, run.contacts.branch,
+                               run.contacts.kn, run.contacts.kt,
+                               (p.box_hi[0] - p.box_lo[0]) * (p.box_hi[1] - p.box_lo[1]),
+                               p.layer_spacing, facts.density);
+
   // Window: up to the arrival of the front at the far end, where the reflection begins.
   double largest = 0.0;
   for (double x : s.data) largest = std::max(largest, std::abs(x));
@@ -164,6 +170,18 @@ AnalysisReport analyze_run(const RunFileContents& run, const std::string& file,
       if (line.slope > 0.0 && t_end > 0.0 && t_end / dt < static_cast<double>(front_at_end))
         front_at_end = static_cast<std::size_t>(t_end / dt);
     }
+  }
+  // Motion that is not the pulse (a packing not quite at rest) can fake both arrivals. No
+  // front outruns the fastest continuum speed by much, so the window is never cut below
+  // the time 1.2 times that speed needs to cross the bar.
+  const ElasticWaveSpeeds& v = r.stiffness.speed;
+  const double fastest = std::max({v.vp_z, v.vs_z, v.vp_x});
+  if (fastest > 0.0) {
+    const double crossing = (run.layer_z[static_cast<std::size_t>(last_mobile)] -
+                             run.layer_z[static_cast<std::size_t>(r.source_layer)]) /
+                            (1.2 * fastest);
+    front_at_end =
+        std::max(front_at_end, std::min(s.samples, static_cast<std::size_t>(crossing / dt)));
   }
   if (settings.window > 0.0) {
     const double n = std::floor(settings.window / dt + 0.5) + 1.0;
@@ -252,11 +270,6 @@ AnalysisReport analyze_run(const RunFileContents& run, const std::string& file,
     r.srt_inv_q_mean = sum / static_cast<double>(r.srt.inv_q.size());
   }
 
-  const PackingRecord& p = run.packing;
-  r.stiffness = bulk_stiffness(p.radius, p.layer, p.fixed, run.contacts.pairs, run.contacts.branch,
-                               run.contacts.kn, run.contacts.kt,
-                               (p.box_hi[0] - p.box_lo[0]) * (p.box_hi[1] - p.box_lo[1]),
-                               p.layer_spacing, facts.density);
   d.omega0_theory = 2.0 * theory_speed(r.field, r.stiffness.speed) / r.layer_spacing;
 
   // Damping ratio: first-lobe amplitude at the source over that at the last fitted layer.

@@ -16,9 +16,8 @@
 namespace granwave {
 namespace {
 
-// Runs an input of inputs/ to a temporary run file and analyses it as `granwave analyze`.
-AnalysisReport run_and_analyze(const std::string& input, const std::vector<std::string>& sets,
-                               const std::vector<std::string>& analysis_sets = {}) {
+// Runs an input of inputs/ to a temporary run file and reads it back.
+RunFileContents run_to_file(const std::string& input, const std::vector<std::string>& sets) {
   static int counter = 0;
   const std::string path =
       (std::filesystem::temp_directory_path() / ("granwave-analysis-" + std::to_string(::getpid()) +
@@ -30,8 +29,16 @@ AnalysisReport run_and_analyze(const std::string& input, const std::vector<std::
   SerialCommunicator comm;
   Simulation sim(in, comm);
   sim.run(path, {});
-  const RunFileContents run = read_run_file(path);
+  RunFileContents run = read_run_file(path);
   std::filesystem::remove(path);
+  return run;
+}
+
+// The same, analysed as `granwave analyze` does.
+AnalysisReport run_and_analyze(const std::string& input, const std::vector<std::string>& sets,
+                               const std::vector<std::string>& analysis_sets = {}) {
+  const RunFileContents run = run_to_file(input, sets);
+  const std::string path = "run.h5";
   const AnalysisInput settings = load_analysis_settings(run.input_toml, path, analysis_sets);
   return analyze_run(run, path, run_facts(run.input_toml, path), settings);
 }
@@ -82,9 +89,9 @@ TEST(AnalyzeReference, SWaveDispersion) {
 
 TEST(AnalyzeReference, SpectralRatioOfTheDampedPWave) {
   // 100 layers for 1 ms: the reflection from the far end is not back at layer 30 yet.
-  const AnalysisReport r = run_and_analyze(
-      "fcc_p_wave_damped.toml", {"packing.layers=100", "run.duration=1e-3"},
-      {"analysis.fit_layers=[10,80]"});
+  const AnalysisReport r =
+      run_and_analyze("fcc_p_wave_damped.toml", {"packing.layers=100", "run.duration=1e-3"},
+                      {"analysis.fit_layers=[10,80]"});
   ASSERT_GT(r.srt.frequency.size(), 20u);
   std::printf("SRT damped P: band %.0f..%.0f Hz, mean 1/Q %.3f, Im k %.3g..%.3g rad/m\n",
               r.srt.frequency.front(), r.srt.frequency.back(), r.srt_inv_q_mean, r.srt.im_k.front(),
@@ -124,6 +131,30 @@ TEST(AnalyzeReference, DampingStudyDecaysFastestNearTwoContactTimes) {
   EXPECT_GT(t_gamma / t_c, 1.0);
   EXPECT_LT(t_gamma / t_c, 4.0);
   for (std::size_t i = 1; i < amplitude.size(); ++i) EXPECT_LT(amplitude[i], amplitude[i - 1]);
+}
+
+TEST(AnalyzeReference, BackgroundMotionDoesNotCutTheWindowShort) {
+  // Motion at the far end from t = 0 on (as in a packing not quite at rest) would end the
+  // automatic window at once; the crossing time at 1.2 x the fastest speed bounds it.
+  RunFileContents run =
+      run_to_file("fcc_p_wave.toml", {"packing.layers=40", "run.duration=2.5e-4"});
+  const AnalysisInput settings =
+      load_analysis_settings(run.input_toml, "run.h5", {"analysis.fit_layers=[5,30]"});
+  const RunFacts facts = run_facts(run.input_toml, "run.h5");
+  const std::size_t field =
+      static_cast<std::size_t>(std::find(run.layer_fields.begin(), run.layer_fields.end(), "v_z") -
+                               run.layer_fields.begin());
+  const AnalysisReport clean = analyze_run(run, "run.h5", facts, settings);
+  const std::size_t layers = run.layer_z.size();
+  for (std::size_t t = 0; t < run.time.size(); ++t)
+    run.layer_data[field][t * layers + layers - 2] += 5e-4 * std::sin(2e4 * run.time[t]);
+  const AnalysisReport noisy = analyze_run(run, "run.h5", facts, settings);
+  const double crossing = (run.layer_z[layers - 2] - run.layer_z[1]) /
+                          (1.2 * noisy.stiffness.speed.vp_x) / noisy.sample_interval;
+  std::printf("window: clean %zu samples, with background %zu, bound %.1f\n", clean.window_samples,
+              noisy.window_samples, crossing);
+  EXPECT_GE(static_cast<double>(noisy.window_samples), std::floor(crossing));
+  EXPECT_LE(noisy.window_samples, clean.window_samples);
 }
 
 }  // namespace
