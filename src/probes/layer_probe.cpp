@@ -14,7 +14,8 @@ Sample LayerProbe::sample(const ParticleStore& p, const ContactRecord& record,
   const std::size_t n = p.n_local();
   // One row of contributions per particle; the communicator sums them per layer in id
   // order, so the signals are the same bits on any decomposition.
-  std::vector<double> rows(n * kRowWidth);
+  std::vector<double>& rows = rows_;
+  rows.resize(n * kRowWidth);
   std::int64_t counters[4] = {0, 0, 0, entry_state_changes};  // touching, mobile, mobile touching
   for (std::size_t i = 0; i < n; ++i) {
     double* row = rows.data() + i * kRowWidth;

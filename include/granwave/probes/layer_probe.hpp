@@ -48,6 +48,9 @@ class LayerProbe {
  private:
   int n_layers_;
   double volume_;
+  // Per-particle rows of the last sample, kept so that sampling allocates (and faults in)
+  // nothing; every element is overwritten.
+  mutable std::vector<double> rows_;
 };
 
 }  // namespace granwave
