@@ -30,9 +30,10 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
   // One named pointer per column: an array of pointers would be reloaded in the loop.
   double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
                     *__restrict tz = r.torque[2].data();
-  double *__restrict energy = r.energy.data(), *__restrict nx = r.nx.data(),
-                    *__restrict ny = r.ny.data(), *__restrict nz = r.nz.data(),
-                    *__restrict lever = r.lever.data();
+  double* __restrict half_energy = r.half_energy.data();
+  double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
+                    *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
+                    *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
 #pragma omp simd simdlen(8)
   for (std::size_t w = 0; w < items; ++w) {
     const std::size_t a = lo[w], b = hi[w];
@@ -64,12 +65,17 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
       tz[items + w] = -c.lever_other * cross[2];
     }
     if constexpr (kRecord) {
-      energy[w] = c.energy;
-      nx[w] = c.normal[0];
-      ny[w] = c.normal[1];
-      nz[w] = c.normal[2];
-      lever[w] = c.lever_self;
-      lever[items + w] = c.lever_other;
+      half_energy[w] = 0.5 * c.energy;
+      // Each side's moment -a' n_a f_b, with the branch -a' n_own and n_own f_own = n f.
+      const double n0 = c.normal[0], n1 = c.normal[1], n2 = c.normal[2];
+      const double f0 = c.force[0], f1 = c.force[1], f2 = c.force[2];
+      const double a_lo = -c.lever_self, a_hi = -c.lever_other;
+      m0[w] = a_lo * n0 * f0, m0[items + w] = a_hi * n0 * f0;
+      m1[w] = a_lo * n1 * f1, m1[items + w] = a_hi * n1 * f1;
+      m2[w] = a_lo * n2 * f2, m2[items + w] = a_hi * n2 * f2;
+      m3[w] = a_lo * n0 * f2, m3[items + w] = a_hi * n0 * f2;
+      m4[w] = a_lo * n1 * f2, m4[items + w] = a_hi * n1 * f2;
+      m5[w] = a_lo * n0 * f1, m5[items + w] = a_hi * n0 * f1;
     }
   }
 }

@@ -44,8 +44,8 @@ void resize_results(PairResults& r, std::size_t items) {
   if constexpr (Law::TangentialType::is_active)
     for (auto& t : r.torque) t.resize(2 * items);
   if constexpr (kRecord) {
-    for (auto* v : {&r.energy, &r.nx, &r.ny, &r.nz}) v->resize(items);
-    r.lever.resize(2 * items);
+    r.half_energy.resize(items);
+    for (auto& m : r.moment) m.resize(2 * items);
   }
 }
 

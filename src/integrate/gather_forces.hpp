@@ -21,9 +21,10 @@ std::int64_t gather_forces(ParticleStore& p, ContactList& list, const PairPlan& 
   const double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
   const double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
                           *__restrict tz = r.torque[2].data();
-  const double *__restrict e = r.energy.data(), *__restrict nx = r.nx.data(),
-                          *__restrict ny = r.ny.data(), *__restrict nz = r.nz.data(),
-                          *__restrict lever = r.lever.data();
+  const double* __restrict half_energy = r.half_energy.data();
+  const double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
+                          *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
+                          *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
   std::int64_t changes = 0;
   for (std::size_t i = 0; i < p.n_local(); ++i) {
     double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
@@ -43,18 +44,13 @@ std::int64_t gather_forces(ParticleStore& p, ContactList& list, const PairPlan& 
       }
       if constexpr (kRecord) {
         touching += now[w];
-        energy += 0.5 * e[w];
-        // Branch from the centre to the contact point: -a' n_own, with n_own = sign n
-        // and f_own = sign f; the product is -a' n f for both partners.
-        const double a = lever[q];
-        const double n[3] = {nx[w], ny[w], nz[w]};
-        const double fc[3] = {fx[w], fy[w], fz[w]};
-        moment[0] += -a * n[0] * fc[0];
-        moment[1] += -a * n[1] * fc[1];
-        moment[2] += -a * n[2] * fc[2];
-        moment[3] += -a * n[0] * fc[2];
-        moment[4] += -a * n[1] * fc[2];
-        moment[5] += -a * n[0] * fc[1];
+        energy += half_energy[w];
+        moment[0] += m0[q];
+        moment[1] += m1[q];
+        moment[2] += m2[q];
+        moment[3] += m3[q];
+        moment[4] += m4[q];
+        moment[5] += m5[q];
       }
     }
     for (int d = 0; d < 3; ++d) {

@@ -39,8 +39,10 @@ struct PairResults {
   // (value k of item w at k * items + w), so that consecutive items are consecutive in
   // memory. The list entries are brought up to date by store_history().
   std::vector<double> history;
-  std::vector<double> energy, nx, ny, nz;  // recording passes; normal seen from lo
-  std::vector<double> lever;               // recording passes, per side
+  // Recording passes: half of each contact's energy, and its moment per side
+  // (ContactRecord::moment's components).
+  std::vector<double> half_energy;
+  std::vector<double> moment[6];
 };
 
 // Sizes `results` for `plan` and takes the items' contact state and history from the
