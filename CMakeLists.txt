@@ -28,6 +28,8 @@ if(NOT HDF5_IS_PARALLEL)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+# Lattice theory: zhegv for the 6x6 Bloch problems (liblapack-dev).
+find_package(LAPACK REQUIRED)
 
 set(GRANWAVE_INCLUDE ${CMAKE_SOURCE_DIR}/include)
 

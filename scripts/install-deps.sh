@@ -8,6 +8,7 @@ packages=(
   openmpi-bin libopenmpi-dev
   libhdf5-openmpi-dev hdf5-tools
   libfftw3-dev
+  liblapack-dev
   libtomlplusplus-dev
   libgtest-dev libbenchmark-dev
   python3 python3-h5py python3-matplotlib python3-numpy
