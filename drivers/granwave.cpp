@@ -14,6 +14,8 @@ namespace {
 constexpr granwave::Subcommand kSubcommands[] = {
     {"run", "INPUT.toml      build, excite, integrate and record a wave run",
      granwave::run_subcommand},
+    {"lattice", "INPUT.toml  Bloch dispersion branches of the input's FCC lattice",
+     granwave::lattice_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips

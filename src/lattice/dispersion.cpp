@@ -129,6 +129,22 @@ const char* label_of(const Vector6& v, const Matrix6& M, const Vec3& d) {
   return kNames[std::max_element(share.begin(), share.end()) - share.begin()];
 }
 
+// Pure polarisations in the frame of d, M-normalised, in the branch order P, S, S, R_s,
+// R_s, R_p. Degenerate modes (any LAPACK basis) are aligned to these before labelling.
+Modes pure_polarisations(const Vec3& d, const Matrix6& M) {
+  const Vec3 axis = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 t1 = unit(axis - dot(axis, d) * d);
+  const Vec3 t2 = cross(d, t1);
+  const std::array<Vec3, kBranches> direction = {d, t1, t2, t1, t2, d};
+  Modes out;
+  for (int b = 0; b < kBranches; ++b) {
+    const int block = b < 3 ? 0 : 3;
+    const double norm = std::sqrt(M(block, block).real());
+    for (int c = 0; c < 3; ++c) out.vector[b][block + c] = direction[b][c] / norm;
+  }
+  return out;
+}
+
 double signed_root(double lambda) {
   return lambda >= 0.0 ? std::sqrt(lambda) : -std::sqrt(-lambda);
 }
@@ -161,7 +177,8 @@ Dispersion compute_dispersion(const BondStar& star, const BlochParameters& p, co
 
   // Labels are read where the branches are still nearly pure: far below the first k > 0.
   const double k_ref = std::min(1e-3 * k_max, 0.5 * spacing);
-  const Modes reference = solve_at(star, p, M, out.direction, k_ref);
+  const Modes reference =
+      follow(pure_polarisations(out.direction, M), solve_at(star, p, M, out.direction, k_ref), M);
   for (int b = 0; b < kBranches; ++b)
     out.labels[b] = label_of(reference.vector[b], M, out.direction);
   record(out, 0, follow(reference, solve_at(star, p, M, out.direction, 0.0), M), M);

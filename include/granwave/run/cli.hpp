@@ -54,4 +54,7 @@ std::string toml_string(const std::string& s);
 // The `run` subcommand (src/run/run_command.cpp).
 int run_subcommand(int argc, char** argv, Communicator& communicator);
 
+// The `lattice` subcommand (src/run/lattice_command.cpp).
+int lattice_subcommand(int argc, char** argv, Communicator& communicator);
+
 }  // namespace granwave
