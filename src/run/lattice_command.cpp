@@ -9,6 +9,7 @@
 #include "granwave/lattice/fcc_lattice.hpp"
 #include "granwave/run/cli.hpp"
 #include "granwave/run/lattice_file.hpp"
+#include "granwave/run/lattice_model.hpp"
 
 namespace granwave {
 
@@ -58,35 +59,6 @@ int parse_points(const std::string& text) {
   if (used != text.size() || n < 2 || n > 1000000)
     throw UsageError{"--points needs an integer from 2 to 1000000, got '" + text + "'"};
   return n;
-}
-
-// The lattice problem of an input: what `run` would build for an FCC bar, linearised.
-BlochParameters lattice_parameters(const Input& in, bool preload) {
-  if (in.packing.type != "fcc")
-    throw in.error("packing.type",
-                   "lattice needs an \"fcc\" packing, got \"" + in.packing.type + "\"");
-  const double a = in.packing.radius, delta = in.packing.overlap;
-  BlochParameters p;
-  if (in.contact.normal == "linear") {
-    p.kn = in.contact.kn;
-    p.preload = p.kn * delta;
-  } else if (in.contact.normal == "hertz") {
-    // Tangent stiffness of k_H delta^(3/2) at the lattice's overlap.
-    p.kn = 1.5 * in.contact.kh * std::sqrt(delta);
-    p.preload = in.contact.kh * delta * std::sqrt(delta);
-  } else {
-    throw in.error("contact.normal", "lattice supports \"linear\" and \"hertz\" contacts, got \"" +
-                                         in.contact.normal + "\"");
-  }
-  if (!(delta > 0.0) || !(p.kn > 0.0))
-    throw in.error("packing.overlap",
-                   "lattice needs an overlap > 0 so that the contacts carry stiffness");
-  if (!preload) p.preload = 0.0;
-  p.kt = in.contact.kt;
-  p.mass = in.particles.density * 4.0 / 3.0 * M_PI * a * a * a;
-  p.inertia = 0.4 * p.mass * a * a;
-  p.lever = a - 0.5 * delta;  // the corrected radius of the contact law
-  return p;
 }
 
 void print_json(const LatticeResult& r) {
@@ -151,7 +123,7 @@ int lattice_subcommand(int argc, char** argv, Communicator& communicator) {
 
   LatticeResult result;
   result.parameters = lattice_parameters(input, has_flag(args, "--preload"));
-  result.contact_distance = 2.0 * input.packing.radius - input.packing.overlap;
+  result.contact_distance = lattice_contact_distance(input);
   const BravaisLattice lattice = fcc_square_layers(result.contact_distance);
   result.zone_edge = zone_edge(lattice, direction);
   result.dispersion =

@@ -1,0 +1,17 @@
+#pragma once
+// The Bloch problem of an input file: the FCC lattice that `run` would build for it,
+// linearised about rest (radius, overlap, density, k_n or k_H, k_t).
+#include "granwave/config/input.hpp"
+#include "granwave/lattice/fcc_lattice.hpp"
+
+namespace granwave {
+
+// Throws InputError for inputs the lattice theory does not describe (packing.type other
+// than "fcc", contact.normal "luding", no overlap). `preload`: include the geometric
+// stiffness of the contact forces at rest (BlochParameters::preload).
+BlochParameters lattice_parameters(const Input& in, bool preload = false);
+
+// Centre-to-centre distance of touching neighbours, s = 2a - overlap [m].
+double lattice_contact_distance(const Input& in);
+
+}  // namespace granwave
