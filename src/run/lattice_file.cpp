@@ -50,6 +50,8 @@ void write_lattice_file(const std::string& path, const LatticeResult& result,
                         const std::string& version) {
   h5::ScopedErrorSilence quiet;
   const std::string temporary = path + ".partial";
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
   {
     h5::File file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
     if (!file) h5::throw_error(temporary, "create the lattice file");
