@@ -74,6 +74,17 @@ std::array<double, 3> tensor_speeds(const BravaisLattice& lattice, const BlochPa
   return {std::sqrt(e.values[3]), std::sqrt(e.values[4]), std::sqrt(e.values[5])};
 }
 
+TEST(Dispersion, PreloadSoftensThePWaveByTheGeometricStiffness) {
+  // Along z each inclined bond has 1 - e_z^2 = e_z^2 = 1/2, so the preload f0 enters as
+  // k_n + k_t -> k_n + k_t - f0/s: V_p = s sqrt((k_n + k_t - f0/s)/m).
+  const BravaisLattice lattice = test::reference_lattice();
+  BlochParameters p = test::reference_parameters(0.2);
+  p.preload = p.kn * test::kOverlap;
+  const double s = test::kContactDistance;
+  const double expected = s * std::sqrt((p.kn + p.kt - p.preload / s) / p.mass);
+  EXPECT_NEAR(long_wave_speeds(lattice.star, p, kZ).p, expected, 1e-6 * expected);
+}
+
 TEST(Dispersion, LongWaveLimitIsTheStiffnessTensorWithoutTangentialSprings) {
   const BravaisLattice lattice = test::reference_lattice();
   const BlochParameters p = test::reference_parameters(0.0);
