@@ -39,6 +39,7 @@ if(NOT HDF5_IS_PARALLEL)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 # Lattice theory: zhegv for the 6x6 Bloch problems (liblapack-dev).
 find_package(LAPACK REQUIRED)
 

@@ -14,6 +14,8 @@ namespace {
 constexpr granwave::Subcommand kSubcommands[] = {
     {"run", "INPUT.toml      build, excite, integrate and record a wave run",
      granwave::run_subcommand},
+    {"analyze", "FILE.h5     time of flight, dispersion, spectral ratio, stiffness -> /analysis",
+     granwave::analyze_subcommand},
     {"lattice", "INPUT.toml  Bloch dispersion branches of the input's FCC lattice",
      granwave::lattice_subcommand},
 };

@@ -53,6 +53,8 @@ std::string toml_string(const std::string& s);
 
 // The `run` subcommand (src/run/run_command.cpp).
 int run_subcommand(int argc, char** argv, Communicator& communicator);
+// The `analyze` subcommand (src/run/analyze_command.cpp).
+int analyze_subcommand(int argc, char** argv, Communicator& communicator);
 
 // The `lattice` subcommand (src/run/lattice_command.cpp).
 int lattice_subcommand(int argc, char** argv, Communicator& communicator);
