@@ -16,6 +16,8 @@ constexpr granwave::Subcommand kSubcommands[] = {
      granwave::run_subcommand},
     {"analyze", "FILE.h5     time of flight, dispersion, spectral ratio, stiffness -> /analysis",
      granwave::analyze_subcommand},
+    {"lattice", "INPUT.toml  Bloch dispersion branches of the input's FCC lattice",
+     granwave::lattice_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips
