@@ -20,12 +20,12 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
   const double *__restrict wx = p.w[0].data(), *__restrict wy = p.w[1].data(),
                           *__restrict wz = p.w[2].data();
   const double* __restrict radius = p.radius.data();
-  const std::uint32_t* __restrict lo = plan.lo.data(), * __restrict hi = plan.hi.data();
+  const std::uint64_t* __restrict lo = plan.lo.data(), * __restrict hi = plan.hi.data();
   const double *__restrict sx = plan.sx.data(), *__restrict sy = plan.sy.data(),
                           *__restrict sz = plan.sz.data();
   const std::size_t items = plan.items();
   double* __restrict history = r.history.data();
-  std::uint8_t* __restrict touching = r.touching.data();
+  std::uint64_t* __restrict touching = r.touching.data();
   double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
   // One named pointer per column: an array of pointers would be reloaded in the loop.
   double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),

@@ -16,7 +16,7 @@ std::int64_t gather_forces(ParticleStore& p, ContactList& list, const PairPlan& 
                            const PairResults& r, ContactRecord* record) {
   const std::uint32_t* __restrict item = plan.item_of_entry.data(), * __restrict side =
                                                                         plan.side_of_entry.data();
-  const std::uint8_t* __restrict now = r.touching.data();
+  const std::uint64_t* __restrict now = r.touching.data();
   std::uint8_t* __restrict state = list.touching.data();
   const double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
   const double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
@@ -33,7 +33,7 @@ std::int64_t gather_forces(ParticleStore& p, ContactList& list, const PairPlan& 
     for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
       const std::size_t w = item[k], q = side[k];
       changes += state[k] != now[w];  // each owned entry whose contact opened or closed
-      state[k] = now[w];
+      state[k] = static_cast<std::uint8_t>(now[w]);
       force[0] += fx[q];
       force[1] += fy[q];
       force[2] += fz[q];
@@ -43,7 +43,7 @@ std::int64_t gather_forces(ParticleStore& p, ContactList& list, const PairPlan& 
         torque[2] += tz[q];
       }
       if constexpr (kRecord) {
-        touching += now[w];
+        touching += static_cast<std::int32_t>(now[w]);
         energy += half_energy[w];
         moment[0] += m0[q];
         moment[1] += m1[q];

@@ -25,8 +25,8 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       }
       plan.item_of_entry[k] = static_cast<std::uint32_t>(plan.lo.size());
       const double s = sign[k];  // shift seen from lo, exactly
-      plan.lo.push_back(owner_is_lo ? static_cast<std::uint32_t>(i) : j);
-      plan.hi.push_back(owner_is_lo ? j : static_cast<std::uint32_t>(i));
+      plan.lo.push_back(owner_is_lo ? i : j);
+      plan.hi.push_back(owner_is_lo ? j : i);
       plan.sx.push_back(s * list.shift[0][k]);
       plan.sy.push_back(s * list.shift[1][k]);
       plan.sz.push_back(s * list.shift[2][k]);

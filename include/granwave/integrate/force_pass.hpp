@@ -33,8 +33,8 @@ struct ContactRecord {
 struct PairResults {
   std::vector<double> fx, fy, fz;  // force, per side
   std::vector<double> torque[3];   // per side (tangential laws)
-  // Contact state of each item after the last pass.
-  std::vector<std::uint8_t> touching;
+  // Contact state of each item after the last pass (0 or 1; 64-bit, see PairPlan::lo).
+  std::vector<std::uint64_t> touching;
   // The items' contact history while the plan lasts, one column per history value
   // (value k of item w at k * items + w), so that consecutive items are consecutive in
   // memory. The list entries are brought up to date by store_history().

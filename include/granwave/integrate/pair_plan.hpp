@@ -18,7 +18,11 @@ namespace granwave {
 
 struct PairPlan {
   // Work items, structure of arrays.
-  std::vector<std::uint32_t> lo, hi;  // store indices
+  // 64-bit like the doubles: the item loop then vectorises 8 items to a 512-bit vector
+  // (a narrower type would make the compiler widen every double column to match it).
+  // Store indices, 64-bit like the doubles: the item loop then puts 8 items in a 512-bit
+  // vector (a narrower type makes the compiler widen every double column to match it).
+  std::vector<std::uint64_t> lo, hi;
   std::vector<double> sx, sy, sz;     // periodic shift for r_lo - r_hi
   std::vector<std::uint32_t> entry;   // list entry holding the history
   // Per list entry: its item, and its side: an index into the force pass's per-side
