@@ -28,6 +28,7 @@ if(NOT HDF5_IS_PARALLEL)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 
 set(GRANWAVE_INCLUDE ${CMAKE_SOURCE_DIR}/include)
 

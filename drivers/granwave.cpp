@@ -14,6 +14,10 @@ namespace {
 constexpr granwave::Subcommand kSubcommands[] = {
     {"run", "INPUT.toml      build, excite, integrate and record a wave run",
      granwave::run_subcommand},
+    {"relax", "INPUT.toml --out PACKING.h5   relax a packing and save it for later runs",
+     granwave::relax_subcommand},
+    {"ensemble", "INPUT.toml --realizations R --out FILE.h5   averages over seeded packings",
+     granwave::ensemble_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips

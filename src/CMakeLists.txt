@@ -26,7 +26,7 @@ granwave_layer(probes DEPS granwave_integrate)
 granwave_layer(packing DEPS granwave_domain)
 granwave_layer(config DEPS PkgConfig::TOMLPP)
 granwave_layer(io DEPS granwave_core HDF5::HDF5 MPI::MPI_C)
-granwave_layer(analysis DEPS granwave_core)
+granwave_layer(analysis DEPS granwave_core PkgConfig::FFTW)
 granwave_layer(run DEPS granwave_parallel granwave_integrate granwave_sources granwave_probes granwave_packing
                granwave_config granwave_io granwave_analysis)
 target_compile_definitions(granwave_run PRIVATE GRANWAVE_VERSION="${PROJECT_VERSION}")

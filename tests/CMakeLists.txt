@@ -61,3 +61,12 @@ foreach(ranks 2 3 4)
     LABELS mpi TIMEOUT 300 PROCESSORS ${ranks} RESOURCE_LOCK run_file_ranks
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+
+# An ensemble's averages do not depend on how its ranks are grouped.
+add_test(NAME ensemble_same_for_any_group_size
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ensemble_ranks.sh $<TARGET_FILE:granwave>
+                 ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/ensemble_ranks)
+set_tests_properties(ensemble_same_for_any_group_size PROPERTIES
+  LABELS mpi TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -110,6 +110,10 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("relax.ekin_epot_ratio", in.relax.ekin_epot_ratio > 0, "must be > 0");
   r.require("relax.max_time", in.relax.max_time > 0, "must be > 0");
   r.require("relax.gamma_b", in.relax.gamma_b >= 0, "must be >= 0");
+  r.one_of("relax.method", in.relax.method, {"damped", "fire"});
+  if (in.relax.enabled && in.relax.method == "fire")
+    r.require("relax.method", c.kt == 0.0,
+              "\"fire\" minimises energy and needs frictionless contacts (contact.kt = 0)");
 
   r.one_of("source.type", s.type,
            {"velocity_pulse", "layer_shift", "standing_wave", "wall_cosine"});

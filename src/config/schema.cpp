@@ -148,6 +148,7 @@ std::vector<Field> fields_of(Input& in) {
       {"relax.ekin_epot_ratio", &in.relax.ekin_epot_ratio},
       {"relax.max_time", &in.relax.max_time},
       {"relax.gamma_b", &in.relax.gamma_b},
+      {"relax.method", &in.relax.method},
       {"source.type", &s.type},
       {"source.layer", &s.layer},
       {"source.velocity", &s.velocity},

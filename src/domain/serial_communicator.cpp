@@ -1,6 +1,13 @@
+#include <stdexcept>
+
 #include "granwave/domain/communicator.hpp"
 
 namespace granwave {
+
+std::unique_ptr<Communicator> Communicator::split(int) {
+  if (size() != 1) throw std::logic_error("this communicator cannot be split");
+  return std::make_unique<SerialCommunicator>();
+}
 
 std::vector<double> sum_rows_by_layer(std::span<const double> rows, int width,
                                       std::span<const std::int32_t> layer, int n_layers) {

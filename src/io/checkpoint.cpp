@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "granwave/io/hdf5_io.hpp"
+#include "state_arrays.hpp"
 
 namespace granwave {
 namespace {
@@ -125,13 +126,7 @@ void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record) {
     h5::write_int64_attribute(g, "samples_written", record.samples_written);
     h5::write_int64_attribute(g, "snapshots_written", record.snapshots_written);
     h5::write_int64_attribute(g, "entry_state_changes", record.entry_state_changes);
-    h5::write_int_attribute(g, "history_size", record.history_size);
-    const hsize_t particles = record.id.size();
-    const hsize_t entries = record.owner_id.size();
-    for_each_array(record, [&](const char* name, const auto& values, const Shape& shape) {
-      using T = typename std::remove_cvref_t<decltype(values)>::value_type;
-      h5::write_dataset<T>(g, name, std::span<const T>(values), dims_of(shape, particles, entries));
-    });
+    write_state_arrays(g, record);
   }
   // The new checkpoint is on disk in full before the old one goes: from here on a crash
   // leaves one or the other, and /checkpoint never names a partial group.
@@ -162,6 +157,22 @@ CheckpointRecord read_checkpoint(const std::string& path) {
   record.samples_written = h5::read_int64_attribute(g, "samples_written");
   record.snapshots_written = h5::read_int64_attribute(g, "snapshots_written");
   record.entry_state_changes = h5::read_int64_attribute(g, "entry_state_changes");
+  read_state_arrays(g, where, record);
+  return record;
+}
+
+void write_state_arrays(hid_t g, const CheckpointRecord& record) {
+  check_record(h5::describe_location(g), record);
+  h5::write_int_attribute(g, "history_size", record.history_size);
+  const hsize_t particles = record.id.size();
+  const hsize_t entries = record.owner_id.size();
+  for_each_array(record, [&](const char* name, const auto& values, const Shape& shape) {
+    using T = typename std::remove_cvref_t<decltype(values)>::value_type;
+    h5::write_dataset<T>(g, name, std::span<const T>(values), dims_of(shape, particles, entries));
+  });
+}
+
+void read_state_arrays(hid_t g, const std::string& where, CheckpointRecord& record) {
   const std::int64_t history_size = h5::read_int64_attribute(g, "history_size");
   if (history_size < 0 || history_size > std::numeric_limits<int>::max()) {
     throw std::runtime_error(where + ": invalid history_size " + std::to_string(history_size));
@@ -180,7 +191,6 @@ CheckpointRecord read_checkpoint(const std::string& path) {
                                ", expected " + describe_dims(expected));
     }
   });
-  return record;
 }
 
 bool has_checkpoint(const std::string& path) {

@@ -10,9 +10,25 @@ namespace granwave {
 
 using mpi_detail::all_to_all;
 
-MpiCommunicator::MpiCommunicator(MPI_Comm comm) : comm_(comm) {
+MpiCommunicator::MpiCommunicator(MPI_Comm comm, bool owned) : comm_(comm), owned_(owned) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
+}
+
+MpiCommunicator::~MpiCommunicator() {
+  if (owned_) MPI_Comm_free(&comm_);
+}
+
+std::unique_ptr<Communicator> MpiCommunicator::split(int color) {
+  MPI_Comm group = MPI_COMM_NULL;
+  MPI_Comm_split(comm_, color, rank_, &group);
+  int size = 1;
+  MPI_Comm_size(group, &size);
+  if (size == 1) {
+    MPI_Comm_free(&group);
+    return std::make_unique<SerialCommunicator>();
+  }
+  return std::make_unique<MpiCommunicator>(group, true);
 }
 
 int MpiCommunicator::owner_of(double z) const { return decomposition_->rank_of_z(box_.wrap(2, z)); }

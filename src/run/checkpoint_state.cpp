@@ -1,6 +1,7 @@
 // The restart state of a Simulation: to and from the run file's /checkpoint. Gathered on
 // rank 0 in id order on the way out, spread over the slabs on the way in.
 #include "granwave/run/gathered_table.hpp"
+#include "granwave/run/packing_state.hpp"
 #include "granwave/run/simulation.hpp"
 
 namespace granwave {
@@ -72,44 +73,10 @@ CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
   return c;
 }
 
-void Simulation::restore(const CheckpointRecord& record) {
-  CheckpointRecord c = record;
-  const std::size_t n = c.id.size();
-  ParticleStore p;
-  for (std::size_t i = 0; i < n; ++i) {
-    ParticleSpec spec;
-    spec.id = c.id[i];
-    spec.layer = c.layer[i];
-    spec.fixed = c.fixed[i] != 0;
-    p.add_local(spec);
-  }
-  const auto arrays = checkpoint_arrays(c);
-  const auto columns = p.double_columns();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int a = 0; a < 5; ++a) (*columns[a])[i] = (*arrays[a])[i];
-    for (int a = 5; a < 12; ++a)
-      for (int d = 0; d < 3; ++d) (*columns[5 + 3 * (a - 5) + d])[i] = (*arrays[a])[3 * i + d];
-  }
-  p.sort_locals_by_id();
-
+void Simulation::restore(const CheckpointRecord& c) {
+  packing_.particles = particles_from_state(c);
   // The saved entries carry the history; the neighbour build matches them by ids.
-  ContactList saved(c.history_size);
-  std::vector<GlobalId> owners;
-  for (GlobalId owner : c.owner_id)
-    if (owners.empty() || owners.back() != owner) owners.push_back(owner);
-  saved.reset(owners);
-  const int h = c.history_size;
-  std::size_t k = 0;
-  for (GlobalId owner : owners) {
-    for (; k < c.owner_id.size() && c.owner_id[k] == owner; ++k) {
-      saved.add_saved_partner(c.partner_id[k],
-                              {c.shift[3 * k], c.shift[3 * k + 1], c.shift[3 * k + 2]},
-                              c.touching[k], c.history.data() + k * h);
-    }
-    saved.close_owner();
-  }
-  packing_.particles = std::move(p);
-  contacts_ = std::move(saved);
+  contacts_ = contacts_from_state(c);
   communicator_.distribute(packing_.particles, &contacts_, packing_.box, packing_.layer_z,
                            halo_width());
   // Every owned side counted its entries' changes; the total is what matters.

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
+
+#include "granwave/run/packing_state.hpp"
 
 namespace granwave {
 
@@ -80,7 +83,7 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
 }
 
 void check_available(const Input& input) {
-  if (input.packing.type != "fcc")
+  if (input.packing.type != "fcc" && input.packing.type != "file")
     throw input.error("packing.type",
                       "packing type '" + input.packing.type + "' is not available in this version");
   const std::string& source = input.source.type;
@@ -96,6 +99,13 @@ void check_available(const Input& input) {
 Packing build_packing(const Input& input) {
   check_available(input);
   const PackingInput& p = input.packing;
+  if (p.type == "file") {
+    try {
+      return packing_from_file(read_packing_file(p.path));
+    } catch (const std::runtime_error& e) {
+      throw input.error("packing.path", e.what());
+    }
+  }
   FccBarSpec spec;
   spec.nx = p.nx;
   spec.ny = p.ny;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "granwave/run/packing_state.hpp"
 #include "granwave/sources/sources.hpp"
 
 #ifndef GRANWAVE_VERSION
@@ -46,9 +47,23 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
     throw input_.error("packing.layers", "cannot split " + std::to_string(packing_.n_layers) +
                                              " layers over " +
                                              std::to_string(communicator_.size()) + " ranks");
+  if (input_.packing.type == "file") {
+    load_packing_file(input_.packing.path);
+    return;
+  }
   // Every rank built the same whole bar; keep this rank's slab.
   communicator_.distribute(packing_.particles, nullptr, packing_.box, packing_.layer_z,
                            halo_width_);
+}
+
+void Simulation::load_packing_file(const std::string& path) {
+  // Every rank read the same whole file (build_packing); the contact history comes along.
+  const PackingFileRecord file = read_packing_file(path);
+  contacts_ = contacts_from_state(file.state);
+  communicator_.distribute(packing_.particles, &contacts_, packing_.box, packing_.layer_z,
+                           halo_width_);
+  relax_ = file.relax;
+  from_rest_ = true;
 }
 
 std::int64_t Simulation::particle_count() {
@@ -66,36 +81,16 @@ void Simulation::step(bool record) {
   integrator_.step(packing_.particles, contacts_, record ? &record_ : nullptr);
 }
 
-RelaxOutcome Simulation::prepare() {
-  RelaxOutcome outcome;
-  ParticleStore& p = packing_.particles;
-  if (input_.relax.enabled) {
-    const BackgroundDamping wave_damping = integrator_.damping();
-    integrator_.set_damping({input_.relax.gamma_b, wave_damping.gamma_br});
-    integrator_.initialize(p, contacts_, &record_);
-    const long max_steps = std::lround(input_.relax.max_time / integrator_.dt());
-    constexpr long kCheckEvery = 50;
-    outcome.converged = false;
-    for (long s = 1; s <= max_steps; ++s) {
-      const bool check = s % kCheckEvery == 0 || s == max_steps;
-      step(check);
-      if (!check) continue;
-      const Sample now = sample();
-      const double epot = now.global(kGlobalEpot);
-      outcome.ratio = epot > 0.0 ? now.global(kGlobalEkin) / epot : 0.0;
-      outcome.time = s * integrator_.dt();
-      if (outcome.ratio < input_.relax.ekin_epot_ratio) {
-        outcome.converged = true;
-        break;
-      }
-    }
+const RelaxRecord& Simulation::prepare() {
+  relax();
+  if (from_rest_) {
     // The wave starts from rest: the relaxed packing's residual motion is dropped.
+    ParticleStore& p = packing_.particles;
     for (int d = 0; d < 3; ++d)
       for (std::size_t i = 0; i < p.n_local(); ++i) p.v[d][i] = p.w[d][i] = 0.0;
-    integrator_.set_damping(wave_damping);
   }
   excite();
-  return outcome;
+  return relax_;
 }
 
 std::vector<double> Simulation::measured_layer_z() const {
@@ -170,6 +165,7 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
           out_path, header, SignalLayout{layer_field_names(), global_field_names(), layer_z_});
       writer->write_packing(packing);
       writer->write_contacts(network);
+      write_relax_record(*writer, relax_);
     }
   }
   const int snapshot_every = input_.output.snapshot_every;

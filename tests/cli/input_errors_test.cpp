@@ -237,18 +237,19 @@ TEST(CliInputErrors, PackingPathRequiredForTypeFile) {
                     "type = \"file\"", "is required when packing.type = \"file\""});
 }
 
-TEST(CliInputErrors, PackingTypeFileNotAvailableInRun) {
+TEST(CliInputErrors, PackingPathThatIsNotAPackingFile) {
   const TempDir dir;
-  const std::string packing = dir.write("packing.h5", "placeholder, never read");
+  const std::string packing = dir.write("packing.h5", "placeholder, not HDF5");
   const std::string text =
       with_line(reference_input(), "type = \"fcc\"", "type = \"file\"\npath = \"" + packing + "\"");
   const std::string input = dir.write("in.toml", text);
   const std::string out = dir.path("out.h5");
   const Outcome o = run_granwave(dir, {"run", input, "--out", out});
   EXPECT_EQ(o.status, 2) << o;
-  EXPECT_TRUE(
-      Contains(o.err, located(input, line_number(text, "type = \"file\""), "packing.type")));
-  EXPECT_TRUE(Contains(o.err, "not available in this version")) << o;
+  EXPECT_TRUE(Contains(
+      o.err, located(input, line_number(text, "path = \"" + packing + "\""), "packing.path")))
+      << o;
+  EXPECT_TRUE(Contains(o.err, packing)) << o;
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_TRUE(std::filesystem::exists(packing));  // the input packing is left alone
 }

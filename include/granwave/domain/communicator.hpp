@@ -4,6 +4,7 @@
 // nothing measurable. SerialCommunicator is the one-process implementation; the MPI one
 // is granwave/parallel/mpi_communicator.hpp.
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -60,6 +61,11 @@ class Communicator {
   // Concatenation over ranks in rank order, on rank 0 (empty elsewhere).
   virtual std::vector<double> gather_to_root(std::span<const double> values) = 0;
   virtual std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> values) = 0;
+
+  // Collective: the ranks with the same `color` become one new communicator, ranked in
+  // this one's order (for ensembles of independent runs). A one-rank group is a
+  // SerialCommunicator, as a one-rank job is. This default serves single processes only.
+  virtual std::unique_ptr<Communicator> split(int color);
 };
 
 // Sums rows by layer in the given (id) order: the serial meaning of layer_sums.

@@ -36,6 +36,8 @@ class Integrator {
   // Sets time back to zero (after relaxation, before the wave starts).
   void restart_clock() { steps_ = 0; }
   void set_damping(const BackgroundDamping& damping) { damping_ = damping; }
+  // For minimisers that adapt the step (FIRE); velocities must be at a full step.
+  void set_dt(double dt) { dt_ = dt; }
   const BackgroundDamping& damping() const { return damping_; }
 
   // Builds halo and neighbour list and computes the forces at the current state.

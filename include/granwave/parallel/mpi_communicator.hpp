@@ -16,7 +16,11 @@ namespace granwave {
 
 class MpiCommunicator final : public Communicator {
  public:
-  explicit MpiCommunicator(MPI_Comm comm);
+  // Uses `comm` (which must outlive this) unless `owned`, in which case it is freed here.
+  explicit MpiCommunicator(MPI_Comm comm, bool owned = false);
+  ~MpiCommunicator() override;
+  MpiCommunicator(const MpiCommunicator&) = delete;
+  MpiCommunicator& operator=(const MpiCommunicator&) = delete;
 
   int rank() const override { return rank_; }
   int size() const override { return size_; }
@@ -33,6 +37,7 @@ class MpiCommunicator final : public Communicator {
                                  int n_layers) override;
   std::vector<double> gather_to_root(std::span<const double> values) override;
   std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> values) override;
+  std::unique_ptr<Communicator> split(int color) override;
 
   const SlabDecomposition& decomposition() const { return *decomposition_; }
 
@@ -42,6 +47,7 @@ class MpiCommunicator final : public Communicator {
   void rebuild_halo(ParticleStore& particles);
 
   MPI_Comm comm_;
+  bool owned_ = false;
   int rank_ = 0, size_ = 1;
   std::optional<SlabDecomposition> decomposition_;
   Box box_;

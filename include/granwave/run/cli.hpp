@@ -53,5 +53,9 @@ std::string toml_string(const std::string& s);
 
 // The `run` subcommand (src/run/run_command.cpp).
 int run_subcommand(int argc, char** argv, Communicator& communicator);
+// The `relax` subcommand (src/run/relax_command.cpp).
+int relax_subcommand(int argc, char** argv, Communicator& communicator);
+// The `ensemble` subcommand (src/run/ensemble_command.cpp).
+int ensemble_subcommand(int argc, char** argv, Communicator& communicator);
 
 }  // namespace granwave

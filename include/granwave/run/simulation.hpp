@@ -9,18 +9,13 @@
 #include "granwave/domain/communicator.hpp"
 #include "granwave/integrate/integrator.hpp"
 #include "granwave/io/checkpoint.hpp"
+#include "granwave/io/packing_file.hpp"
 #include "granwave/io/run_file.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 #include "granwave/probes/layer_probe.hpp"
 #include "granwave/run/setup.hpp"
 
 namespace granwave {
-
-struct RelaxOutcome {
-  bool converged = true;
-  double time = 0.0;
-  double ratio = 0.0;  // E_kin / E_pot at the end
-};
 
 class Simulation {
  public:
@@ -38,9 +33,16 @@ class Simulation {
   Integrator& integrator() { return integrator_; }
   double time() const { return integrator_.steps() * integrator_.dt(); }
 
-  // Relaxation with temporary damping (if enabled), then the source, the reference state
-  // and the forces at t = 0.
-  RelaxOutcome prepare();
+  // Relaxation (if [relax] is enabled), then the source from rest, the reference state and
+  // the forces at t = 0. Returns how the packing came to rest (that of the packing file for
+  // packing.type = "file" without a new relaxation).
+  const RelaxRecord& prepare();
+  // Only the relaxation of prepare(), for saving the relaxed state (packing_file_record)
+  // before anything else happens; a no-op (method "none") unless [relax] is enabled.
+  const RelaxRecord& relax();
+  const RelaxRecord& relax_record() const { return relax_; }
+  // The current state as a packing file (collective; complete on rank 0 only).
+  PackingFileRecord packing_file_record();
   // Signals at the current time (after prepare() or a recording step).
   Sample sample();
   // Advances one step; `record` makes the step's force pass keep probe quantities.
@@ -71,6 +73,12 @@ class Simulation {
 
  private:
   void excite();
+  void load_packing_file(const std::string& path);
+  void relax_damped(RelaxRecord& outcome);
+  void relax_fire(RelaxRecord& outcome);
+  // Takes a relaxation check sample into `outcome`; true once E_kin/E_pot is below the
+  // threshold.
+  bool check_relaxed(RelaxRecord& outcome);
   std::vector<double> layer_mean_z(const ParticleStore::Column& z) const;
   CheckpointRecord resume_checkpoint(const std::string& path) const;
 
@@ -86,6 +94,9 @@ class Simulation {
   double wall_seconds_ = 0.0;
   double speed_ = 0.0;
   double halo_width_ = 0.0;
+  RelaxRecord relax_;
+  bool relaxed_ = false;    // relax() ran (it runs once)
+  bool from_rest_ = false;  // drop residual velocities before the source
 };
 
 }  // namespace granwave

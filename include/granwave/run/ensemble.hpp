@@ -1,0 +1,44 @@
+#pragma once
+// Ensembles of weakly polydisperse wave runs (physics.md 5; thesis 5.1): the job's ranks
+// split into groups of g, each group runs its share of the seeds (relax, excite, record,
+// Fourier magnitudes) and writes one realization file per seed; then rank 0 averages
+// |F| over the realizations (mean and standard error) into the ensemble file.
+// Realization r uses packing.polydispersity.seed + r and is done by group r mod (P / g),
+// so the results do not depend on g. Realization files that exist are not run again: a
+// killed ensemble resumes where it stopped and ends with the same file.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "granwave/domain/communicator.hpp"
+#include "granwave/io/ensemble_file.hpp"
+
+namespace granwave {
+
+struct EnsembleOptions {
+  std::string input_file;
+  std::vector<std::string> overrides;  // --set key=value, as for `run`
+  int realizations = 1;
+  int ranks_per_realization = 1;
+  std::string out;            // the ensemble file; realization files go to out + ".parts/"
+  std::string field = "v_z";  // the layer signal to transform (any of layer_field_names())
+  // Called on each group's rank 0 after a realization file is written (tests stop here).
+  std::function<void(int index)> after_realization;
+};
+
+struct EnsembleOutcome {
+  int ran = 0;      // realizations this rank's group ran
+  int skipped = 0;  // ... found finished and skipped
+};
+
+// Collective over `world`. Throws InputError for a bad input or realization files made
+// from another input, std::invalid_argument if world.size() is not a multiple of g.
+EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world);
+
+// The averages over the realizations, in the given order.
+EnsembleRecord average_realizations(const std::vector<RealizationRecord>& realizations);
+
+// OUT.h5.parts/realization_NNNNN.h5
+std::string realization_path(const std::string& out, int index);
+
+}  // namespace granwave

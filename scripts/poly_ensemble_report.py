@@ -1,0 +1,116 @@
+#!/usr/bin/python3
+"""Summarises a `granwave ensemble` file of P waves (docs/validation.md, "Weak polydispersity").
+
+Prints the per-realization summaries (coordination number, first-lobe speed, clapping)
+with mean and spread, the transmitted band from the averaged frequency-space diagram
+|F(f, z)|, and the low-frequency speed from the averaged dispersion image |F(f, k)|; with
+--figures DIR, writes both images as PNG (thesis Figs. 5.3 and 5.4).
+
+usage: /usr/bin/python3 scripts/poly_ensemble_report.py FILE.h5 [--figures DIR]
+"""
+import argparse
+
+import h5py
+import numpy as np
+
+
+def band_edge(freq, near, far, ratio):
+    """Lowest frequency above which the far/near amplitude ratio stays below `ratio`."""
+    transmitted = far >= ratio * near
+    above = np.nonzero(transmitted & (freq > 0))[0]
+    if len(above) == 0:
+        return 0.0
+    # the first frequency after the last contiguous transmitted run starting at low f
+    edge = above[0]
+    while edge + 1 < len(freq) and transmitted[edge + 1]:
+        edge += 1
+    return freq[edge]
+
+
+def ridge_speed(freq, k, image, f_max):
+    """Amplitude-weighted fit w = c k of the ridge f_peak(k) for k > 0 up to f_max."""
+    ks, ws, weights = [], [], []
+    for q in np.nonzero(k > 0)[0]:
+        column = image[:, q]
+        j = int(np.argmax(column[1:])) + 1
+        if freq[j] > f_max:
+            break
+        ks.append(k[q])
+        ws.append(2 * np.pi * freq[j])
+        weights.append(column[j])
+    ks, ws, weights = map(np.asarray, (ks, ws, weights))
+    if len(ks) < 2:
+        return float("nan"), 0
+    # weighted least squares through the origin
+    return float(np.sum(weights * ks * ws) / np.sum(weights * ks * ks)), len(ks)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("file")
+    parser.add_argument("--near", type=int, default=10, help="near layer (10)")
+    parser.add_argument("--far", type=int, default=60, help="far layer (60)")
+    parser.add_argument("--ratio", type=float, default=0.1,
+                        help="far/near amplitude ratio that counts as transmitted (0.1)")
+    parser.add_argument("--figures", help="directory for PNG figures")
+    args = parser.parse_args()
+
+    with h5py.File(args.file, "r") as f:
+        e = f["ensemble"]
+        r = e["realizations"]
+        c, speed, clap = r["coordination_number"][:], r["speed"][:], r["clapping"][:]
+        freq, k = e["frequency"][:], e["wavenumber"][:]
+        spec, spec_err = e["spectrum_mean"][:], e["spectrum_stderr"][:]
+        disp = e["dispersion_mean"][:]
+        z = e["layer_z"][:]
+        n = len(c)
+        print(f"{args.file}: {n} realizations, field {f.attrs['field']}")
+
+    def stats(name, x, unit=""):
+        sd = np.std(x, ddof=1) if len(x) > 1 else 0.0
+        print(f"  {name}: mean {np.mean(x):.4g}{unit}, std {sd:.3g}, "
+              f"standard error {sd / np.sqrt(len(x)):.2g}, range {np.min(x):.4g} .. {np.max(x):.4g}")
+
+    stats("coordination number", c)
+    stats("first-lobe speed", speed, " m/s")
+    stats("clapping contacts by the end", clap)
+    near, far = spec[:, args.near], spec[:, args.far]
+    edge = band_edge(freq, near, far, args.ratio)
+    print(f"  transmitted band (|F| at layer {args.far} >= {args.ratio} x layer {args.near}): "
+          f"up to {edge / 1e3:.2f} kHz")
+    for target in (2e3, 5e3, 8e3, 12e3, 20e3, 30e3):
+        j = int(np.argmin(np.abs(freq - target)))
+        print(f"    f = {freq[j] / 1e3:5.1f} kHz: far/near = {far[j] / near[j]:.3f} "
+              f"(+- {spec_err[j, args.far] / near[j]:.3f})")
+    c_ridge, points = ridge_speed(freq, k, disp, edge)
+    print(f"  low-frequency speed from the dispersion ridge below {edge / 1e3:.2f} kHz: "
+          f"{c_ridge:.4g} m/s ({points} wavenumbers, amplitude-weighted)")
+
+    if args.figures:
+        import os
+
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        os.makedirs(args.figures, exist_ok=True)
+        fmax = 60e3
+        jm = freq <= fmax
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.pcolormesh(np.arange(len(z)), freq[jm] / 1e3, np.log10(spec[jm] + 1e-30),
+                      shading="auto", cmap="gray_r")
+        ax.set_xlabel("layer")
+        ax.set_ylabel("f [kHz]")
+        ax.set_title(f"<|F(f, z)|>, {n} realizations")
+        fig.savefig(os.path.join(args.figures, "frequency_space.png"), dpi=120)
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.pcolormesh(k, freq[jm] / 1e3, np.log10(disp[jm] + 1e-30), shading="auto",
+                      cmap="gray_r")
+        ax.set_xlabel("k [rad/m]")
+        ax.set_ylabel("f [kHz]")
+        ax.set_title(f"<|F(f, k)|>, {n} realizations")
+        fig.savefig(os.path.join(args.figures, "dispersion.png"), dpi=120)
+        print(f"  figures in {args.figures}/")
+
+
+if __name__ == "__main__":
+    main()

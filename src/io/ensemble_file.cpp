@@ -1,0 +1,156 @@
+// Realization and ensemble files (see granwave/io/ensemble_file.hpp).
+#include "granwave/io/ensemble_file.hpp"
+
+#include <span>
+#include <stdexcept>
+
+#include "granwave/io/hdf5_io.hpp"
+#include "staged_file.hpp"
+
+namespace granwave {
+namespace {
+
+constexpr const char* kRealizationKind = "granwave_realization";
+constexpr const char* kEnsembleKind = "granwave_ensemble";
+
+void put(hid_t g, const char* name, const std::vector<double>& v, std::vector<hsize_t> dims = {}) {
+  if (dims.empty()) dims = {v.size()};
+  h5::write_dataset<double>(g, name, std::span<const double>(v), dims);
+}
+
+std::vector<double> get(hid_t g, const char* name, const std::vector<hsize_t>& expected,
+                        const std::string& where) {
+  std::vector<hsize_t> dims;
+  std::vector<double> v = h5::read_dataset<double>(g, name, &dims);
+  if (dims != expected) throw std::runtime_error(where + "/" + name + ": unexpected shape");
+  return v;
+}
+
+}  // namespace
+
+void write_realization_file(const std::string& path, const RealizationRecord& r) {
+  const hsize_t t = r.samples, l = r.layers, f = r.samples / 2 + 1;
+  write_staged_file(path, [&](hid_t root) {
+    h5::write_string_attribute(root, "kind", kRealizationKind);
+    h5::write_string_attribute(root, "input", r.input_toml);
+    h5::write_string_attribute(root, "field", r.field);
+    h5::write_int64_attribute(root, "index", r.summary.index);
+    h5::write_int64_attribute(root, "seed", r.summary.seed);
+    h5::write_double_attribute(root, "speed", r.summary.speed);
+    h5::write_double_attribute(root, "final_clapping", r.summary.clapping);
+    h5::write_double_attribute(root, "interval", r.interval);
+    h5::write_double_attribute(root, "layer_spacing", r.layer_spacing);
+    {
+      const h5::Group relax = h5::open_or_create_group(root, "relax");
+      const RelaxRecord& x = r.summary.relax;
+      h5::write_string_attribute(relax.get(), "method", x.method);
+      h5::write_int_attribute(relax.get(), "converged", x.converged ? 1 : 0);
+      h5::write_int64_attribute(relax.get(), "steps", x.steps);
+      h5::write_double_attribute(relax.get(), "time", x.time);
+      h5::write_double_attribute(relax.get(), "wall_seconds", x.wall_seconds);
+      h5::write_double_attribute(relax.get(), "ekin_epot_ratio", x.ratio);
+      h5::write_double_attribute(relax.get(), "ekin", x.ekin);
+      h5::write_double_attribute(relax.get(), "epot", x.epot);
+      h5::write_double_attribute(relax.get(), "coordination_number", x.coordination_number);
+      h5::write_int64_attribute(relax.get(), "n_contacts", x.n_contacts);
+    }
+    put(root, "time", r.time);
+    put(root, "layer_z", r.layer_z);
+    put(root, "signal", r.signal, {t, l});
+    put(root, "clapping", r.clapping);
+    put(root, "spectrum", r.spectrum, {f, l});
+    put(root, "dispersion", r.dispersion, {f, l});
+  });
+}
+
+RealizationRecord read_realization_file(const std::string& path) {
+  const h5::ScopedErrorSilence silence;
+  const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+  const hid_t root = file.get();
+  if (!h5::has_attribute(root, "kind") ||
+      h5::read_string_attribute(root, "kind") != kRealizationKind)
+    throw std::runtime_error(path + ": not a granwave realization file");
+  RealizationRecord r;
+  r.input_toml = h5::read_string_attribute(root, "input");
+  r.field = h5::read_string_attribute(root, "field");
+  r.summary.index = h5::read_int64_attribute(root, "index");
+  r.summary.seed = h5::read_int64_attribute(root, "seed");
+  r.summary.speed = h5::read_double_attribute(root, "speed");
+  r.summary.clapping = h5::read_double_attribute(root, "final_clapping");
+  r.interval = h5::read_double_attribute(root, "interval");
+  r.layer_spacing = h5::read_double_attribute(root, "layer_spacing");
+  {
+    const h5::Group relax = h5::open_group(root, "relax");
+    const hid_t g = relax.get();
+    RelaxRecord& x = r.summary.relax;
+    x.method = h5::read_string_attribute(g, "method");
+    x.converged = h5::read_int64_attribute(g, "converged") != 0;
+    x.steps = h5::read_int64_attribute(g, "steps");
+    x.time = h5::read_double_attribute(g, "time");
+    x.wall_seconds = h5::read_double_attribute(g, "wall_seconds");
+    x.ratio = h5::read_double_attribute(g, "ekin_epot_ratio");
+    x.ekin = h5::read_double_attribute(g, "ekin");
+    x.epot = h5::read_double_attribute(g, "epot");
+    x.coordination_number = h5::read_double_attribute(g, "coordination_number");
+    x.n_contacts = h5::read_int64_attribute(g, "n_contacts");
+  }
+  r.time = h5::read_dataset<double>(root, "time");
+  r.layer_z = h5::read_dataset<double>(root, "layer_z");
+  r.samples = static_cast<int>(r.time.size());
+  r.layers = static_cast<int>(r.layer_z.size());
+  const hsize_t t = r.samples, l = r.layers, f = r.samples / 2 + 1;
+  r.signal = get(root, "signal", {t, l}, path);
+  r.clapping = get(root, "clapping", {t}, path);
+  r.spectrum = get(root, "spectrum", {f, l}, path);
+  r.dispersion = get(root, "dispersion", {f, l}, path);
+  return r;
+}
+
+void write_ensemble_file(const std::string& path, const EnsembleRecord& e) {
+  const hsize_t t = e.samples, l = e.layers, f = e.samples / 2 + 1;
+  write_staged_file(path, [&](hid_t root) {
+    h5::write_string_attribute(root, "kind", kEnsembleKind);
+    h5::write_string_attribute(root, "granwave_version", e.granwave_version);
+    h5::write_string_attribute(root, "input", e.input_toml);
+    h5::write_string_attribute(root, "field", e.field);
+    h5::write_int_attribute(root, "mpi_ranks", e.mpi_ranks);
+    h5::write_int_attribute(root, "ranks_per_realization", e.ranks_per_realization);
+    h5::write_int_attribute(root, "realizations", static_cast<int>(e.realizations.size()));
+    const h5::Group group = h5::open_or_create_group(root, "ensemble");
+    const hid_t g = group.get();
+    put(g, "time", e.time);
+    put(g, "layer_z", e.layer_z);
+    put(g, "frequency", e.frequency);
+    put(g, "wavenumber", e.wavenumber);
+    put(g, "signal_mean", e.signal_mean, {t, l});
+    put(g, "signal_stderr", e.signal_stderr, {t, l});
+    put(g, "clapping_mean", e.clapping_mean);
+    put(g, "clapping_stderr", e.clapping_stderr);
+    put(g, "spectrum_mean", e.spectrum_mean, {f, l});
+    put(g, "spectrum_stderr", e.spectrum_stderr, {f, l});
+    put(g, "dispersion_mean", e.dispersion_mean, {f, l});
+    put(g, "dispersion_stderr", e.dispersion_stderr, {f, l});
+    // Per-realization summaries, one row per realization in index order.
+    const h5::Group table = h5::open_or_create_group(g, "realizations");
+    const hid_t s = table.get();
+    auto column = [&](const char* name, auto value) {
+      std::vector<double> v;
+      for (const RealizationSummary& r : e.realizations) v.push_back(static_cast<double>(value(r)));
+      put(s, name, v);
+    };
+    column("index", [](const RealizationSummary& r) { return r.index; });
+    column("seed", [](const RealizationSummary& r) { return r.seed; });
+    column("relax_converged", [](const RealizationSummary& r) { return r.relax.converged; });
+    column("relax_steps", [](const RealizationSummary& r) { return r.relax.steps; });
+    column("relax_ekin_epot_ratio", [](const RealizationSummary& r) { return r.relax.ratio; });
+    column("epot", [](const RealizationSummary& r) { return r.relax.epot; });
+    column("coordination_number",
+           [](const RealizationSummary& r) { return r.relax.coordination_number; });
+    column("n_contacts", [](const RealizationSummary& r) { return r.relax.n_contacts; });
+    column("speed", [](const RealizationSummary& r) { return r.speed; });
+    column("clapping", [](const RealizationSummary& r) { return r.clapping; });
+    h5::write_int_attribute(root, "complete", 1);
+  });
+}
+
+}  // namespace granwave

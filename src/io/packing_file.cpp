@@ -1,0 +1,131 @@
+// Packing files (see granwave/io/packing_file.hpp).
+#include "granwave/io/packing_file.hpp"
+
+#include <span>
+#include <stdexcept>
+
+#include "granwave/io/hdf5_io.hpp"
+#include "staged_file.hpp"
+#include "state_arrays.hpp"
+
+namespace granwave {
+namespace {
+
+constexpr const char* kKind = "granwave_packing";
+constexpr int kFormatVersion = 1;
+
+void write_relax_attributes(hid_t g, const RelaxRecord& r) {
+  h5::write_string_attribute(g, "method", r.method);
+  h5::write_int_attribute(g, "converged", r.converged ? 1 : 0);
+  h5::write_int64_attribute(g, "steps", r.steps);
+  h5::write_double_attribute(g, "time", r.time);
+  h5::write_double_attribute(g, "wall_seconds", r.wall_seconds);
+  h5::write_double_attribute(g, "ekin_epot_ratio", r.ratio);
+  h5::write_double_attribute(g, "ekin", r.ekin);
+  h5::write_double_attribute(g, "epot", r.epot);
+  h5::write_double_attribute(g, "coordination_number", r.coordination_number);
+  h5::write_int64_attribute(g, "n_contacts", r.n_contacts);
+}
+
+RelaxRecord read_relax_attributes(hid_t g) {
+  RelaxRecord r;
+  r.method = h5::read_string_attribute(g, "method");
+  r.converged = h5::read_int64_attribute(g, "converged") != 0;
+  r.steps = h5::read_int64_attribute(g, "steps");
+  r.time = h5::read_double_attribute(g, "time");
+  r.wall_seconds = h5::read_double_attribute(g, "wall_seconds");
+  r.ratio = h5::read_double_attribute(g, "ekin_epot_ratio");
+  r.ekin = h5::read_double_attribute(g, "ekin");
+  r.epot = h5::read_double_attribute(g, "epot");
+  r.coordination_number = h5::read_double_attribute(g, "coordination_number");
+  r.n_contacts = h5::read_int64_attribute(g, "n_contacts");
+  return r;
+}
+
+void write_contents(hid_t root, const PackingFileRecord& record) {
+  h5::write_string_attribute(root, "granwave_version", record.granwave_version);
+  h5::write_string_attribute(root, "input", record.input_toml);
+  h5::write_string_attribute(root, "kind", kKind);
+  h5::write_int_attribute(root, "format_version", kFormatVersion);
+  h5::write_int_attribute(root, "complete", 0);
+  {
+    const h5::Group packing = h5::open_or_create_group(root, "packing");
+    const hid_t g = packing.get();
+    h5::write_int_attribute(g, "n_layers", record.n_layers);
+    h5::write_double_attribute(g, "layer_spacing", record.layer_spacing);
+    h5::write_double_array_attribute(g, "box_lo", record.box_lo);
+    h5::write_double_array_attribute(g, "box_hi", record.box_hi);
+    const std::array<double, 3> periodic{double(record.periodic[0]), double(record.periodic[1]),
+                                         double(record.periodic[2])};
+    h5::write_double_array_attribute(g, "periodic", periodic);
+    h5::write_dataset<double>(g, "layer_z", std::span<const double>(record.layer_z),
+                              {record.layer_z.size()});
+    const h5::Group state = h5::open_or_create_group(g, "state");
+    write_state_arrays(state.get(), record.state);
+  }
+  const h5::Group relax = h5::open_or_create_group(root, "relax");
+  write_relax_attributes(relax.get(), record.relax);
+  h5::write_int_attribute(root, "complete", 1);
+}
+
+}  // namespace
+
+void write_packing_file(const std::string& path, const PackingFileRecord& record) {
+  write_staged_file(path, [&](hid_t root) { write_contents(root, record); });
+}
+
+PackingFileRecord read_packing_file(const std::string& path) {
+  const h5::ScopedErrorSilence silence;
+  const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+  const hid_t root = file.get();
+  if (!h5::has_attribute(root, "kind") || h5::read_string_attribute(root, "kind") != kKind)
+    throw std::runtime_error(path + ": not a granwave packing file (no kind = \"" +
+                             std::string(kKind) + "\")");
+  if (h5::read_int64_attribute(root, "format_version") > kFormatVersion)
+    throw std::runtime_error(path + ": written in a newer packing file format");
+  if (h5::read_int64_attribute(root, "complete") != 1)
+    throw std::runtime_error(path + ": incomplete packing file");
+  PackingFileRecord record;
+  record.granwave_version = h5::read_string_attribute(root, "granwave_version");
+  record.input_toml = h5::read_string_attribute(root, "input");
+  const h5::Group packing = h5::open_group(root, "packing");
+  const hid_t g = packing.get();
+  record.n_layers = static_cast<int>(h5::read_int64_attribute(g, "n_layers"));
+  record.layer_spacing = h5::read_double_attribute(g, "layer_spacing");
+  const auto lo = h5::read_double_array_attribute(g, "box_lo");
+  const auto hi = h5::read_double_array_attribute(g, "box_hi");
+  const auto periodic = h5::read_double_array_attribute(g, "periodic");
+  if (lo.size() != 3 || hi.size() != 3 || periodic.size() != 3)
+    throw std::runtime_error(path + ":/packing: box_lo, box_hi and periodic need 3 values");
+  for (int d = 0; d < 3; ++d) {
+    record.box_lo[d] = lo[d];
+    record.box_hi[d] = hi[d];
+    record.periodic[d] = periodic[d] != 0.0;
+  }
+  record.layer_z = h5::read_dataset<double>(g, "layer_z");
+  if (static_cast<int>(record.layer_z.size()) != record.n_layers)
+    throw std::runtime_error(path + ":/packing/layer_z: length differs from n_layers");
+  const h5::Group state = h5::open_group(g, "state");
+  read_state_arrays(state.get(), path + ":/packing/state", record.state);
+  const h5::Group relax = h5::open_group(root, "relax");
+  record.relax = read_relax_attributes(relax.get());
+  return record;
+}
+
+void write_relax_record(RunFileWriter& writer, const RelaxRecord& relax) {
+  const hid_t file = static_cast<hid_t>(writer.file_id());
+  const h5::ScopedErrorSilence silence;
+  const h5::Group group = h5::open_or_create_group(file, "relax");
+  write_relax_attributes(group.get(), relax);
+}
+
+bool read_relax_record(const std::string& run_file, RelaxRecord& relax) {
+  const h5::ScopedErrorSilence silence;
+  const h5::File file = h5::open_file(run_file, H5F_ACC_RDONLY);
+  if (!h5::has_link(file.get(), "relax")) return false;
+  const h5::Group group = h5::open_group(file.get(), "relax");
+  relax = read_relax_attributes(group.get());
+  return true;
+}
+
+}  // namespace granwave

@@ -1,0 +1,20 @@
+#pragma once
+// The particle and contact-list arrays of a CheckpointRecord as datasets of one HDF5 group
+// (layout in granwave/io/checkpoint.hpp). Shared by /checkpoint of run files and by
+// packing files, so that a saved packing carries exactly what a restart carries.
+#include <hdf5.h>
+
+#include <string>
+
+#include "granwave/io/checkpoint.hpp"
+
+namespace granwave {
+
+// Writes history_size and every array into `group`; throws std::invalid_argument for
+// arrays of inconsistent lengths before writing anything.
+void write_state_arrays(hid_t group, const CheckpointRecord& record);
+// Reads them back into `record` (its scalars other than history_size are left alone);
+// `where` names the group in error messages.
+void read_state_arrays(hid_t group, const std::string& where, CheckpointRecord& record);
+
+}  // namespace granwave

@@ -1,0 +1,206 @@
+#include "granwave/run/ensemble.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "granwave/analysis/fourier_magnitudes.hpp"
+#include "granwave/analysis/time_of_flight.hpp"
+#include "granwave/config/input.hpp"
+#include "granwave/run/simulation.hpp"
+
+#ifndef GRANWAVE_VERSION
+#define GRANWAVE_VERSION "dev"
+#endif
+
+namespace granwave {
+
+namespace {
+
+int field_index(const std::string& field) {
+  const auto& names = layer_field_names();
+  for (std::size_t f = 0; f < names.size(); ++f)
+    if (names[f] == field) return static_cast<int>(f);
+  return -1;
+}
+
+Input realization_input(const EnsembleOptions& options, const Input& base, int index) {
+  std::vector<std::string> overrides = options.overrides;
+  overrides.push_back("packing.polydispersity.seed=" +
+                      std::to_string(base.packing.polydispersity.seed + index));
+  return load_input(options.input_file, overrides);
+}
+
+// First-lobe speed over the layers the front crosses before any reflection can return.
+double first_lobe_speed(const RealizationRecord& r) {
+  std::vector<double> t, z;
+  const int first = std::max(2, r.layers / 10), last = r.layers / 2;
+  for (int l = first; l <= last; ++l) {
+    std::vector<double> s(r.samples);
+    for (int k = 0; k < r.samples; ++k) s[k] = r.signal[static_cast<std::size_t>(k) * r.layers + l];
+    if (const auto arrival = first_lobe_time(s, r.interval)) {
+      t.push_back(*arrival);
+      z.push_back(r.layer_z[l]);
+    }
+  }
+  if (t.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  return fit_line(t, z).slope;
+}
+
+// Relax, excite and record one realization on `group`; complete on its rank 0 only.
+RealizationRecord run_realization(const Input& in, const std::string& field, int index,
+                                  Communicator& group) {
+  Simulation sim(in, group);
+  RealizationRecord r;
+  r.summary.index = index;
+  r.summary.seed = static_cast<std::int64_t>(in.packing.polydispersity.seed);
+  r.summary.relax = sim.prepare();
+  r.input_toml = in.toml_text;
+  r.field = field;
+  r.interval = in.output.interval;
+  r.layer_spacing = sim.packing().layer_spacing;
+  r.layers = sim.packing().n_layers;
+  r.layer_z = sim.reference_layer_z();
+  const int f = field_index(field);
+  auto keep = [&] {
+    const Sample s = sim.sample();
+    r.time.push_back(sim.time());
+    for (int l = 0; l < r.layers; ++l) r.signal.push_back(s.layer(f, l));
+    r.clapping.push_back(s.global(kClapping));
+  };
+  keep();
+  const TimeStepChoice& ts = sim.time_step();
+  for (long s = 1; s <= ts.steps; ++s) {
+    const bool record = s % ts.steps_per_sample == 0;
+    sim.step(record);
+    if (record) keep();
+  }
+  r.samples = static_cast<int>(r.time.size());
+  r.summary.clapping = r.clapping.back();
+  if (group.rank() == 0) {
+    r.spectrum = time_fourier_magnitude(r.signal, r.samples, r.layers, r.interval);
+    r.dispersion =
+        space_time_fourier_magnitude(r.signal, r.samples, r.layers, r.interval, r.layer_spacing);
+    r.summary.speed = first_lobe_speed(r);
+  }
+  return r;
+}
+
+void mean_and_stderr(const std::vector<RealizationRecord>& all,
+                     std::vector<double> RealizationRecord::*member, std::vector<double>& mean,
+                     std::vector<double>& stderr_out) {
+  const std::size_t n = (all.front().*member).size();
+  const double count = static_cast<double>(all.size());
+  mean.assign(n, 0.0);
+  stderr_out.assign(n, 0.0);
+  for (const RealizationRecord& r : all) {
+    const std::vector<double>& x = r.*member;
+    if (x.size() != n) throw std::runtime_error("realizations of different shapes");
+    for (std::size_t i = 0; i < n; ++i) mean[i] += x[i];
+  }
+  for (double& m : mean) m /= count;
+  if (all.size() < 2) return;
+  for (const RealizationRecord& r : all) {
+    const std::vector<double>& x = r.*member;
+    for (std::size_t i = 0; i < n; ++i) stderr_out[i] += (x[i] - mean[i]) * (x[i] - mean[i]);
+  }
+  for (double& s : stderr_out) s = std::sqrt(s / (count - 1.0) / count);
+}
+
+}  // namespace
+
+std::string realization_path(const std::string& out, int index) {
+  char name[64];
+  std::snprintf(name, sizeof name, "realization_%05d.h5", index);
+  return (std::filesystem::path(out + ".parts") / name).string();
+}
+
+EnsembleRecord average_realizations(const std::vector<RealizationRecord>& all) {
+  if (all.empty()) throw std::invalid_argument("an ensemble needs at least one realization");
+  const RealizationRecord& first = all.front();
+  EnsembleRecord e;
+  e.field = first.field;
+  e.samples = first.samples;
+  e.layers = first.layers;
+  e.time = first.time;
+  e.layer_z = first.layer_z;
+  e.frequency = signal_frequencies(first.samples, first.interval);
+  e.wavenumber = signal_wavenumbers(first.layers, first.layer_spacing);
+  for (const RealizationRecord& r : all) e.realizations.push_back(r.summary);
+  mean_and_stderr(all, &RealizationRecord::signal, e.signal_mean, e.signal_stderr);
+  mean_and_stderr(all, &RealizationRecord::clapping, e.clapping_mean, e.clapping_stderr);
+  mean_and_stderr(all, &RealizationRecord::spectrum, e.spectrum_mean, e.spectrum_stderr);
+  mean_and_stderr(all, &RealizationRecord::dispersion, e.dispersion_mean, e.dispersion_stderr);
+  return e;
+}
+
+EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world) {
+  const int g = options.ranks_per_realization;
+  if (g < 1 || world.size() % g != 0)
+    throw std::invalid_argument("--ranks-per-realization " + std::to_string(g) +
+                                " does not divide the " + std::to_string(world.size()) +
+                                " ranks of the job");
+  if (options.realizations < 1) throw std::invalid_argument("--realizations must be >= 1");
+  const Input base = load_input(options.input_file, options.overrides);
+  if (!base.packing.polydispersity.enabled)
+    throw base.error("packing.polydispersity",
+                     "an ensemble varies the polydispersity seed: the input needs a "
+                     "[packing.polydispersity] table");
+  if (field_index(options.field) < 0)
+    throw base.error("output", "--field '" + options.field + "' is not a layer signal");
+
+  const int groups = world.size() / g, color = world.rank() / g;
+  std::unique_ptr<Communicator> group = world.split(color);
+  if (group->rank() == 0) {
+    std::error_code error;  // several groups may create it at once
+    std::filesystem::create_directories(options.out + ".parts", error);
+  }
+  EnsembleOutcome outcome;
+  for (int r = color; r < options.realizations; r += groups) {
+    const Input in = realization_input(options, base, r);
+    const std::string part = realization_path(options.out, r);
+    if (std::filesystem::exists(part)) {
+      const RealizationRecord done = read_realization_file(part);
+      if (done.input_toml != in.toml_text || done.field != options.field)
+        throw in.error("packing.polydispersity.seed",
+                       part + " was made from another input or field; remove " + options.out +
+                           ".parts to start the ensemble afresh");
+      ++outcome.skipped;
+      continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const RealizationRecord record = run_realization(in, options.field, r, *group);
+    if (group->rank() == 0) {
+      write_realization_file(part, record);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::printf(
+          "granwave: realization %d of %d (seed %lld) done in %.3g s: C = %.4f, speed %.5g m/s\n",
+          r + 1, options.realizations, static_cast<long long>(record.summary.seed), wall,
+          record.summary.relax.coordination_number, record.summary.speed);
+      std::fflush(stdout);
+      if (options.after_realization) options.after_realization(r);
+    }
+    ++outcome.ran;
+  }
+  std::int64_t barrier = 0;  // every realization file is written before rank 0 reads them
+  world.sum_all(std::span<std::int64_t>(&barrier, 1));
+  if (world.rank() == 0) {
+    std::vector<RealizationRecord> all;
+    for (int r = 0; r < options.realizations; ++r)
+      all.push_back(read_realization_file(realization_path(options.out, r)));
+    EnsembleRecord e = average_realizations(all);
+    e.granwave_version = GRANWAVE_VERSION;
+    e.input_toml = base.toml_text;
+    e.mpi_ranks = world.size();
+    e.ranks_per_realization = g;
+    const auto parent = std::filesystem::path(options.out).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    write_ensemble_file(options.out, e);
+  }
+  return outcome;
+}
+
+}  // namespace granwave
