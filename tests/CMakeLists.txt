@@ -70,3 +70,12 @@ add_test(NAME ensemble_same_for_any_group_size
 set_tests_properties(ensemble_same_for_any_group_size PROPERTIES
   LABELS mpi TIMEOUT 300 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Packing files: relaxed and loaded the same on any number of ranks.
+add_test(NAME packing_file_bitwise_2_ranks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/packing_file_ranks.sh $<TARGET_FILE:granwave>
+                 ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2_kt02.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/packing_file_ranks)
+set_tests_properties(packing_file_bitwise_2_ranks PROPERTIES
+  LABELS mpi TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
