@@ -45,6 +45,28 @@ def ridge_speed(freq, k, image, f_max):
     return float(np.sum(weights * ks * ws) / np.sum(weights * ks * ks)), len(ks)
 
 
+def cutoff_weighted_ridge(freq, k, image, factor, f_lo, f_hi):
+    """Thesis 5.1.3: per frequency, the mean k > 0 weighted by the coefficients above
+    `factor` x the average coefficient; slope of w(k) over [f_lo, f_hi] (through the origin).
+    Returns the slope, the number of frequencies used and those with nothing above the
+    cut-off (band gaps)."""
+    positive = k > 0
+    cut = factor * image[:, positive].mean()
+    ks, ws, gaps = [], [], []
+    for j, f in enumerate(freq):
+        row = image[j, positive]
+        weights = np.where(row > cut, row, 0.0)
+        if weights.sum() == 0:
+            gaps.append(f)
+            continue
+        if f_lo <= f <= f_hi:
+            ks.append(np.sum(weights * k[positive]) / weights.sum())
+            ws.append(2 * np.pi * f)
+    ks, ws = np.asarray(ks), np.asarray(ws)
+    slope = float(np.sum(ks * ws) / np.sum(ks * ks)) if len(ks) >= 2 else float("nan")
+    return slope, len(ks), np.asarray(gaps)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("file")
@@ -82,6 +104,12 @@ def main():
         j = int(np.argmin(np.abs(freq - target)))
         print(f"    f = {freq[j] / 1e3:5.1f} kHz: far/near = {far[j] / near[j]:.3f} "
               f"(+- {spec_err[j, args.far] / near[j]:.3f})")
+    v, used, gaps = cutoff_weighted_ridge(freq, k, disp, 6.0, 2e3, 8e3)
+    print(f"  low-frequency speed, cut-off (6 x mean) weighted ridge over 2-8 kHz: {v:.4g} m/s "
+          f"({used} frequencies)")
+    below = gaps[gaps <= 40e3]
+    print(f"  frequencies below 40 kHz with no coefficient above the cut-off: "
+          f"{', '.join(f'{g / 1e3:.1f}' for g in below) or 'none'} kHz")
     c_ridge, points = ridge_speed(freq, k, disp, edge)
     print(f"  low-frequency speed from the dispersion ridge below {edge / 1e3:.2f} kHz: "
           f"{c_ridge:.4g} m/s ({points} wavenumbers, amplitude-weighted)")
@@ -95,15 +123,23 @@ def main():
         os.makedirs(args.figures, exist_ok=True)
         fmax = 60e3
         jm = freq <= fmax
+        def log_image(a):
+            # grey scale over the data's own range: the fixed layers' zeros would swamp it
+            logs = np.log10(np.where(a > 0, a, np.nan))
+            lo, hi = np.nanpercentile(logs, [5, 99.9])
+            return np.nan_to_num(logs, nan=lo), lo, hi
+
         fig, ax = plt.subplots(figsize=(6, 4))
-        ax.pcolormesh(np.arange(len(z)), freq[jm] / 1e3, np.log10(spec[jm] + 1e-30),
+        image, lo, hi = log_image(spec[jm])
+        ax.pcolormesh(np.arange(len(z)), freq[jm] / 1e3, image, vmin=lo, vmax=hi,
                       shading="auto", cmap="gray_r")
         ax.set_xlabel("layer")
         ax.set_ylabel("f [kHz]")
         ax.set_title(f"<|F(f, z)|>, {n} realizations")
         fig.savefig(os.path.join(args.figures, "frequency_space.png"), dpi=120)
         fig, ax = plt.subplots(figsize=(6, 4))
-        ax.pcolormesh(k, freq[jm] / 1e3, np.log10(disp[jm] + 1e-30), shading="auto",
+        image, lo, hi = log_image(disp[jm])
+        ax.pcolormesh(k, freq[jm] / 1e3, image, vmin=lo, vmax=hi, shading="auto",
                       cmap="gray_r")
         ax.set_xlabel("k [rad/m]")
         ax.set_ylabel("f [kHz]")

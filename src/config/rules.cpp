@@ -111,6 +111,7 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("relax.max_time", in.relax.max_time > 0, "must be > 0");
   r.require("relax.gamma_b", in.relax.gamma_b >= 0, "must be >= 0");
   r.one_of("relax.method", in.relax.method, {"damped", "fire"});
+  if (in.relax.gamma_br) r.require("relax.gamma_br", *in.relax.gamma_br >= 0, "must be >= 0");
   if (in.relax.enabled && in.relax.method == "fire")
     r.require("relax.method", c.kt == 0.0,
               "\"fire\" minimises energy and needs frictionless contacts (contact.kt = 0)");

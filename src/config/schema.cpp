@@ -149,6 +149,7 @@ std::vector<Field> fields_of(Input& in) {
       {"relax.max_time", &in.relax.max_time},
       {"relax.gamma_b", &in.relax.gamma_b},
       {"relax.method", &in.relax.method},
+      {"relax.gamma_br", &in.relax.gamma_br},
       {"source.type", &s.type},
       {"source.layer", &s.layer},
       {"source.velocity", &s.velocity},

@@ -50,7 +50,8 @@ bool Simulation::check_relaxed(RelaxRecord& outcome) {
 void Simulation::relax_damped(RelaxRecord& outcome) {
   ParticleStore& p = packing_.particles;
   const BackgroundDamping wave_damping = integrator_.damping();
-  integrator_.set_damping({input_.relax.gamma_b, wave_damping.gamma_br});
+  integrator_.set_damping(
+      {input_.relax.gamma_b, input_.relax.gamma_br.value_or(wave_damping.gamma_br)});
   integrator_.initialize(p, contacts_, &record_);
   const long max_steps = std::lround(input_.relax.max_time / integrator_.dt());
   for (long s = 1; s <= max_steps; ++s) {

@@ -73,6 +73,9 @@ struct RelaxInput {
   double ekin_epot_ratio = 1.0e-7;
   double max_time = 0.05;
   double gamma_b = 0.5;
+  // Rotational damping while relaxing; unset: background.gamma_br. Frictional packings
+  // need it: spins coupled only through tangential springs are not reached by gamma_b.
+  std::optional<double> gamma_br;
   // "damped": dynamics with temporary damping gamma_b (the thesis's way); "fire": the FIRE
   // minimiser (Bitzek et al. 2006), for frictionless contacts.
   std::string method = "damped";
