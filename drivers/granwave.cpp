@@ -18,6 +18,10 @@ constexpr granwave::Subcommand kSubcommands[] = {
      granwave::relax_subcommand},
     {"ensemble", "INPUT.toml --realizations R --out FILE.h5   averages over seeded packings",
      granwave::ensemble_subcommand},
+    {"analyze", "FILE.h5     time of flight, dispersion, spectral ratio, stiffness -> /analysis",
+     granwave::analyze_subcommand},
+    {"lattice", "INPUT.toml  Bloch dispersion branches of the input's FCC lattice",
+     granwave::lattice_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips

@@ -57,5 +57,10 @@ int run_subcommand(int argc, char** argv, Communicator& communicator);
 int relax_subcommand(int argc, char** argv, Communicator& communicator);
 // The `ensemble` subcommand (src/run/ensemble_command.cpp).
 int ensemble_subcommand(int argc, char** argv, Communicator& communicator);
+// The `analyze` subcommand (src/run/analyze_command.cpp).
+int analyze_subcommand(int argc, char** argv, Communicator& communicator);
+
+// The `lattice` subcommand (src/run/lattice_command.cpp).
+int lattice_subcommand(int argc, char** argv, Communicator& communicator);
 
 }  // namespace granwave
