@@ -19,7 +19,8 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
                           *__restrict vz = p.v[2].data();
   const double *__restrict wx = p.w[0].data(), *__restrict wy = p.w[1].data(),
                           *__restrict wz = p.w[2].data();
-  const double* __restrict radius = p.radius.data();
+  const double* __restrict radius_lo = plan.radius_lo.data(), * __restrict radius_hi =
+                                                                  plan.radius_hi.data();
   const std::uint64_t* __restrict lo = plan.lo.data(), * __restrict hi = plan.hi.data();
   const double *__restrict sx = plan.sx.data(), *__restrict sy = plan.sy.data(),
                           *__restrict sz = plan.sz.data();
@@ -38,8 +39,8 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
   for (std::size_t w = 0; w < items; ++w) {
     const std::size_t a = lo[w], b = hi[w];
     const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
-                       radius[a],
-                       radius[b],
+                       radius_lo[w],
+                       radius_hi[w],
                        {vx[a], vy[a], vz[a]},
                        {vx[b], vy[b], vz[b]},
                        {wx[a], wy[a], wz[a]},

@@ -31,6 +31,8 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       plan.sy.push_back(s * list.shift[1][k]);
       plan.sz.push_back(s * list.shift[2][k]);
       plan.entry.push_back(static_cast<std::uint32_t>(k));
+      plan.radius_lo.push_back(p.radius[plan.lo.back()]);
+      plan.radius_hi.push_back(p.radius[plan.hi.back()]);
     }
   // Mirrors: the partner (owned, lower id) lists this owner; partner lists are sorted.
   for (std::size_t i = 0; i < list.n_owners(); ++i)

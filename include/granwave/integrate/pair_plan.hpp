@@ -18,13 +18,12 @@ namespace granwave {
 
 struct PairPlan {
   // Work items, structure of arrays.
-  // 64-bit like the doubles: the item loop then vectorises 8 items to a 512-bit vector
-  // (a narrower type would make the compiler widen every double column to match it).
   // Store indices, 64-bit like the doubles: the item loop then puts 8 items in a 512-bit
   // vector (a narrower type makes the compiler widen every double column to match it).
   std::vector<std::uint64_t> lo, hi;
-  std::vector<double> sx, sy, sz;     // periodic shift for r_lo - r_hi
-  std::vector<std::uint32_t> entry;   // list entry holding the history
+  std::vector<double> sx, sy, sz;            // periodic shift for r_lo - r_hi
+  std::vector<double> radius_lo, radius_hi;  // radii are constant: no gathers for them
+  std::vector<std::uint32_t> entry;          // list entry holding the history
   // Per list entry: its item, and its side: an index into the force pass's per-side
   // columns, which hold every item's value for lo followed by the value for hi (side w
   // where the owner is the item's lo particle, items + w where it is hi).
