@@ -28,6 +28,9 @@ if(NOT HDF5_IS_PARALLEL)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+# The eigen layer (granwave eigen): Debian's petsc-dev / slepc-dev (PETSc with MUMPS).
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET SLEPc)
 
 set(GRANWAVE_INCLUDE ${CMAKE_SOURCE_DIR}/include)
 

@@ -14,6 +14,8 @@ namespace {
 constexpr granwave::Subcommand kSubcommands[] = {
     {"run", "INPUT.toml      build, excite, integrate and record a wave run",
      granwave::run_subcommand},
+    {"eigen", "INPUT.toml    eigenmodes and density of states of the frozen contact network",
+     granwave::eigen_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips

@@ -9,6 +9,7 @@ packages=(
   libhdf5-openmpi-dev hdf5-tools
   libfftw3-dev
   libtomlplusplus-dev
+  petsc-dev slepc-dev
   libgtest-dev libbenchmark-dev
   python3 python3-h5py python3-matplotlib python3-numpy
   lammps

@@ -1,6 +1,6 @@
 # One static library per layer; dependencies point down only:
 # core -> contact -> domain -> neighbor -> integrate -> {sources, probes, packing, io,
-# analysis, config} -> run -> drivers.
+# analysis, config} -> eigen -> run -> drivers.
 function(granwave_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -27,6 +27,9 @@ granwave_layer(packing DEPS granwave_domain)
 granwave_layer(config DEPS PkgConfig::TOMLPP)
 granwave_layer(io DEPS granwave_core HDF5::HDF5 MPI::MPI_C)
 granwave_layer(analysis DEPS granwave_core)
+# The only PETSc/SLEPc user.
+granwave_layer(eigen DEPS granwave_packing granwave_neighbor granwave_config granwave_io
+               PkgConfig::SLEPC PkgConfig::PETSC MPI::MPI_CXX lapack)
 granwave_layer(run DEPS granwave_parallel granwave_integrate granwave_sources granwave_probes granwave_packing
-               granwave_config granwave_io granwave_analysis)
+               granwave_config granwave_io granwave_analysis granwave_eigen)
 target_compile_definitions(granwave_run PRIVATE GRANWAVE_VERSION="${PROJECT_VERSION}")

@@ -61,3 +61,18 @@ foreach(ranks 2 3 4)
     LABELS mpi TIMEOUT 300 PROCESSORS ${ranks} RESOURCE_LOCK run_file_ranks
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+
+# The eigen layer (PETSc/SLEPc): serial tests, then the same problems on 1-4 ranks.
+granwave_test_dir(eigen LIBS granwave_eigen)
+file(GLOB _eigen_mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eigen_mpi/*.cpp)
+add_executable(test_eigen_parallel ${_eigen_mpi_tests})
+target_link_libraries(test_eigen_parallel PRIVATE granwave_eigen GTest::gtest)
+target_include_directories(test_eigen_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/eigen)
+foreach(ranks 1 2 3 4)
+  add_test(NAME eigen_ranks_${ranks}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_eigen_parallel> ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(eigen_ranks_${ranks} PROPERTIES
+    LABELS "mpi;eigen" TIMEOUT 300 PROCESSORS ${ranks}
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
+endforeach()

@@ -84,6 +84,7 @@ std::string trajectory_toml(const std::string& toml_text) {
   root.erase("output");
   if (interval) root.insert("output", toml::table{{"interval", *interval}});
   if (toml::table* run = root["run"].as_table()) run->erase("duration");
+  root.erase("eigen");  // read by `granwave eigen` only
   std::ostringstream text;
   text << root;
   return text.str();

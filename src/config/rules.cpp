@@ -142,6 +142,23 @@ void validate(const Input& in, const Diagnostics& diag) {
   }
   r.require("output.snapshot_every", in.output.snapshot_every >= 0, "must be >= 0");
   r.require("output.checkpoint_every", in.output.checkpoint_every >= 0, "must be >= 0");
+
+  const EigenInput& e = in.eigen;
+  r.one_of("eigen.method", e.method, {"all", "interval", "dos"});
+  r.one_of("eigen.dos_estimator", e.dos_estimator, {"kpm", "inertia"});
+  r.require("eigen.f_min", e.f_min >= 0, "must be >= 0");
+  r.require("eigen.f_max", e.f_max >= 0, "must be >= 0");
+  if (e.method == "interval") {
+    r.need("eigen.f_max", diag.find("eigen.f_max") != nullptr,
+           "is required for eigen.method = \"interval\"", "eigen.method");
+    r.require("eigen.f_max", e.f_max > e.f_min,
+              "must be > eigen.f_min (" + num(e.f_min) + ") for eigen.method = \"interval\"");
+  }
+  r.require("eigen.dos_bins", e.dos_bins >= 1, "must be >= 1");
+  r.require("eigen.kpm_moments", e.kpm_moments >= 2, "must be >= 2");
+  r.require("eigen.kpm_vectors", e.kpm_vectors >= 1, "must be >= 1");
+  r.require("eigen.count_checks", e.count_checks >= 0, "must be >= 0");
+  r.require("eigen.dispersion_bins", e.dispersion_bins >= 1, "must be >= 1");
 }
 
 }  // namespace granwave::config_detail

@@ -11,11 +11,11 @@
 namespace granwave::config_detail {
 namespace {
 
-constexpr std::array<std::string_view, 10> kTables = {
+constexpr std::array<std::string_view, 11> kTables = {
     "particles", "packing",    "packing.polydispersity",
     "contact",   "background", "relax",
     "source",    "run",        "neighbor",
-    "output"};
+    "output",    "eigen"};
 
 // Reads one key's node into one kind of target, reporting type errors for that key.
 class FieldReader {
@@ -165,6 +165,18 @@ std::vector<Field> fields_of(Input& in) {
       {"output.snapshot_every", &in.output.snapshot_every},
       {"output.checkpoint_every", &in.output.checkpoint_every},
       {"output.progress", &in.output.progress},
+      {"eigen.method", &in.eigen.method},
+      {"eigen.rotations", &in.eigen.rotations},
+      {"eigen.f_min", &in.eigen.f_min},
+      {"eigen.f_max", &in.eigen.f_max},
+      {"eigen.dos_bins", &in.eigen.dos_bins},
+      {"eigen.dos_estimator", &in.eigen.dos_estimator},
+      {"eigen.kpm_moments", &in.eigen.kpm_moments},
+      {"eigen.kpm_vectors", &in.eigen.kpm_vectors},
+      {"eigen.kpm_seed", &in.eigen.kpm_seed},
+      {"eigen.count_checks", &in.eigen.count_checks},
+      {"eigen.eigenvectors", &in.eigen.eigenvectors},
+      {"eigen.dispersion_bins", &in.eigen.dispersion_bins},
   };
 }
 

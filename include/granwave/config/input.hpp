@@ -104,6 +104,22 @@ struct OutputInput {
   bool progress = true;      // progress line on rank 0
 };
 
+// `granwave eigen` (docs/input-reference.md [eigen]): the frozen contact network's modes.
+struct EigenInput {
+  std::string method = "all";         // "all" | "interval" | "dos"
+  bool rotations = false;             // 6 DOFs per particle (needs contact.kt > 0 to couple them)
+  double f_min = 0.0;                 // interval [Hz]
+  double f_max = 0.0;                 // interval upper end; for "dos" the histogram's (0 = bound)
+  int dos_bins = 100;                 // frequency bins of the DOS histogram
+  std::string dos_estimator = "kpm";  // "kpm" | "inertia" (method = "dos")
+  int kpm_moments = 400;
+  int kpm_vectors = 16;
+  std::uint64_t kpm_seed = 1;
+  int count_checks = 0;       // exact eigenvalue counts (inertia) at this many frequencies
+  bool eigenvectors = false;  // write /eigen/eigenvectors
+  int dispersion_bins = 100;  // frequency bins of the dispersion image
+};
+
 struct Input {
   // An InputError about `key` found after loading (a check that needs the engine, e.g.
   // the time-step guard), pointing at the key's line (0 if it came from --set or is
@@ -123,6 +139,7 @@ struct Input {
   RunInput run;
   NeighborInput neighbor;
   OutputInput output;
+  EigenInput eigen;
 };
 
 // Reads, overrides ("dotted.key=value", value read as a TOML value, a bare word as a
@@ -131,7 +148,7 @@ struct Input {
 Input load_input(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // The part of an input's TOML text (as stored in a run file) that fixes the trajectory:
-// everything but run.duration and [output] other than output.interval (which also sets
+// everything but run.duration, [eigen] and [output] other than output.interval (which also sets
 // the default time step). Two runs whose texts agree here produce the same bits, so one
 // may continue the other.
 std::string trajectory_toml(const std::string& toml_text);

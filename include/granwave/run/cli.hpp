@@ -53,5 +53,7 @@ std::string toml_string(const std::string& s);
 
 // The `run` subcommand (src/run/run_command.cpp).
 int run_subcommand(int argc, char** argv, Communicator& communicator);
+// The `eigen` subcommand (src/run/eigen_command.cpp).
+int eigen_subcommand(int argc, char** argv, Communicator& communicator);
 
 }  // namespace granwave

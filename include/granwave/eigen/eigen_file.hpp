@@ -1,0 +1,33 @@
+#pragma once
+// The eigen output file (docs/file-format.md "Eigen file"): root attributes like a run
+// file's (`complete` = 1 only once everything is written) and the /eigen group.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace granwave {
+
+struct EigenFileRecord {
+  std::string granwave_version, input_toml, method, dos_estimator;
+  int mpi_ranks = 1;
+  int block_size = 3;
+  std::int64_t n_dofs = 0, n_particles = 0, n_free_particles = 0, n_contacts = 0;
+  double eigenvalue_bound = 0.0;  // Gershgorin bound of omega^2
+  double wall_seconds = 0.0;
+  std::vector<double> eigenvalue, frequency;  // [n_modes], increasing
+  std::vector<std::int64_t> dof_particle_id;  // [n_dofs / block_size]
+  std::vector<double> dos_edges, dos_counts;  // [bins + 1], [bins]
+  std::vector<double> check_frequency, check_exact_count, check_estimated_count;
+  std::vector<double> kpm_moments;  // method "dos" with the kpm estimator
+  int n_wavenumbers = 0;            // dispersion N_l = 1 .. n_wavenumbers
+  double dispersion_length = 0.0;   // L of eq. 5.17 [m]
+  std::vector<double> dispersion_longitudinal, dispersion_transverse;  // [n_modes, N_l]
+  std::vector<double> dispersion_edges;                                // [bins + 1]
+  std::vector<double> image_longitudinal, image_transverse;            // [bins, N_l]
+  std::vector<double> eigenvectors;  // [n_modes, n_dofs] when asked for
+};
+
+// Writes the whole file (truncating `path`); serial, one process.
+void write_eigen_file(const std::string& path, const EigenFileRecord& record);
+
+}  // namespace granwave

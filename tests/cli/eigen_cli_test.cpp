@@ -1,0 +1,55 @@
+// `granwave eigen` seen from outside: the JSON keys of the issue, a complete eigen file
+// with all modes of a small periodic bar, PETSc options passed through, and bad input
+// refused with exit status 2 before any output file exists.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "cli/cli_support.hpp"
+#include "granwave/io/hdf5_io.hpp"
+
+namespace granwave::cli_test {
+namespace {
+
+std::string small_bar(const std::string& eigen_table) {
+  std::string text = with_line(reference_input(), "layers = 200", "layers = 4");
+  text = with_line(text, "periodic = [\"x\", \"y\"]", "periodic = [\"x\", \"y\", \"z\"]");
+  text = with_line(text, "fixed_layers = [0, -1]", "fixed_layers = []");
+  return text + "\n[eigen]\n" + eigen_table;
+}
+
+TEST(EigenCli, JsonSummaryAndCompleteFile) {
+  const TempDir dir;
+  const std::string input = dir.write("in.toml", small_bar("method = \"all\"\n"));
+  const Outcome o =
+      run_granwave(dir, {"eigen", input, "--out", "modes.h5", "--json", "-eps_tol", "1e-12"});
+  ASSERT_EQ(o.status, 0) << o;
+  for (const char* key : {"\"n_dofs\": 192", "\"n_modes\": 192", "\"f_min_hz\"", "\"f_max_hz\"",
+                          "\"dos_peaks_hz\": [", "\"wall_seconds\""})
+    EXPECT_TRUE(Contains(o.out, key)) << o;
+  const h5::ScopedErrorSilence silence;
+  const h5::File file = h5::open_file(dir.path("modes.h5"), H5F_ACC_RDONLY);
+  EXPECT_EQ(h5::read_int64_attribute(file.get(), "complete"), 1);
+  const h5::Group eigen = h5::open_group(file.get(), "eigen");
+  std::vector<hsize_t> dims;
+  const std::vector<double> f = h5::read_dataset<double>(eigen.get(), "frequency", &dims);
+  ASSERT_EQ(dims, std::vector<hsize_t>{192});
+  // The highest Bloch frequency among the wave vectors the 4x4x4 periodic box allows,
+  // sqrt(8 k/m) / 2 pi: 49.18 kHz for k = 1e5 N/m, a = 1 mm, rho = 2000.
+  EXPECT_NEAR(f.back(), 49181.96, 0.05);
+}
+
+TEST(EigenCli, BadEigenInputIsRefusedWithoutOutput) {
+  const TempDir dir;
+  const std::string input = dir.write("in.toml", small_bar("method = \"interval\"\n"));
+  const Outcome o = run_granwave(dir, {"eigen", input, "--out", "modes.h5"});
+  EXPECT_EQ(o.status, 2) << o;
+  EXPECT_TRUE(Contains(o.err, "eigen.f_max")) << o;
+  EXPECT_FALSE(fs::exists(dir.path("modes.h5")));
+  const Outcome no_out = run_granwave(dir, {"eigen", input});
+  EXPECT_EQ(no_out.status, 2) << no_out;
+  EXPECT_TRUE(Contains(no_out.err, "--out")) << no_out;
+}
+
+}  // namespace
+}  // namespace granwave::cli_test
