@@ -8,6 +8,8 @@
 #                      times the communicator's phases (halo update, reductions, per-sample
 #                      layer sums, migration) through a timing decorator, plus isolated
 #                      loops of update_halo / sample() / migrate_and_rebuild_halo.
+#   bench_eigen_dense  plain program: the all-modes eigen solve (SLEPc slicing) against
+#                      LAPACK dsyevd on the same dense matrix.
 find_package(benchmark REQUIRED)
 
 add_executable(bench_kernels bench_kernels.cpp)
@@ -16,3 +18,7 @@ target_compile_definitions(bench_kernels PRIVATE GRANWAVE_SOURCE_DIR="${CMAKE_SO
 
 add_executable(bench_mpi_phases bench_mpi_phases.cpp)
 target_link_libraries(bench_mpi_phases PRIVATE granwave_run granwave_parallel MPI::MPI_CXX)
+
+# bench_eigen_dense: `granwave eigen`'s all-modes path vs LAPACK dsyevd on the same matrix.
+add_executable(bench_eigen_dense bench_eigen_dense.cpp)
+target_link_libraries(bench_eigen_dense PRIVATE granwave_run granwave_eigen)
