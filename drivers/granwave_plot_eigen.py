@@ -105,7 +105,11 @@ def plot_dispersion(e, out, transient=None):
     n_l = e["image_l"].shape[1]
     f_top = e["disp_edges"][-1] * 1e-3
     for ax, (title, image) in zip(axes[0], panels):
-        ax.imshow(np.sqrt(image), aspect="auto", origin="lower", cmap="viridis",
+        shown = np.sqrt(image)
+        # The few bins at the zone boundary (N_l = L/2, where every alternating-layer mode
+        # projects) would otherwise set the colour scale alone.
+        top = np.percentile(shown, 99.5) or shown.max() or 1.0
+        ax.imshow(shown, aspect="auto", origin="lower", cmap="viridis", vmin=0.0, vmax=top,
                   extent=[0.5, n_l + 0.5, 0.0, f_top])
         ax.set_xlabel("mode number N_l (wavelength L/N_l)")
         ax.set_ylabel("frequency [kHz]")

@@ -64,11 +64,15 @@ DispersionFitter::DispersionFitter(std::span<const double> z, double length, int
       cs += c * s;
       ss += s * s;
     }
-    // A basis function that vanishes on every particle (sine at the Nyquist number on
-    // layer positions) carries no information: fit the other one alone.
+    // Near the Nyquist number one basis function (nearly) vanishes on every particle (the
+    // cosine at N = L/2 on layer centres); fitting it would amplify noise by
+    // 1/sqrt(its weight). When the normal equations are that ill-conditioned (smallest
+    // over largest eigenvalue below 1e-2), only the dominant function is fitted.
     const double det = cc * ss - cs * cs, scale = cc + ss;
     double* inv = &inverse_[w * 3];
-    if (det > 1e-12 * scale * scale) {
+    const double root = std::sqrt(std::max(0.25 * scale * scale - det, 0.0));
+    const double smallest = 0.5 * scale - root, largest = 0.5 * scale + root;
+    if (smallest > 1e-2 * largest) {
       inv[0] = ss / det;
       inv[1] = -cs / det;
       inv[2] = cc / det;

@@ -50,5 +50,19 @@ TEST(ModeAnalysis, DispersionFitOnLayerPositionsAtTheNyquistNumber) {
   EXPECT_NEAR(r[0], 0.0, 1e-12);
 }
 
+TEST(ModeAnalysis, DispersionFitIsNotAmplifiedNearTheNyquistNumber) {
+  // Particles slightly off the layer centres (a relaxed packing): the cosine of N = L/2
+  // is almost zero on all of them; a mode with no such component must not get a large R.
+  std::vector<double> z, wave;
+  for (int l = 0; l < 200; ++l) {
+    z.push_back((l + 0.5) / 200.0 + 1e-6 * std::sin(3.1 * l));
+    wave.push_back((l % 2 ? -1.0 : 1.0) + 1e-3 * std::cos(1.7 * l));
+  }
+  const DispersionFitter fitter(z, 1.0, 100);
+  std::vector<double> r(100);
+  fitter.fit(wave, r);
+  EXPECT_NEAR(r[99], 1.0, 1e-2);
+}
+
 }  // namespace
 }  // namespace granwave
