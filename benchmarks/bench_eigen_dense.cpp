@@ -4,12 +4,15 @@
 //   slicing   the SLEPc spectrum-slicing solve of every mode (eigenvectors included)
 //   dsyevd-N  LAPACK dsyevd on the dense M^-1/2 K M^-1/2, eigenvalues only
 //   dsyevd-V  the same with eigenvectors (skipped with --no-vectors)
-// and prints the times and the largest eigenvalue difference between the two.
-//   bench_eigen_dense INPUT.toml [--set key=value]... [--no-vectors] [--repeat R]
+// and prints wall and CPU times (the machine is shared: CPU time is the steadier number)
+// and the largest eigenvalue difference between the two.
+//   bench_eigen_dense INPUT.toml [--set key=value]... [--no-vectors] [--no-slicing]
+//                     [--repeat R]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -25,6 +28,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,12 +38,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<std::string> overrides;
-  bool vectors = true;
+  bool vectors = true, slicing = true;
   int repeat = 1;
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--set" && k + 1 < argc) overrides.push_back(argv[++k]);
     if (a == "--no-vectors") vectors = false;
+    if (a == "--no-slicing") slicing = false;
     if (a == "--repeat" && k + 1 < argc) repeat = std::stoi(argv[++k]);
   }
   const granwave::Input input = granwave::load_input(argv[1], overrides);
@@ -49,16 +55,17 @@ int main(int argc, char** argv) {
 
   granwave::PetscSession session;
   std::vector<double> sparse;
-  for (int r = 0; r < repeat; ++r) {
+  for (int r = 0; r < repeat && slicing; ++r) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu = cpu_seconds();
     const granwave::DistributedSystem system(net, {0, net.n_blocks()}, PETSC_COMM_SELF);
     const double bound = system.eigenvalue_bound() * 1.001;
     std::size_t kept = 0;
     sparse = granwave::eigenpairs_in_interval(
         system, -1e-3 * bound, bound, true,
         [&](double, std::span<const double> x) { kept += x.size(); });
-    std::printf("slicing   %.3f s  (%zu modes, vectors gathered: %zu values)\n",
-                seconds_since(start), sparse.size(), kept);
+    std::printf("slicing   %.3f s wall %.3f s CPU (%zu modes, vectors gathered: %zu values)\n",
+                seconds_since(start), cpu_seconds() - cpu, sparse.size(), kept);
   }
   const std::vector<double> k = granwave::dense_stiffness(net);
   const std::vector<double> m = granwave::mass_diagonal(net);
@@ -67,8 +74,10 @@ int main(int argc, char** argv) {
     if (with_vectors && !vectors) continue;
     for (int r = 0; r < repeat; ++r) {
       const auto start = std::chrono::steady_clock::now();
+      const double cpu = cpu_seconds();
       dense = granwave::dense_eigenvalues(k, m, with_vectors);
-      std::printf("dsyevd-%c  %.3f s\n", with_vectors ? 'V' : 'N', seconds_since(start));
+      std::printf("dsyevd-%c  %.3f s wall %.3f s CPU\n", with_vectors ? 'V' : 'N',
+                  seconds_since(start), cpu_seconds() - cpu);
     }
   }
   double worst = 0.0;

@@ -86,7 +86,7 @@ def transient_images(run_path):
         for field in ("v_z", "v_x"):
             data = f["signals"][field][:]
             data = data - data.mean(axis=0)
-            spectrum = np.abs(np.fft.rfft(np.fft.fft(data, axis=1), axis=0))
+            spectrum = np.abs(np.fft.fft2(data))[: len(t) // 2 + 1]
             n_layers = data.shape[1]
             images.append(spectrum[:, 1 : n_layers // 2 + 1])
     freq = np.fft.rfftfreq(len(t), t[1] - t[0])
