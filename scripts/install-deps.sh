@@ -8,6 +8,7 @@ packages=(
   openmpi-bin libopenmpi-dev
   libhdf5-openmpi-dev hdf5-tools
   libfftw3-dev
+  liblapack-dev
   libtomlplusplus-dev
   petsc-dev slepc-dev
   libgtest-dev libbenchmark-dev

@@ -31,6 +31,7 @@ granwave_test_dir(packing LIBS granwave_packing granwave_neighbor)
 granwave_test_dir(config LIBS granwave_config)
 granwave_test_dir(io LIBS granwave_io)
 granwave_test_dir(analysis LIBS granwave_analysis)
+granwave_test_dir(lattice LIBS granwave_lattice granwave_analysis)
 granwave_test_dir(run LIBS granwave_run)
 granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io)
 granwave_test_dir(physics LIBS granwave_run granwave_io granwave_analysis)
@@ -76,3 +77,20 @@ foreach(ranks 1 2 3 4)
     LABELS "mpi;eigen" TIMEOUT 300 PROCESSORS ${ranks}
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 endforeach()
+# An ensemble's averages do not depend on how its ranks are grouped.
+add_test(NAME ensemble_same_for_any_group_size
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ensemble_ranks.sh $<TARGET_FILE:granwave>
+                 ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/ensemble_ranks)
+set_tests_properties(ensemble_same_for_any_group_size PROPERTIES
+  LABELS mpi TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Packing files: relaxed and loaded the same on any number of ranks.
+add_test(NAME packing_file_bitwise_2_ranks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/packing_file_ranks.sh $<TARGET_FILE:granwave>
+                 ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2_kt02.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/packing_file_ranks)
+set_tests_properties(packing_file_bitwise_2_ranks PROPERTIES
+  LABELS mpi TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -110,6 +110,11 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("relax.ekin_epot_ratio", in.relax.ekin_epot_ratio > 0, "must be > 0");
   r.require("relax.max_time", in.relax.max_time > 0, "must be > 0");
   r.require("relax.gamma_b", in.relax.gamma_b >= 0, "must be >= 0");
+  r.one_of("relax.method", in.relax.method, {"damped", "fire"});
+  if (in.relax.gamma_br) r.require("relax.gamma_br", *in.relax.gamma_br >= 0, "must be >= 0");
+  if (in.relax.enabled && in.relax.method == "fire")
+    r.require("relax.method", c.kt == 0.0,
+              "\"fire\" minimises energy and needs frictionless contacts (contact.kt = 0)");
 
   r.one_of("source.type", s.type,
            {"velocity_pulse", "layer_shift", "standing_wave", "wall_cosine"});
@@ -159,6 +164,24 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("eigen.kpm_vectors", e.kpm_vectors >= 1, "must be >= 1");
   r.require("eigen.count_checks", e.count_checks >= 0, "must be >= 0");
   r.require("eigen.dispersion_bins", e.dispersion_bins >= 1, "must be >= 1");
+  validate_analysis(in.analysis, diag);
+}
+
+void validate_analysis(const AnalysisInput& a, const Diagnostics& diag) {
+  const Rules r(diag);
+  // Layer ranges are checked against the run file's layer count by analyze itself.
+  r.require("analysis.fit_layers", a.fit_layers.size() == 2, "must list two layers [first, last]");
+  r.require("analysis.dispersion_layers", a.dispersion_layers.size() == 2,
+            "must list two layers [first, last]");
+  r.require("analysis.srt_layers", a.srt_layers.size() == 2,
+            "must list two receiver layers [near, far]");
+  r.require("analysis.window", a.window >= 0, "must be >= 0 (0 = up to the reflection)");
+  r.require("analysis.phi", a.phi > 0, "must be > 0");
+  r.require("analysis.cutoff_factor", a.cutoff_factor > 0, "must be > 0");
+  r.require("analysis.noise_floor", a.noise_floor > 0 && a.noise_floor < 1, "must lie in (0, 1)");
+  r.require("analysis.arrival_threshold", a.arrival_threshold > 0 && a.arrival_threshold < 1,
+            "must lie in (0, 1)");
+  r.require("analysis.field", !a.field.empty(), "must not be empty");
 }
 
 }  // namespace granwave::config_detail

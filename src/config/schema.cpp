@@ -11,11 +11,11 @@
 namespace granwave::config_detail {
 namespace {
 
-constexpr std::array<std::string_view, 11> kTables = {
+constexpr std::array<std::string_view, 12> kTables = {
     "particles", "packing",    "packing.polydispersity",
     "contact",   "background", "relax",
     "source",    "run",        "neighbor",
-    "output",    "eigen"};
+    "output",    "analysis",   "eigen"};
 
 // Reads one key's node into one kind of target, reporting type errors for that key.
 class FieldReader {
@@ -148,6 +148,8 @@ std::vector<Field> fields_of(Input& in) {
       {"relax.ekin_epot_ratio", &in.relax.ekin_epot_ratio},
       {"relax.max_time", &in.relax.max_time},
       {"relax.gamma_b", &in.relax.gamma_b},
+      {"relax.method", &in.relax.method},
+      {"relax.gamma_br", &in.relax.gamma_br},
       {"source.type", &s.type},
       {"source.layer", &s.layer},
       {"source.velocity", &s.velocity},
@@ -177,6 +179,15 @@ std::vector<Field> fields_of(Input& in) {
       {"eigen.count_checks", &in.eigen.count_checks},
       {"eigen.eigenvectors", &in.eigen.eigenvectors},
       {"eigen.dispersion_bins", &in.eigen.dispersion_bins},
+      {"analysis.field", &in.analysis.field},
+      {"analysis.fit_layers", &in.analysis.fit_layers},
+      {"analysis.window", &in.analysis.window},
+      {"analysis.dispersion_layers", &in.analysis.dispersion_layers},
+      {"analysis.phi", &in.analysis.phi},
+      {"analysis.cutoff_factor", &in.analysis.cutoff_factor},
+      {"analysis.srt_layers", &in.analysis.srt_layers},
+      {"analysis.noise_floor", &in.analysis.noise_floor},
+      {"analysis.arrival_threshold", &in.analysis.arrival_threshold},
   };
 }
 

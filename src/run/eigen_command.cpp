@@ -56,13 +56,9 @@ void split_petsc_options(int argc, char** argv, std::vector<char*>& ours,
 // so all hold the same bits without any exchange.
 Packing eigen_packing(const Input& input) {
   if (!input.relax.enabled) return build_packing(input);
-  Input quiet = input;
-  quiet.source.type = "velocity_pulse";  // the excitation is not part of the network
-  quiet.source.velocity = {0.0, 0.0, 0.0};
-  quiet.source.angular_velocity = {0.0, 0.0, 0.0};
   SerialCommunicator serial;
-  Simulation simulation(quiet, serial);
-  const RelaxOutcome outcome = simulation.prepare();
+  Simulation simulation(input, serial);
+  const RelaxRecord& outcome = simulation.relax();  // no excitation: not part of the network
   if (!outcome.converged)
     std::fprintf(stderr,
                  "granwave eigen: warning: relaxation stopped at relax.max_time with "

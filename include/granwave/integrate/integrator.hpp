@@ -36,6 +36,8 @@ class Integrator {
   // Sets time back to zero (after relaxation, before the wave starts).
   void restart_clock() { steps_ = 0; }
   void set_damping(const BackgroundDamping& damping) { damping_ = damping; }
+  // For minimisers that adapt the step (FIRE); velocities must be at a full step.
+  void set_dt(double dt) { dt_ = dt; }
   const BackgroundDamping& damping() const { return damping_; }
 
   // Builds halo and neighbour list and computes the forces at the current state.
@@ -54,8 +56,9 @@ class Integrator {
   ForcePassStats forces(ParticleStore& particles, ContactList& contacts, ContactRecord* record);
 
  public:
-  // Brings every contact-list entry's history up to date (before checkpoints).
-  void sync_history(ContactList& contacts) const { sync_mirrors(plan_, contacts); }
+  // Brings every contact-list entry's history up to date (before checkpoints and
+  // anything else that reads the list's history).
+  void sync_history(ContactList& contacts) const { store_history(plan_, results_, contacts); }
 
  private:
   AnyContactLaw law_;

@@ -55,5 +55,14 @@ std::string toml_string(const std::string& s);
 int run_subcommand(int argc, char** argv, Communicator& communicator);
 // The `eigen` subcommand (src/run/eigen_command.cpp).
 int eigen_subcommand(int argc, char** argv, Communicator& communicator);
+// The `relax` subcommand (src/run/relax_command.cpp).
+int relax_subcommand(int argc, char** argv, Communicator& communicator);
+// The `ensemble` subcommand (src/run/ensemble_command.cpp).
+int ensemble_subcommand(int argc, char** argv, Communicator& communicator);
+// The `analyze` subcommand (src/run/analyze_command.cpp).
+int analyze_subcommand(int argc, char** argv, Communicator& communicator);
+
+// The `lattice` subcommand (src/run/lattice_command.cpp).
+int lattice_subcommand(int argc, char** argv, Communicator& communicator);
 
 }  // namespace granwave
