@@ -39,6 +39,9 @@ if(NOT HDF5_IS_PARALLEL)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+# The eigen layer (granwave eigen): Debian's petsc-dev / slepc-dev (PETSc with MUMPS).
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET SLEPc)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 # Lattice theory: zhegv for the 6x6 Bloch problems (liblapack-dev).
 find_package(LAPACK REQUIRED)

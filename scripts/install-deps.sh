@@ -10,6 +10,7 @@ packages=(
   libfftw3-dev
   liblapack-dev
   libtomlplusplus-dev
+  petsc-dev slepc-dev
   libgtest-dev libbenchmark-dev
   python3 python3-h5py python3-matplotlib python3-numpy
   lammps
