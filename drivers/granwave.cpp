@@ -14,16 +14,16 @@ namespace {
 constexpr granwave::Subcommand kSubcommands[] = {
     {"run", "INPUT.toml      build, excite, integrate and record a wave run",
      granwave::run_subcommand},
-    {"eigen", "INPUT.toml    eigenmodes and density of states of the frozen contact network",
-     granwave::eigen_subcommand},
-    {"relax", "INPUT.toml --out PACKING.h5   relax a packing and save it for later runs",
-     granwave::relax_subcommand},
-    {"ensemble", "INPUT.toml --realizations R --out FILE.h5   averages over seeded packings",
-     granwave::ensemble_subcommand},
     {"analyze", "FILE.h5     time of flight, dispersion, spectral ratio, stiffness -> /analysis",
      granwave::analyze_subcommand},
     {"lattice", "INPUT.toml  Bloch dispersion branches of the input's FCC lattice",
      granwave::lattice_subcommand},
+    {"relax", "INPUT.toml --out PACKING.h5   relax a packing and save it for later runs",
+     granwave::relax_subcommand},
+    {"ensemble", "INPUT.toml --realizations R --out FILE.h5   averages over seeded packings",
+     granwave::ensemble_subcommand},
+    {"eigen", "INPUT.toml    eigenmodes and density of states of the frozen contact network",
+     granwave::eigen_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips

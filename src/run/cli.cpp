@@ -13,8 +13,14 @@ namespace {
 
 std::string main_help(std::span<const Subcommand> subcommands) {
   std::string help = "usage: granwave SUBCOMMAND [options]\n\nsubcommands:\n";
-  for (const Subcommand& s : subcommands)
-    help += "  " + std::string(s.name) + " " + s.summary + "\n";
+  // A summary is "ARGS   what it does": usage on one line, what it does under it.
+  for (const Subcommand& s : subcommands) {
+    const std::string summary = s.summary;
+    const auto gap = summary.find("  ");
+    const auto what = gap == std::string::npos ? gap : summary.find_first_not_of(' ', gap);
+    help += "  " + std::string(s.name) + " " + summary.substr(0, gap) + "\n";
+    if (what != std::string::npos) help += "      " + summary.substr(what) + "\n";
+  }
   help +=
       "\n`granwave SUBCOMMAND --help` describes each. Exit status: 0 success, 2 bad input or\n"
       "usage, 1 runtime failure.\n";
