@@ -10,6 +10,11 @@
 
 namespace granwave::detail {
 
+// Contacts per vector. Measured on this AMD EPYC (docs/performance.md): the frictional
+// kernel is fastest with 8 (AVX-512), the frictionless one, bound by its gathers, with 4.
+template <class Law>
+inline constexpr int kLanes = Law::TangentialType::is_active ? 8 : 4;
+
 template <class Law, bool kRecord>
 void evaluate_items(const Law& law, double dt, const ParticleStore& p, const PairPlan& plan,
                     PairResults& r) {
@@ -35,7 +40,7 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
   double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
                     *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
                     *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
-#pragma omp simd simdlen(8)
+#pragma omp simd simdlen(kLanes <Law>)
   for (std::size_t w = 0; w < items; ++w) {
     const std::size_t a = lo[w], b = hi[w];
     const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
