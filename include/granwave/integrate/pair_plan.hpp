@@ -18,8 +18,8 @@ namespace granwave {
 
 struct PairPlan {
   // Work items, structure of arrays.
-  // Store indices, 64-bit like the doubles: the item loop then puts 8 items in a 512-bit
-  // vector (a narrower type makes the compiler widen every double column to match it).
+  // Store indices, 64-bit like the doubles: the item loop then holds as many items per
+  // vector as doubles (a narrower type makes the compiler widen every double column).
   std::vector<std::uint64_t> lo, hi;
   std::vector<double> sx, sy, sz;            // periodic shift for r_lo - r_hi
   std::vector<double> radius_lo, radius_hi;  // radii are constant: no gathers for them
