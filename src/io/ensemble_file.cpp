@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "granwave/io/hdf5_io.hpp"
+#include "relax_attributes.hpp"
 #include "staged_file.hpp"
 
 namespace granwave {
@@ -42,17 +43,7 @@ void write_realization_file(const std::string& path, const RealizationRecord& r)
     h5::write_double_attribute(root, "layer_spacing", r.layer_spacing);
     {
       const h5::Group relax = h5::open_or_create_group(root, "relax");
-      const RelaxRecord& x = r.summary.relax;
-      h5::write_string_attribute(relax.get(), "method", x.method);
-      h5::write_int_attribute(relax.get(), "converged", x.converged ? 1 : 0);
-      h5::write_int64_attribute(relax.get(), "steps", x.steps);
-      h5::write_double_attribute(relax.get(), "time", x.time);
-      h5::write_double_attribute(relax.get(), "wall_seconds", x.wall_seconds);
-      h5::write_double_attribute(relax.get(), "ekin_epot_ratio", x.ratio);
-      h5::write_double_attribute(relax.get(), "ekin", x.ekin);
-      h5::write_double_attribute(relax.get(), "epot", x.epot);
-      h5::write_double_attribute(relax.get(), "coordination_number", x.coordination_number);
-      h5::write_int64_attribute(relax.get(), "n_contacts", x.n_contacts);
+      write_relax_attributes(relax.get(), r.summary.relax);
     }
     put(root, "time", r.time);
     put(root, "layer_z", r.layer_z);
@@ -81,18 +72,7 @@ RealizationRecord read_realization_file(const std::string& path) {
   r.layer_spacing = h5::read_double_attribute(root, "layer_spacing");
   {
     const h5::Group relax = h5::open_group(root, "relax");
-    const hid_t g = relax.get();
-    RelaxRecord& x = r.summary.relax;
-    x.method = h5::read_string_attribute(g, "method");
-    x.converged = h5::read_int64_attribute(g, "converged") != 0;
-    x.steps = h5::read_int64_attribute(g, "steps");
-    x.time = h5::read_double_attribute(g, "time");
-    x.wall_seconds = h5::read_double_attribute(g, "wall_seconds");
-    x.ratio = h5::read_double_attribute(g, "ekin_epot_ratio");
-    x.ekin = h5::read_double_attribute(g, "ekin");
-    x.epot = h5::read_double_attribute(g, "epot");
-    x.coordination_number = h5::read_double_attribute(g, "coordination_number");
-    x.n_contacts = h5::read_int64_attribute(g, "n_contacts");
+    r.summary.relax = read_relax_attributes(relax.get());
   }
   r.time = h5::read_dataset<double>(root, "time");
   r.layer_z = h5::read_dataset<double>(root, "layer_z");

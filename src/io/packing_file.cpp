@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "granwave/io/hdf5_io.hpp"
+#include "relax_attributes.hpp"
 #include "staged_file.hpp"
 #include "state_arrays.hpp"
 
@@ -13,34 +14,6 @@ namespace {
 
 constexpr const char* kKind = "granwave_packing";
 constexpr int kFormatVersion = 1;
-
-void write_relax_attributes(hid_t g, const RelaxRecord& r) {
-  h5::write_string_attribute(g, "method", r.method);
-  h5::write_int_attribute(g, "converged", r.converged ? 1 : 0);
-  h5::write_int64_attribute(g, "steps", r.steps);
-  h5::write_double_attribute(g, "time", r.time);
-  h5::write_double_attribute(g, "wall_seconds", r.wall_seconds);
-  h5::write_double_attribute(g, "ekin_epot_ratio", r.ratio);
-  h5::write_double_attribute(g, "ekin", r.ekin);
-  h5::write_double_attribute(g, "epot", r.epot);
-  h5::write_double_attribute(g, "coordination_number", r.coordination_number);
-  h5::write_int64_attribute(g, "n_contacts", r.n_contacts);
-}
-
-RelaxRecord read_relax_attributes(hid_t g) {
-  RelaxRecord r;
-  r.method = h5::read_string_attribute(g, "method");
-  r.converged = h5::read_int64_attribute(g, "converged") != 0;
-  r.steps = h5::read_int64_attribute(g, "steps");
-  r.time = h5::read_double_attribute(g, "time");
-  r.wall_seconds = h5::read_double_attribute(g, "wall_seconds");
-  r.ratio = h5::read_double_attribute(g, "ekin_epot_ratio");
-  r.ekin = h5::read_double_attribute(g, "ekin");
-  r.epot = h5::read_double_attribute(g, "epot");
-  r.coordination_number = h5::read_double_attribute(g, "coordination_number");
-  r.n_contacts = h5::read_int64_attribute(g, "n_contacts");
-  return r;
-}
 
 void write_contents(hid_t root, const PackingFileRecord& record) {
   h5::write_string_attribute(root, "granwave_version", record.granwave_version);
