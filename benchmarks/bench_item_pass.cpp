@@ -21,8 +21,8 @@ struct Prepared {
     sim->integrator().sync_history(contacts);
     plan = plan_pairs(sim->particles(), contacts);
     start_results(plan, contacts, results);
-    for (auto* v : {&results.fx, &results.fy, &results.fz, &results.lever_lo, &results.lever_hi}) v->resize(plan.items());
-    for (auto& t : results.cross) t.resize(plan.items());
+    for (auto* v : {&results.fx, &results.fy, &results.fz}) v->resize(plan.items());
+    for (auto& t : results.torque) t.resize(2 * plan.items());
   }
   Input input;
   SerialCommunicator comm;
@@ -98,7 +98,7 @@ void BM_StagedKernel(benchmark::State& state) {
     double* __restrict history = p.results.history.data();
     std::uint64_t* __restrict touching = p.results.touching.data();
     double* __restrict fx = p.results.fx.data(), * __restrict fy = p.results.fy.data(), * __restrict fz = p.results.fz.data();
-    double* __restrict tx = p.results.cross[0].data(), * __restrict ty = p.results.cross[1].data(), * __restrict tz = p.results.cross[2].data();
+    double* __restrict tx = p.results.torque[0].data(), * __restrict ty = p.results.torque[1].data(), * __restrict tz = p.results.torque[2].data();
 #pragma omp simd simdlen(8)
     for (std::size_t w = 0; w < count; ++w) {
       const PairInput in{{(c0[w] - c3[w]) + sx[w], (c1[w] - c4[w]) + sy[w], (c2[w] - c5[w]) + sz[w]},

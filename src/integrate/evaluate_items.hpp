@@ -4,11 +4,6 @@
 // the loop vectorises (`omp simd`); lanes compute exactly what scalar code would (no
 // reassociation, no contraction). Plain pointers marked restrict: the byte-sized contact
 // flags written here could otherwise alias every column.
-//
-// Each item stores what both partners need, once: the force on lo, the two lever arms
-// -a' and n x f_t (torque -a' n x f_t = lever * cross for either side), and on recording
-// passes the normal and half the energy (moment -a' n_a f_b). The gather forms the
-// products, with the same operations in the same order as a per-side column would hold.
 #include "granwave/contact/pair_kernel.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/integrate/force_pass.hpp"
@@ -30,23 +25,23 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p,
                           *__restrict vz = p.v[2].data();
   const double *__restrict wx = p.w[0].data(), *__restrict wy = p.w[1].data(),
                           *__restrict wz = p.w[2].data();
-  const double *__restrict radius_lo = plan.radius_lo.data(),
-                          *__restrict radius_hi = plan.radius_hi.data();
-  const std::uint64_t *__restrict lo = plan.lo.data(), *__restrict hi = plan.hi.data();
+  const double* __restrict radius_lo = plan.radius_lo.data(), * __restrict radius_hi =
+                                                                  plan.radius_hi.data();
+  const std::uint64_t* __restrict lo = plan.lo.data(), * __restrict hi = plan.hi.data();
   const double *__restrict sx = plan.sx.data(), *__restrict sy = plan.sy.data(),
                           *__restrict sz = plan.sz.data();
   const std::uint64_t* __restrict owned_entries = plan.owned_entries.data();
   const std::size_t items = plan.items();
   double* __restrict history = r.history.data();
   std::uint64_t* __restrict touching = r.touching.data();
+  double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
   // One named pointer per column: an array of pointers would be reloaded in the loop.
-  double *__restrict fx = r.fx.data(), *__restrict fy = r.fy.data(), *__restrict fz = r.fz.data();
-  double *__restrict lever_lo = r.lever_lo.data(), *__restrict lever_hi = r.lever_hi.data();
-  double *__restrict cx = r.cross[0].data(), *__restrict cy = r.cross[1].data(),
-                    *__restrict cz = r.cross[2].data();
-  double *__restrict nx = r.normal[0].data(), *__restrict ny = r.normal[1].data(),
-                    *__restrict nz = r.normal[2].data();
+  double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
+                    *__restrict tz = r.torque[2].data();
   double* __restrict half_energy = r.half_energy.data();
+  double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
+                    *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
+                    *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
   // A copy the loop can keep in registers: through the reference, the parameters (and
   // what is computed from them alone, such as 1/k_t) were reloaded for every vector.
   const Law local_law = law;
@@ -63,26 +58,33 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p,
     const std::uint64_t state = c.touching ? 1 : 0;
     const std::int64_t changed = state != touching[w] ? owned_entries[w] : 0;
     touching[w] = state;
-    fx[w] = c.force[0];
+    fx[w] = c.force[0];  // hi's is the exact negative: the gather subtracts it
     fy[w] = c.force[1];
     fz[w] = c.force[2];
-    if constexpr (Law::TangentialType::is_active || kRecord) {
-      lever_lo[w] = -c.lever_self;
-      lever_hi[w] = -c.lever_other;
-    }
     if constexpr (Law::TangentialType::is_active) {
-      // contact_torque()'s cross product, written out so that c stays in registers.
+      // contact_torque() for both partners, written out so that c stays in registers.
       const double n0 = c.normal[0], n1 = c.normal[1], n2 = c.normal[2];
       const double t0 = c.tangential[0], t1 = c.tangential[1], t2 = c.tangential[2];
-      cx[w] = n1 * t2 - n2 * t1;
-      cy[w] = n2 * t0 - n0 * t2;
-      cz[w] = n0 * t1 - n1 * t0;
+      const double cross[3] = {n1 * t2 - n2 * t1, n2 * t0 - n0 * t2, n0 * t1 - n1 * t0};
+      tx[w] = -c.lever_self * cross[0];
+      ty[w] = -c.lever_self * cross[1];
+      tz[w] = -c.lever_self * cross[2];
+      tx[items + w] = -c.lever_other * cross[0];
+      ty[items + w] = -c.lever_other * cross[1];
+      tz[items + w] = -c.lever_other * cross[2];
     }
     if constexpr (kRecord) {
       half_energy[w] = 0.5 * c.energy;
-      nx[w] = c.normal[0];
-      ny[w] = c.normal[1];
-      nz[w] = c.normal[2];
+      // Each side's moment -a' n_a f_b, with the branch -a' n_own and n_own f_own = n f.
+      const double n0 = c.normal[0], n1 = c.normal[1], n2 = c.normal[2];
+      const double f0 = c.force[0], f1 = c.force[1], f2 = c.force[2];
+      const double a_lo = -c.lever_self, a_hi = -c.lever_other;
+      m0[w] = a_lo * n0 * f0, m0[items + w] = a_hi * n0 * f0;
+      m1[w] = a_lo * n1 * f1, m1[items + w] = a_hi * n1 * f1;
+      m2[w] = a_lo * n2 * f2, m2[items + w] = a_hi * n2 * f2;
+      m3[w] = a_lo * n0 * f2, m3[items + w] = a_hi * n0 * f2;
+      m4[w] = a_lo * n1 * f2, m4[items + w] = a_hi * n1 * f2;
+      m5[w] = a_lo * n0 * f1, m5[items + w] = a_hi * n0 * f1;
     }
     return changed;
   };

@@ -42,17 +42,15 @@ void store_history(const PairPlan& plan, const PairResults& results, ContactList
 
 namespace {
 
-// Sizes the columns the pass writes, one value per item.
+// Sizes the columns the pass writes; values per side take two per item.
 template <class Law, bool kRecord>
 void resize_results(PairResults& r, std::size_t items) {
   for (auto* v : {&r.fx, &r.fy, &r.fz}) v->resize(items);
-  if constexpr (Law::TangentialType::is_active || kRecord)
-    for (auto* v : {&r.lever_lo, &r.lever_hi}) v->resize(items);
   if constexpr (Law::TangentialType::is_active)
-    for (auto& c : r.cross) c.resize(items);
+    for (auto& t : r.torque) t.resize(2 * items);
   if constexpr (kRecord) {
     r.half_energy.resize(items);
-    for (auto& n : r.normal) n.resize(items);
+    for (auto& m : r.moment) m.resize(2 * items);
   }
 }
 

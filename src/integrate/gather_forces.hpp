@@ -9,7 +9,7 @@
 // (pair_plan.hpp). The sums therefore run in three phases, each continuing the sums of
 // the one before, in the same order as one loop over the entries:
 //   hi entries   per particle, scalar: subtract lo's force (bitwise adding its negative,
-//                what hi would compute itself), use hi's lever arm;
+//                what hi would compute itself) and add the hi-side columns;
 //   lo planes    vectorised over particles, plane after plane: plain loads, and padding
 //                items add zeros, which leave every sum unchanged (a sum that starts at
 //                +0.0 and only adds is never -0.0);
@@ -26,18 +26,19 @@ namespace granwave::detail {
 template <class Law, bool kRecord>
 void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& plan,
                    const PairResults& r, ContactRecord* record) {
-  constexpr bool kTorque = Law::TangentialType::is_active, kLever = kTorque || kRecord;
+  constexpr bool kTorque = Law::TangentialType::is_active;
   const std::uint32_t *__restrict item = plan.item_of_entry.data(),
+                                  *__restrict side = plan.side_of_entry.data(),
                                   *__restrict first_lo = plan.first_lo_entry.data();
   const std::uint64_t* __restrict now = r.touching.data();
   const double *__restrict fx = r.fx.data(), *__restrict fy = r.fy.data(),
                           *__restrict fz = r.fz.data();
-  const double *__restrict lever_lo = r.lever_lo.data(), *__restrict lever_hi = r.lever_hi.data();
-  const double *__restrict cx = r.cross[0].data(), *__restrict cy = r.cross[1].data(),
-                          *__restrict cz = r.cross[2].data();
-  const double *__restrict nx = r.normal[0].data(), *__restrict ny = r.normal[1].data(),
-                          *__restrict nz = r.normal[2].data();
+  const double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
+                          *__restrict tz = r.torque[2].data();
   const double* __restrict half_energy = r.half_energy.data();
+  const double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
+                          *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
+                          *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
   double *__restrict f0 = p.f[0].data(), *__restrict f1 = p.f[1].data(),
                     *__restrict f2 = p.f[2].data();
   double *__restrict t0 = p.t[0].data(), *__restrict t1 = p.t[1].data(),
@@ -70,30 +71,27 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
       energy[i] = s.energy, contacts[i] = s.contacts, e0[i] = s.m[0], e1[i] = s.m[1],
       e2[i] = s.m[2], e3[i] = s.m[3], e4[i] = s.m[4], e5[i] = s.m[5];
   };
-  // Adds item w seen from one side: `hi` subtracts the force; `lever` is that side's -a'.
-  // The moment of a side is -a' n_a f_b with lo's n and f (hi's are both negated).
-  const auto add = [&](Sums& s, std::size_t w, double lever, auto hi) __attribute__((always_inline)) {
+  // Adds item w's values, its per-side ones read at q; on the hi side the force is
+  // subtracted.
+  const auto add = [&](Sums& s, std::size_t w, std::size_t q, auto hi) __attribute__((always_inline)) {
     if constexpr (decltype(hi)::value) {
       s.f[0] -= fx[w], s.f[1] -= fy[w], s.f[2] -= fz[w];
     } else {
       s.f[0] += fx[w], s.f[1] += fy[w], s.f[2] += fz[w];
     }
-    if constexpr (kTorque) s.t[0] += lever * cx[w], s.t[1] += lever * cy[w], s.t[2] += lever * cz[w];
+    if constexpr (kTorque) s.t[0] += tx[q], s.t[1] += ty[q], s.t[2] += tz[q];
     if constexpr (kRecord) {
       s.contacts += static_cast<std::int32_t>(now[w]);
       s.energy += half_energy[w];
-      const double a0 = lever * nx[w], a1 = lever * ny[w], a2 = lever * nz[w];
-      s.m[0] += a0 * fx[w], s.m[1] += a1 * fy[w], s.m[2] += a2 * fz[w];
-      s.m[3] += a0 * fz[w], s.m[4] += a1 * fz[w], s.m[5] += a0 * fy[w];
+      s.m[0] += m0[q], s.m[1] += m1[q], s.m[2] += m2[q];
+      s.m[3] += m3[q], s.m[4] += m4[q], s.m[5] += m5[q];
     }
   };
   const std::size_t n = p.n_local(), width = plan.plane_width, stride = plan.plane_stride;
   for (std::size_t i = 0; i < n; ++i) {
     Sums s{{0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0, 0, 0, 0}, 0};
-    for (std::size_t k = list.begin(i); k < first_lo[i]; ++k) {
-      const std::size_t w = item[k];
-      add(s, w, kLever ? lever_hi[w] : 0.0, std::true_type{});
-    }
+    for (std::size_t k = list.begin(i); k < first_lo[i]; ++k)
+      add(s, item[k], side[k], std::true_type{});
     store(i, s);
   }
   // In blocks of particles whose sums stay in the L1 cache from one plane to the next.
@@ -103,20 +101,23 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
     for (std::size_t first = 0; first < plan.planes * stride; first += stride) {
 #pragma omp simd
       for (std::size_t i = begin; i < end; ++i) {
-        Sums s = load(i);
-        const std::size_t w = first + i;
-        add(s, w, kLever ? lever_lo[w] : 0.0, std::false_type{});
-        store(i, s);
+        const std::size_t w = first + i;  // lo's side of a plane item is the item itself
+        f0[i] += fx[w], f1[i] += fy[w], f2[i] += fz[w];
+        if constexpr (kTorque) t0[i] += tx[w], t1[i] += ty[w], t2[i] += tz[w];
+        if constexpr (kRecord) {
+          contacts[i] += static_cast<std::int32_t>(now[w]);
+          energy[i] += half_energy[w];
+          e0[i] += m0[w], e1[i] += m1[w], e2[i] += m2[w];
+          e3[i] += m3[w], e4[i] += m4[w], e5[i] += m5[w];
+        }
       }
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (first_lo[i] + plan.planes >= list.end(i)) continue;
     Sums s = load(i);
-    for (std::size_t k = first_lo[i] + plan.planes; k < list.end(i); ++k) {
-      const std::size_t w = item[k];
-      add(s, w, kLever ? lever_lo[w] : 0.0, std::false_type{});
-    }
+    for (std::size_t k = first_lo[i] + plan.planes; k < list.end(i); ++k)
+      add(s, item[k], side[k], std::false_type{});
     store(i, s);
   }
 }

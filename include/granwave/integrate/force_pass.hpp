@@ -27,23 +27,22 @@ struct ContactRecord {
   void resize(std::size_t n);
 };
 
-// Results of the pair evaluations of one pass, one value per item (what both partners
-// need, stored once), kept between passes to avoid allocation.
+// Results of the pair evaluations of one pass, kept between passes to avoid allocation.
+// Columns "per side" hold the lo values of all items, then the hi values (index
+// items + w), so that each list entry reads its own (PairPlan::side_of_entry).
 struct PairResults {
   std::vector<double> fx, fy, fz;  // force on lo (hi's is its exact negative)
-  // Tangential laws and recording passes: each side's lever arm -a' (torque = lever *
-  // cross, moment = lever n_a f_b).
-  std::vector<double> lever_lo, lever_hi;
-  std::vector<double> cross[3];  // n x f_t (tangential laws)
+  std::vector<double> torque[3];   // per side (tangential laws)
   // Contact state of each item after the last pass (0 or 1; 64-bit, see PairPlan::lo).
   std::vector<std::uint64_t> touching;
   // The items' contact history while the plan lasts, one column per history value
   // (value k of item w at k * items + w), so that consecutive items are consecutive in
   // memory. The list entries are brought up to date by store_history().
   std::vector<double> history;
-  // Recording passes: half of each contact's energy, and the normal.
+  // Recording passes: half of each contact's energy, and its moment per side
+  // (ContactRecord::moment's components).
   std::vector<double> half_energy;
-  std::vector<double> normal[3];
+  std::vector<double> moment[6];
 };
 
 // Sizes `results` for `plan` and takes the items' contact state and history from the

@@ -36,9 +36,11 @@ struct PairPlan {
   // The stride is padded so that the planes do not start at the same offset modulo
   // 4 KiB, where the cache would map the rows of all planes to the same sets.
   std::size_t planes = 0, plane_width = 0, plane_stride = 0;
-  // Per list entry: its item (whether the owner is its lo or hi follows from
-  // first_lo_entry).
+  // Per list entry: its item, and its side: an index into the force pass's per-side
+  // columns, which hold every item's value for lo followed by the value for hi (side w
+  // where the owner is the item's lo particle, items + w where it is hi).
   std::vector<std::uint32_t> item_of_entry;
+  std::vector<std::uint32_t> side_of_entry;
   // Per list entry that is a mirror: the entry it copies history from (else itself).
   std::vector<std::uint32_t> history_source;
   // Per owned particle: its first entry whose partner has a higher id. The entries before
