@@ -22,11 +22,3 @@ target_link_libraries(bench_mpi_phases PRIVATE granwave_run granwave_parallel MP
 # bench_eigen_dense: `granwave eigen`'s all-modes path vs LAPACK dsyevd on the same matrix.
 add_executable(bench_eigen_dense bench_eigen_dense.cpp)
 target_link_libraries(bench_eigen_dense PRIVATE granwave_run granwave_eigen)
-
-add_executable(bench_item_pass bench_item_pass.cpp)
-target_link_libraries(bench_item_pass PRIVATE granwave_run benchmark::benchmark)
-target_compile_definitions(bench_item_pass PRIVATE GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_executable(bench_item_pass_fma bench_item_pass.cpp)
-target_link_libraries(bench_item_pass_fma PRIVATE granwave_run benchmark::benchmark)
-target_compile_definitions(bench_item_pass_fma PRIVATE GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_compile_options(bench_item_pass_fma PRIVATE -ffp-contract=fast)

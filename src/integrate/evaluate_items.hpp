@@ -17,8 +17,8 @@ inline constexpr int kLanes = Law::TangentialType::is_active ? 8 : 4;
 
 // Returns the number of owned list entries whose contact opened or closed.
 template <class Law, bool kRecord>
-std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p,
-                            const PairPlan& plan, PairResults& r) {
+std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, const PairPlan& plan,
+                            PairResults& r) {
   const double *__restrict rx = p.r[0].data(), *__restrict ry = p.r[1].data(),
                           *__restrict rz = p.r[2].data();
   const double *__restrict vx = p.v[0].data(), *__restrict vy = p.v[1].data(),
@@ -45,8 +45,8 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p,
   // A copy the loop can keep in registers: through the reference, the parameters (and
   // what is computed from them alone, such as 1/k_t) were reloaded for every vector.
   const Law local_law = law;
-  const auto item = [&](std::size_t w, std::size_t a,
-                        std::size_t b) __attribute__((always_inline)) {
+  const auto item = [&](std::size_t w, std::size_t a, std::size_t b)
+      __attribute__((always_inline)) {
     const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
                        radius_lo[w],
                        radius_hi[w],

@@ -31,22 +31,18 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
                                   *__restrict side = plan.side_of_entry.data(),
                                   *__restrict first_lo = plan.first_lo_entry.data();
   const std::uint64_t* __restrict now = r.touching.data();
-  const double *__restrict fx = r.fx.data(), *__restrict fy = r.fy.data(),
-                          *__restrict fz = r.fz.data();
+  const double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
   const double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
                           *__restrict tz = r.torque[2].data();
   const double* __restrict half_energy = r.half_energy.data();
   const double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
                           *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
                           *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
-  double *__restrict f0 = p.f[0].data(), *__restrict f1 = p.f[1].data(),
-                    *__restrict f2 = p.f[2].data();
-  double *__restrict t0 = p.t[0].data(), *__restrict t1 = p.t[1].data(),
-                    *__restrict t2 = p.t[2].data();
+  double* __restrict f0 = p.f[0].data(), * __restrict f1 = p.f[1].data(), * __restrict f2 = p.f[2].data();
+  double* __restrict t0 = p.t[0].data(), * __restrict t1 = p.t[1].data(), * __restrict t2 = p.t[2].data();
   double* __restrict energy = kRecord ? record->energy.data() : nullptr;
   std::int32_t* __restrict contacts = kRecord ? record->contacts.data() : nullptr;
-  double *__restrict e0 = nullptr, *__restrict e1 = nullptr, *__restrict e2 = nullptr,
-                    *__restrict e3 = nullptr, *__restrict e4 = nullptr, *__restrict e5 = nullptr;
+  double* __restrict e0 = nullptr, * __restrict e1 = nullptr, * __restrict e2 = nullptr, * __restrict e3 = nullptr, * __restrict e4 = nullptr, * __restrict e5 = nullptr;
   if constexpr (kRecord) {
     e0 = record->moment[0].data(), e1 = record->moment[1].data(), e2 = record->moment[2].data();
     e3 = record->moment[3].data(), e4 = record->moment[4].data(), e5 = record->moment[5].data();
@@ -73,7 +69,8 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
   };
   // Adds item w's values, its per-side ones read at q; on the hi side the force is
   // subtracted.
-  const auto add = [&](Sums& s, std::size_t w, std::size_t q, auto hi) __attribute__((always_inline)) {
+  const auto add = [&](Sums & s, std::size_t w, std::size_t q, auto hi)
+      __attribute__((always_inline)) {
     if constexpr (decltype(hi)::value) {
       s.f[0] -= fx[w], s.f[1] -= fy[w], s.f[2] -= fz[w];
     } else {
@@ -88,6 +85,20 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
     }
   };
   const std::size_t n = p.n_local(), width = plan.plane_width, stride = plan.plane_stride;
+  if constexpr (kRecord) {
+    // Recording passes (one in several) add twice as many columns; with all of them
+    // at the same index the lo planes would contend for the same cache sets, so each
+    // particle's sums are done in one go instead.
+    for (std::size_t i = 0; i < n; ++i) {
+      Sums s{{0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0, 0, 0, 0}, 0};
+      for (std::size_t k = list.begin(i); k < first_lo[i]; ++k)
+        add(s, item[k], side[k], std::true_type{});
+      for (std::size_t k = first_lo[i]; k < list.end(i); ++k)
+        add(s, item[k], side[k], std::false_type{});
+      store(i, s);
+    }
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     Sums s{{0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0, 0, 0, 0}, 0};
     for (std::size_t k = list.begin(i); k < first_lo[i]; ++k)

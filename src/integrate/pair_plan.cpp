@@ -21,17 +21,17 @@ std::size_t choose_planes(const std::vector<std::uint32_t>& lo_pairs) {
   return planes;
 }
 
-// A multiple of 8 items (64-byte aligned planes) that is an odd multiple: planes then
-// start in different cache sets.
+// A multiple of 8 items (whole vectors) that is an odd multiple: planes then start in
+// different cache sets.
 std::size_t plane_stride(std::size_t width) {
   std::size_t stride = (width + 7) / 8 * 8;
   if ((stride / 8) % 2 == 0) stride += 8;
   return stride;
 }
 
-// Padding: lo = hi, a metre apart through the shift, so it never touches whatever the law
-// and every value the kernel computes for it stays finite.
-constexpr double kPaddingGap = 1.0;
+// Padding: lo = hi, put a metre plus four radii apart by the shift, so that it never
+// touches and every value the kernel computes for it stays finite.
+double padding_gap(double radius) { return 1.0 + 4.0 * radius; }
 
 }  // namespace
 
@@ -60,7 +60,7 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   const std::size_t padded = plan.planes * plan.plane_stride;
   plan.lo.resize(padded);
   plan.hi.resize(padded);
-  plan.sx.assign(padded, kPaddingGap);
+  plan.sx.resize(padded);
   plan.sy.assign(padded, 0.0);
   plan.sz.assign(padded, 0.0);
   plan.radius_lo.resize(padded);
@@ -70,6 +70,7 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
     const std::size_t i = std::min(w % plan.plane_stride, owners - 1);
     plan.lo[w] = plan.hi[w] = i;
     plan.radius_lo[w] = plan.radius_hi[w] = p.radius[i];
+    plan.sx[w] = padding_gap(p.radius[i]);
   }
 
   // Items: entries whose owner is lo (the first ones in the planes), and entries whose

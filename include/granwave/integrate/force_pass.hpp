@@ -50,8 +50,8 @@ struct PairResults {
 void start_results(const PairPlan& plan, const ContactList& contacts, PairResults& results);
 
 // Writes the items' history and contact state back into their list entries and their
-// mirrors, so that every entry holds its pair's current history (before migration, rebuilds, checkpoints
-// and anything else that reads the list's history).
+// mirrors, so that every entry holds its pair's current history (before migration, rebuilds,
+// checkpoints and anything else that reads the list's history).
 void store_history(const PairPlan& plan, const PairResults& results, ContactList& contacts);
 
 struct ForcePassStats {
