@@ -24,6 +24,8 @@ constexpr granwave::Subcommand kSubcommands[] = {
      granwave::ensemble_subcommand},
     {"eigen", "INPUT.toml    eigenmodes and density of states of the frozen contact network",
      granwave::eigen_subcommand},
+    {"master-equation", "--modes K1,K2 --out ME.h5   energy transfer between modes, eq. 5.2",
+     granwave::master_equation_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips

@@ -26,7 +26,7 @@ granwave_layer(probes DEPS granwave_integrate)
 granwave_layer(packing DEPS granwave_domain)
 granwave_layer(config DEPS PkgConfig::TOMLPP)
 granwave_layer(io DEPS granwave_core HDF5::HDF5 MPI::MPI_C)
-granwave_layer(analysis DEPS granwave_core PkgConfig::FFTW)
+granwave_layer(analysis DEPS granwave_core PkgConfig::FFTW LAPACK::LAPACK)
 granwave_layer(lattice DEPS granwave_core LAPACK::LAPACK)
 # The only PETSc/SLEPc user.
 granwave_layer(eigen DEPS granwave_packing granwave_neighbor granwave_config granwave_io

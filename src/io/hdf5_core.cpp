@@ -217,6 +217,14 @@ void write_double_array_attribute(hid_t object, const std::string& name,
   write_attribute(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, space.get(), values.data());
 }
 
+void write_int64_array_attribute(hid_t object, const std::string& name,
+                                 std::span<const std::int64_t> values) {
+  const hsize_t size = values.size();
+  Dataspace space(check_id(H5Screate_simple(1, &size, nullptr), object,
+                           "create the dataspace of attribute '" + name + "'"));
+  write_attribute(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, space.get(), values.data());
+}
+
 std::string read_string_attribute(hid_t object, const std::string& name) {
   Attribute attribute = open_attribute(object, name);
   Datatype stored(
@@ -261,6 +269,10 @@ double read_double_attribute(hid_t object, const std::string& name) {
 
 std::vector<double> read_double_array_attribute(hid_t object, const std::string& name) {
   return read_numeric_attribute<double>(object, name, H5T_NATIVE_DOUBLE);
+}
+
+std::vector<std::int64_t> read_int64_array_attribute(hid_t object, const std::string& name) {
+  return read_numeric_attribute<std::int64_t>(object, name, H5T_NATIVE_INT64);
 }
 
 }  // namespace granwave::h5

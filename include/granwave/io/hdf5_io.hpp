@@ -50,12 +50,15 @@ void write_int64_attribute(hid_t object, const std::string& name, std::int64_t v
 void write_double_attribute(hid_t object, const std::string& name, double value);
 void write_double_array_attribute(hid_t object, const std::string& name,
                                   std::span<const double> values);
+void write_int64_array_attribute(hid_t object, const std::string& name,
+                                 std::span<const std::int64_t> values);
 
 // Readers convert from whatever numeric type is stored; strings may be fixed or variable.
 std::string read_string_attribute(hid_t object, const std::string& name);
 std::int64_t read_int64_attribute(hid_t object, const std::string& name);
 double read_double_attribute(hid_t object, const std::string& name);
 std::vector<double> read_double_array_attribute(hid_t object, const std::string& name);
+std::vector<std::int64_t> read_int64_array_attribute(hid_t object, const std::string& name);
 
 // ---- datasets -----------------------------------------------------------------------
 // T is one of double, std::int64_t, std::int32_t, std::uint8_t (explicitly instantiated).

@@ -64,5 +64,7 @@ int analyze_subcommand(int argc, char** argv, Communicator& communicator);
 
 // The `lattice` subcommand (src/run/lattice_command.cpp).
 int lattice_subcommand(int argc, char** argv, Communicator& communicator);
+// The `master-equation` subcommand (src/run/master_equation_command.cpp).
+int master_equation_subcommand(int argc, char** argv, Communicator& communicator);
 
 }  // namespace granwave
