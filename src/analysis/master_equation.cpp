@@ -25,9 +25,9 @@ void check_rates(const MasterEquationRates& rates) {
     for (std::size_t j = 0; j < b; ++j) {
       if (i == j) continue;
       const double r = rates.into[i * b + j];
-      require(std::isfinite(r) && r >= 0, "rate from band " + std::to_string(j) + " into band " +
-                                              std::to_string(i) + " (0-based) is " +
-                                              std::to_string(r) + ", not a finite rate >= 0");
+      if (!(std::isfinite(r) && r >= 0))  // B^2 checks: the message only when needed
+        require(false, "rate from band " + std::to_string(j) + " into band " + std::to_string(i) +
+                           " (0-based) is " + std::to_string(r) + ", not a finite rate >= 0");
     }
 }
 
@@ -36,9 +36,9 @@ std::vector<double> normalised_start(std::span<const double> q0, std::size_t ban
                                   std::to_string(bands) + " bands");
   double total = 0;
   for (std::size_t i = 0; i < q0.size(); ++i) {
-    require(std::isfinite(q0[i]) && q0[i] >= 0, "q0[" + std::to_string(i) +
-                                                    "] = " + std::to_string(q0[i]) +
-                                                    " is not a finite energy >= 0");
+    if (!(std::isfinite(q0[i]) && q0[i] >= 0))
+      require(false, "q0[" + std::to_string(i) + "] = " + std::to_string(q0[i]) +
+                         " is not a finite energy >= 0");
     total += q0[i];
   }
   require(total > 0 && std::isfinite(total),
@@ -93,9 +93,9 @@ std::vector<double> solve_master_equation(const MasterEquationRates& rates,
   check_rates(rates);
   const std::vector<double> start = normalised_start(q0, rates.bands);
   for (std::size_t n = 0; n < tau.size(); ++n)
-    require(std::isfinite(tau[n]) && tau[n] >= 0, "tau[" + std::to_string(n) +
-                                                      "] = " + std::to_string(tau[n]) +
-                                                      " is not a finite tau = t^2 >= 0");
+    if (!(std::isfinite(tau[n]) && tau[n] >= 0))
+      require(false, "tau[" + std::to_string(n) + "] = " + std::to_string(tau[n]) +
+                         " is not a finite tau = t^2 >= 0");
   const bool symmetric = exactly_symmetric(rates);
   if (method == MasterEquationMethod::automatic)
     method =

@@ -15,8 +15,9 @@ void require(bool condition, const std::string& message) {
 
 void require_finite(std::span<const double> values, const char* what, const char* where) {
   for (std::size_t k = 0; k < values.size(); ++k)
-    require(std::isfinite(values[k]),
-            std::string(where) + ": " + what + "[" + std::to_string(k) + "] is not finite");
+    if (!std::isfinite(values[k]))  // the message is built only when it is needed
+      throw std::invalid_argument(std::string(where) + ": " + what + "[" + std::to_string(k) +
+                                  "] is not finite");
 }
 
 std::vector<double> squares(std::span<const double> t) {

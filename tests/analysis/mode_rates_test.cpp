@@ -173,19 +173,21 @@ TEST(ModeRates, StandardErrorsCoverTheTruthAsOftenAsTheyShould) {
   EXPECT_NEAR(growth.one, 0.68, 0.04);
   EXPECT_NEAR(growth.two, 0.95, 0.02);
 
-  // c_hat over the 15 thesis modes (14 degrees of freedom: 67 % and 93 %), 150 repeats.
+  // c_hat over the 15 thesis modes (14 degrees of freedom: 67 % and 93 %), 1000 repeats
+  // (binomial spread 1.5 % and 0.8 %); a 20-step window keeps the test quick and changes
+  // nothing in the statistics.
   const Coverage c_hat = coverage(
-      150,
+      1000,
       [&](Gaussian& g) {
         std::vector<TransferRates> runs;
         for (int m : kThesisModes)
-          runs.push_back(fit_transfer_rates(synthetic_run(m, 51, 1e-3, &g), m));
+          runs.push_back(fit_transfer_rates(synthetic_run(m, 21, 1e-3, &g), m, {1, 20}));
         return fit_linear_growth(runs).c_hat;
       },
       kCHat);
   std::printf("c_hat fit: %.3f within 1 se, %.3f within 2 se\n", c_hat.one, c_hat.two);
-  EXPECT_NEAR(c_hat.one, 0.67, 0.12);
-  EXPECT_NEAR(c_hat.two, 0.93, 0.07);
+  EXPECT_NEAR(c_hat.one, 0.67, 0.045);
+  EXPECT_NEAR(c_hat.two, 0.93, 0.025);
 }
 
 TEST(ModeRates, OnlyTheWindowCounts) {
