@@ -15,9 +15,10 @@ namespace granwave::detail {
 template <class Law>
 inline constexpr int kLanes = Law::TangentialType::is_active ? 8 : 4;
 
+// Returns the number of owned list entries whose contact opened or closed.
 template <class Law, bool kRecord>
-void evaluate_items(const Law& law, double dt, const ParticleStore& p, const PairPlan& plan,
-                    PairResults& r) {
+std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, const PairPlan& plan,
+                            PairResults& r) {
   const double *__restrict rx = p.r[0].data(), *__restrict ry = p.r[1].data(),
                           *__restrict rz = p.r[2].data();
   const double *__restrict vx = p.v[0].data(), *__restrict vy = p.v[1].data(),
@@ -29,6 +30,7 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
   const std::uint64_t* __restrict lo = plan.lo.data(), * __restrict hi = plan.hi.data();
   const double *__restrict sx = plan.sx.data(), *__restrict sy = plan.sy.data(),
                           *__restrict sz = plan.sz.data();
+  const std::uint64_t* __restrict owned_entries = plan.owned_entries.data();
   const std::size_t items = plan.items();
   double* __restrict history = r.history.data();
   std::uint64_t* __restrict touching = r.touching.data();
@@ -40,9 +42,11 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
   double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
                     *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
                     *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
-#pragma omp simd simdlen(kLanes <Law>)
-  for (std::size_t w = 0; w < items; ++w) {
-    const std::size_t a = lo[w], b = hi[w];
+  // A copy the loop can keep in registers: through the reference, the parameters (and
+  // what is computed from them alone, such as 1/k_t) were reloaded for every vector.
+  const Law local_law = law;
+  const auto item = [&](std::size_t w, std::size_t a, std::size_t b)
+      __attribute__((always_inline)) {
     const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
                        radius_lo[w],
                        radius_hi[w],
@@ -50,14 +54,13 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
                        {vx[b], vy[b], vz[b]},
                        {wx[a], wy[a], wz[a]},
                        {wx[b], wy[b], wz[b]}};
-    const PairOutput c = evaluate_pair(law, in, History{history + w, items}, dt);
-    touching[w] = c.touching ? 1 : 0;
-    fx[w] = c.force[0];
+    const PairOutput c = evaluate_pair(local_law, in, History{history + w, items}, dt);
+    const std::uint64_t state = c.touching ? 1 : 0;
+    const std::int64_t changed = state != touching[w] ? owned_entries[w] : 0;
+    touching[w] = state;
+    fx[w] = c.force[0];  // hi's is the exact negative: the gather subtracts it
     fy[w] = c.force[1];
     fz[w] = c.force[2];
-    fx[items + w] = -c.force[0];  // exact: hi's sum adds what hi would compute itself
-    fy[items + w] = -c.force[1];
-    fz[items + w] = -c.force[2];
     if constexpr (Law::TangentialType::is_active) {
       // contact_torque() for both partners, written out so that c stays in registers.
       const double n0 = c.normal[0], n1 = c.normal[1], n2 = c.normal[2];
@@ -83,7 +86,19 @@ void evaluate_items(const Law& law, double dt, const ParticleStore& p, const Pai
       m4[w] = a_lo * n1 * f2, m4[items + w] = a_hi * n1 * f2;
       m5[w] = a_lo * n0 * f1, m5[items + w] = a_hi * n0 * f1;
     }
+    return changed;
+  };
+  std::int64_t changes = 0;
+  // Lo planes (pair_plan.hpp): lo is the index along the plane, read without gathers.
+  const std::size_t width = plan.plane_width, stride = plan.plane_stride;
+  for (std::size_t s = 0; s < plan.planes; ++s) {
+    const std::size_t first = s * stride;
+#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
+    for (std::size_t i = 0; i < width; ++i) changes += item(first + i, i, hi[first + i]);
   }
+#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
+  for (std::size_t w = plan.planes * stride; w < items; ++w) changes += item(w, lo[w], hi[w]);
+  return changes;
 }
 
 }  // namespace granwave::detail

@@ -19,9 +19,11 @@ void start_results(const PairPlan& plan, const ContactList& contacts, PairResult
   results.touching.resize(items);
   results.history.resize(items * h);
   for (std::size_t w = 0; w < items; ++w) {
-    results.touching[w] = contacts.touching[plan.entry[w]];
+    const std::size_t e = plan.entry[w];
+    const bool padding = e == PairPlan::kNoEntry;
+    results.touching[w] = padding ? 0 : contacts.touching[e];
     for (std::size_t k = 0; k < h; ++k)
-      results.history[k * items + w] = contacts.history[plan.entry[w] * h + k];
+      results.history[k * items + w] = padding ? 0.0 : contacts.history[e * h + k];
   }
 }
 
@@ -29,9 +31,12 @@ void store_history(const PairPlan& plan, const PairResults& results, ContactList
   const std::size_t items = plan.items(), h = static_cast<std::size_t>(contacts.history_size());
   if (results.history.size() != items * h)
     throw std::logic_error("store_history: results do not belong to this plan");
-  for (std::size_t w = 0; w < items; ++w)
+  for (std::size_t w = 0; w < items; ++w) {
+    if (plan.entry[w] == PairPlan::kNoEntry) continue;
+    contacts.touching[plan.entry[w]] = static_cast<std::uint8_t>(results.touching[w]);
     for (std::size_t k = 0; k < h; ++k)
       contacts.history[plan.entry[w] * h + k] = results.history[k * items + w];
+  }
   sync_mirrors(plan, contacts);
 }
 
@@ -40,7 +45,7 @@ namespace {
 // Sizes the columns the pass writes; values per side take two per item.
 template <class Law, bool kRecord>
 void resize_results(PairResults& r, std::size_t items) {
-  for (auto* v : {&r.fx, &r.fy, &r.fz}) v->resize(2 * items);
+  for (auto* v : {&r.fx, &r.fy, &r.fz}) v->resize(items);
   if constexpr (Law::TangentialType::is_active)
     for (auto& t : r.torque) t.resize(2 * items);
   if constexpr (kRecord) {
@@ -55,8 +60,9 @@ ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, ContactLi
   if (r.touching.size() != plan.items())
     throw std::logic_error("force pass: the results do not belong to the pair plan");
   resize_results<Law, kRecord>(r, plan.items());
-  detail::evaluate_items<Law, kRecord>(law, dt, p, plan, r);
-  return {detail::gather_forces<Law, kRecord>(p, list, plan, r, record)};
+  const std::int64_t changes = detail::evaluate_items<Law, kRecord>(law, dt, p, plan, r);
+  detail::gather_forces<Law, kRecord>(p, list, plan, r, record);
+  return {changes};
 }
 
 void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p) {

@@ -67,6 +67,7 @@ void Integrator::initialize(ParticleStore& particles, ContactList& contacts,
   if (contacts.history_size() != history_size(law_)) contacts = ContactList(history_size(law_));
   refresh_neighbors(particles, contacts, true);
   forces(particles, contacts, record);
+  sync_history(contacts);  // the list's contact state is that of t = 0
   state_changes_ = 0;
 }
 

@@ -5,35 +5,107 @@
 
 namespace granwave {
 
+namespace {
+
+// Lo planes are kept while at least two thirds of the particles fill them; beyond that a
+// plane would be mostly padding, and the few pairs left go to the general items.
+std::size_t choose_planes(const std::vector<std::uint32_t>& lo_pairs) {
+  const std::size_t n = lo_pairs.size();
+  std::vector<std::size_t> filled;  // filled[s]: particles with more than s lo pairs
+  for (std::uint32_t c : lo_pairs) {
+    if (filled.size() < c) filled.resize(c, 0);
+    for (std::uint32_t s = 0; s < c; ++s) ++filled[s];
+  }
+  std::size_t planes = 0;
+  while (planes < filled.size() && 3 * filled[planes] >= 2 * n) ++planes;
+  return planes;
+}
+
+// A multiple of 8 items (whole vectors) that is an odd multiple: planes then start in
+// different cache sets.
+std::size_t plane_stride(std::size_t width) {
+  std::size_t stride = (width + 7) / 8 * 8;
+  if ((stride / 8) % 2 == 0) stride += 8;
+  return stride;
+}
+
+// Padding: lo = hi, put a metre plus four radii apart by the shift, so that it never
+// touches and every value the kernel computes for it stays finite.
+double padding_gap(double radius) { return 1.0 + 4.0 * radius; }
+
+}  // namespace
+
 PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   PairPlan plan;
-  const std::size_t entries = list.n_entries(), n_local = p.n_local();
+  const std::size_t entries = list.n_entries(), n_local = p.n_local(), owners = list.n_owners();
   plan.item_of_entry.assign(entries, 0);
   std::vector<double> sign(entries, 1.0);  // +1 where the owner is lo
   plan.history_source.resize(entries);
   for (std::size_t k = 0; k < entries; ++k) plan.history_source[k] = static_cast<std::uint32_t>(k);
   constexpr std::uint32_t kMirror = 0xffffffffu;
-  // Items first: entries whose owner is lo, and entries whose partner is a ghost.
-  for (std::size_t i = 0; i < list.n_owners(); ++i)
+
+  // Partners are sorted by id, so the entries with the owner as lo are the last ones.
+  std::vector<std::uint32_t> lo_pairs(owners, 0);
+  plan.first_lo_entry.resize(owners);
+  for (std::size_t i = 0; i < owners; ++i) {
+    for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
+      sign[k] = p.id[i] < list.partner_id[k] ? 1.0 : -1.0;
+      lo_pairs[i] += sign[k] > 0.0;
+    }
+    plan.first_lo_entry[i] = static_cast<std::uint32_t>(list.end(i) - lo_pairs[i]);
+  }
+  plan.planes = choose_planes(lo_pairs);
+  plan.plane_width = owners;
+  plan.plane_stride = plane_stride(owners);
+  const std::size_t padded = plan.planes * plan.plane_stride;
+  plan.lo.resize(padded);
+  plan.hi.resize(padded);
+  plan.sx.resize(padded);
+  plan.sy.assign(padded, 0.0);
+  plan.sz.assign(padded, 0.0);
+  plan.radius_lo.resize(padded);
+  plan.radius_hi.resize(padded);
+  plan.entry.assign(padded, PairPlan::kNoEntry);
+  for (std::size_t w = 0; w < padded; ++w) {
+    const std::size_t i = std::min(w % plan.plane_stride, owners - 1);
+    plan.lo[w] = plan.hi[w] = i;
+    plan.radius_lo[w] = plan.radius_hi[w] = p.radius[i];
+    plan.sx[w] = padding_gap(p.radius[i]);
+  }
+
+  // Items: entries whose owner is lo (the first ones in the planes), and entries whose
+  // partner is a ghost.
+  for (std::size_t i = 0; i < owners; ++i) {
+    std::size_t slot = 0;
     for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
       const std::uint32_t j = list.partner[k];
-      const bool owner_is_lo = p.id[i] < list.partner_id[k];
-      sign[k] = owner_is_lo ? 1.0 : -1.0;
+      const bool owner_is_lo = sign[k] > 0.0;
       if (!owner_is_lo && j < n_local) {
         plan.item_of_entry[k] = kMirror;
         continue;
       }
-      plan.item_of_entry[k] = static_cast<std::uint32_t>(plan.lo.size());
+      std::size_t w = 0;
+      if (owner_is_lo && slot < plan.planes) {
+        w = slot++ * plan.plane_stride + i;
+      } else {
+        w = plan.items();
+        for (auto* v : {&plan.lo, &plan.hi}) v->emplace_back();
+        for (auto* v : {&plan.sx, &plan.sy, &plan.sz, &plan.radius_lo, &plan.radius_hi})
+          v->emplace_back();
+        plan.entry.emplace_back();
+      }
+      plan.item_of_entry[k] = static_cast<std::uint32_t>(w);
       const double s = sign[k];  // shift seen from lo, exactly
-      plan.lo.push_back(owner_is_lo ? i : j);
-      plan.hi.push_back(owner_is_lo ? j : i);
-      plan.sx.push_back(s * list.shift[0][k]);
-      plan.sy.push_back(s * list.shift[1][k]);
-      plan.sz.push_back(s * list.shift[2][k]);
-      plan.entry.push_back(static_cast<std::uint32_t>(k));
-      plan.radius_lo.push_back(p.radius[plan.lo.back()]);
-      plan.radius_hi.push_back(p.radius[plan.hi.back()]);
+      plan.lo[w] = owner_is_lo ? i : j;
+      plan.hi[w] = owner_is_lo ? j : i;
+      plan.sx[w] = s * list.shift[0][k];
+      plan.sy[w] = s * list.shift[1][k];
+      plan.sz[w] = s * list.shift[2][k];
+      plan.entry[w] = static_cast<std::uint32_t>(k);
+      plan.radius_lo[w] = p.radius[plan.lo[w]];
+      plan.radius_hi[w] = p.radius[plan.hi[w]];
     }
+  }
   // Mirrors: the partner (owned, lower id) lists this owner; partner lists are sorted.
   for (std::size_t i = 0; i < list.n_owners(); ++i)
     for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
@@ -49,6 +121,8 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       plan.history_source[k] = static_cast<std::uint32_t>(m);
     }
   const auto items = static_cast<std::uint32_t>(plan.items());
+  plan.owned_entries.assign(items, 0);
+  for (std::size_t k = 0; k < entries; ++k) ++plan.owned_entries[plan.item_of_entry[k]];
   plan.side_of_entry.resize(entries);
   for (std::size_t k = 0; k < entries; ++k)
     plan.side_of_entry[k] = plan.item_of_entry[k] + (sign[k] > 0.0 ? 0 : items);

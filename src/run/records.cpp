@@ -10,6 +10,7 @@
 namespace granwave {
 
 PackingRecord Simulation::packing_record() {
+  integrator_.sync_history(contacts_);  // the entries' contact state
   const ParticleStore& p = packing_.particles;
   Table local{3, 4, {}, {}};
   std::int64_t counts[3] = {0, 0, 0};  // touching entries, mobile particles, their entries

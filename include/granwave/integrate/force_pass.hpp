@@ -31,7 +31,7 @@ struct ContactRecord {
 // Columns "per side" hold the lo values of all items, then the hi values (index
 // items + w), so that each list entry reads its own (PairPlan::side_of_entry).
 struct PairResults {
-  std::vector<double> fx, fy, fz;  // force, per side
+  std::vector<double> fx, fy, fz;  // force on lo (hi's is its exact negative)
   std::vector<double> torque[3];   // per side (tangential laws)
   // Contact state of each item after the last pass (0 or 1; 64-bit, see PairPlan::lo).
   std::vector<std::uint64_t> touching;
@@ -49,9 +49,9 @@ struct PairResults {
 // list entries.
 void start_results(const PairPlan& plan, const ContactList& contacts, PairResults& results);
 
-// Writes the items' history back into their list entries and their mirrors, so that
-// every entry holds its pair's current history (before migration, rebuilds, checkpoints
-// and anything else that reads the list's history).
+// Writes the items' history and contact state back into their list entries and their
+// mirrors, so that every entry holds its pair's current history (before migration, rebuilds,
+// checkpoints and anything else that reads the list's history).
 void store_history(const PairPlan& plan, const PairResults& results, ContactList& contacts);
 
 struct ForcePassStats {

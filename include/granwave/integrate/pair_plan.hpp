@@ -8,6 +8,13 @@
 //
 // Contact history lives in the list entry of the item (seen from lo); the other entry of
 // an owned-owned pair is a mirror whose history is refreshed by sync_mirrors().
+//
+// Item order: the first `planes * plane_stride` items are lo planes. Item s * plane_stride + i
+// is owned particle i's s-th pair with a higher-id partner, so along a plane lo is the
+// loop index and its data are read with plain vector loads, not gathers. A particle with
+// fewer such pairs has a padding item there (no list entry, never touching, never read by
+// the gather; so are the items between a plane's end and the next plane's start). The
+// other items (further pairs, and pairs whose lo is a ghost) follow.
 #include <cstdint>
 #include <vector>
 
@@ -23,7 +30,12 @@ struct PairPlan {
   std::vector<std::uint64_t> lo, hi;
   std::vector<double> sx, sy, sz;            // periodic shift for r_lo - r_hi
   std::vector<double> radius_lo, radius_hi;  // radii are constant: no gathers for them
-  std::vector<std::uint32_t> entry;          // list entry holding the history
+  std::vector<std::uint32_t> entry;          // list entry holding the history (kNoEntry: padding)
+  std::vector<std::uint64_t> owned_entries;  // list entries of this rank naming the item (0-2)
+  // Lo planes: plane_width = owned particles; plane s starts at item s * plane_stride.
+  // The stride is padded so that the planes do not start at the same offset modulo
+  // 4 KiB, where the cache would map the rows of all planes to the same sets.
+  std::size_t planes = 0, plane_width = 0, plane_stride = 0;
   // Per list entry: its item, and its side: an index into the force pass's per-side
   // columns, which hold every item's value for lo followed by the value for hi (side w
   // where the owner is the item's lo particle, items + w where it is hi).
@@ -31,7 +43,11 @@ struct PairPlan {
   std::vector<std::uint32_t> side_of_entry;
   // Per list entry that is a mirror: the entry it copies history from (else itself).
   std::vector<std::uint32_t> history_source;
+  // Per owned particle: its first entry whose partner has a higher id. The entries before
+  // it have the particle as hi, and subtract the item's force (lo's) instead of adding it.
+  std::vector<std::uint32_t> first_lo_entry;
 
+  static constexpr std::uint32_t kNoEntry = 0xffffffffu;
   std::size_t items() const { return lo.size(); }
 };
 
