@@ -39,9 +39,9 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
   double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
                     *__restrict tz = r.torque[2].data();
   double* __restrict half_energy = r.half_energy.data();
-  double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
-                    *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
-                    *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
+  double *__restrict nx = r.normal[0].data(), *__restrict ny = r.normal[1].data(),
+                    *__restrict nz = r.normal[2].data();
+  double* __restrict lever_lo = r.lever_lo.data(), * __restrict lever_hi = r.lever_hi.data();
   // A copy the loop can keep in registers: through the reference, the parameters (and
   // what is computed from them alone, such as 1/k_t) were reloaded for every vector.
   const Law local_law = law;
@@ -74,17 +74,14 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
       tz[items + w] = -c.lever_other * cross[2];
     }
     if constexpr (kRecord) {
+      // What each side's moment -a' n_a f_b needs (the gather forms it, with lo's n and
+      // f for both sides: hi's are both negated).
       half_energy[w] = 0.5 * c.energy;
-      // Each side's moment -a' n_a f_b, with the branch -a' n_own and n_own f_own = n f.
-      const double n0 = c.normal[0], n1 = c.normal[1], n2 = c.normal[2];
-      const double f0 = c.force[0], f1 = c.force[1], f2 = c.force[2];
-      const double a_lo = -c.lever_self, a_hi = -c.lever_other;
-      m0[w] = a_lo * n0 * f0, m0[items + w] = a_hi * n0 * f0;
-      m1[w] = a_lo * n1 * f1, m1[items + w] = a_hi * n1 * f1;
-      m2[w] = a_lo * n2 * f2, m2[items + w] = a_hi * n2 * f2;
-      m3[w] = a_lo * n0 * f2, m3[items + w] = a_hi * n0 * f2;
-      m4[w] = a_lo * n1 * f2, m4[items + w] = a_hi * n1 * f2;
-      m5[w] = a_lo * n0 * f1, m5[items + w] = a_hi * n0 * f1;
+      nx[w] = c.normal[0];
+      ny[w] = c.normal[1];
+      nz[w] = c.normal[2];
+      lever_lo[w] = -c.lever_self;
+      lever_hi[w] = -c.lever_other;
     }
     return changed;
   };

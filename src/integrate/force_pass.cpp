@@ -49,8 +49,8 @@ void resize_results(PairResults& r, std::size_t items) {
   if constexpr (Law::TangentialType::is_active)
     for (auto& t : r.torque) t.resize(2 * items);
   if constexpr (kRecord) {
-    r.half_energy.resize(items);
-    for (auto& m : r.moment) m.resize(2 * items);
+    for (auto* v : {&r.half_energy, &r.lever_lo, &r.lever_hi}) v->resize(items);
+    for (auto& n : r.normal) n.resize(items);
   }
 }
 

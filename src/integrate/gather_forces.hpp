@@ -35,9 +35,9 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
   const double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
                           *__restrict tz = r.torque[2].data();
   const double* __restrict half_energy = r.half_energy.data();
-  const double *__restrict m0 = r.moment[0].data(), *__restrict m1 = r.moment[1].data(),
-                          *__restrict m2 = r.moment[2].data(), *__restrict m3 = r.moment[3].data(),
-                          *__restrict m4 = r.moment[4].data(), *__restrict m5 = r.moment[5].data();
+  const double *__restrict nx = r.normal[0].data(), *__restrict ny = r.normal[1].data(),
+                          *__restrict nz = r.normal[2].data();
+  const double* __restrict lever_lo = r.lever_lo.data(), * __restrict lever_hi = r.lever_hi.data();
   double* __restrict f0 = p.f[0].data(), * __restrict f1 = p.f[1].data(), * __restrict f2 = p.f[2].data();
   double* __restrict t0 = p.t[0].data(), * __restrict t1 = p.t[1].data(), * __restrict t2 = p.t[2].data();
   double* __restrict energy = kRecord ? record->energy.data() : nullptr;
@@ -68,7 +68,7 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
       e2[i] = s.m[2], e3[i] = s.m[3], e4[i] = s.m[4], e5[i] = s.m[5];
   };
   // Adds item w's values, its per-side ones read at q; on the hi side the force is
-  // subtracted.
+  // subtracted and the lever arm is hi's.
   const auto add = [&](Sums & s, std::size_t w, std::size_t q, auto hi)
       __attribute__((always_inline)) {
     if constexpr (decltype(hi)::value) {
@@ -80,25 +80,14 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
     if constexpr (kRecord) {
       s.contacts += static_cast<std::int32_t>(now[w]);
       s.energy += half_energy[w];
-      s.m[0] += m0[q], s.m[1] += m1[q], s.m[2] += m2[q];
-      s.m[3] += m3[q], s.m[4] += m4[q], s.m[5] += m5[q];
+      // Each side's moment -a' n_a f_b, with lo's n and f (hi's are both negated).
+      const double lever = decltype(hi)::value ? lever_hi[w] : lever_lo[w];
+      const double a0 = lever * nx[w], a1 = lever * ny[w], a2 = lever * nz[w];
+      s.m[0] += a0 * fx[w], s.m[1] += a1 * fy[w], s.m[2] += a2 * fz[w];
+      s.m[3] += a0 * fz[w], s.m[4] += a1 * fz[w], s.m[5] += a0 * fy[w];
     }
   };
   const std::size_t n = p.n_local(), width = plan.plane_width, stride = plan.plane_stride;
-  if constexpr (kRecord) {
-    // Recording passes (one in several) add twice as many columns; with all of them
-    // at the same index the lo planes would contend for the same cache sets, so each
-    // particle's sums are done in one go instead.
-    for (std::size_t i = 0; i < n; ++i) {
-      Sums s{{0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0, 0, 0, 0}, 0};
-      for (std::size_t k = list.begin(i); k < first_lo[i]; ++k)
-        add(s, item[k], side[k], std::true_type{});
-      for (std::size_t k = first_lo[i]; k < list.end(i); ++k)
-        add(s, item[k], side[k], std::false_type{});
-      store(i, s);
-    }
-    return;
-  }
   for (std::size_t i = 0; i < n; ++i) {
     Sums s{{0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0, 0, 0, 0}, 0};
     for (std::size_t k = list.begin(i); k < first_lo[i]; ++k)
@@ -115,11 +104,18 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
         const std::size_t w = first + i;  // lo's side of a plane item is the item itself
         f0[i] += fx[w], f1[i] += fy[w], f2[i] += fz[w];
         if constexpr (kTorque) t0[i] += tx[w], t1[i] += ty[w], t2[i] += tz[w];
-        if constexpr (kRecord) {
+      }
+      // A loop of its own: with all columns in one loop, their rows (at the same index)
+      // compete for the same cache sets.
+      if constexpr (kRecord) {
+#pragma omp simd
+        for (std::size_t i = begin; i < end; ++i) {
+          const std::size_t w = first + i;
           contacts[i] += static_cast<std::int32_t>(now[w]);
           energy[i] += half_energy[w];
-          e0[i] += m0[w], e1[i] += m1[w], e2[i] += m2[w];
-          e3[i] += m3[w], e4[i] += m4[w], e5[i] += m5[w];
+          const double a0 = lever_lo[w] * nx[w], a1 = lever_lo[w] * ny[w], a2 = lever_lo[w] * nz[w];
+          e0[i] += a0 * fx[w], e1[i] += a1 * fy[w], e2[i] += a2 * fz[w];
+          e3[i] += a0 * fz[w], e4[i] += a1 * fz[w], e5[i] += a0 * fy[w];
         }
       }
     }

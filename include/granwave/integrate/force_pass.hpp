@@ -39,10 +39,11 @@ struct PairResults {
   // (value k of item w at k * items + w), so that consecutive items are consecutive in
   // memory. The list entries are brought up to date by store_history().
   std::vector<double> history;
-  // Recording passes: half of each contact's energy, and its moment per side
-  // (ContactRecord::moment's components).
+  // Recording passes: half of each contact's energy, the normal and each side's lever
+  // arm -a', from which the gather forms the moments -a' n_a f_b.
   std::vector<double> half_energy;
-  std::vector<double> moment[6];
+  std::vector<double> normal[3];
+  std::vector<double> lever_lo, lever_hi;
 };
 
 // Sizes `results` for `plan` and takes the items' contact state and history from the
