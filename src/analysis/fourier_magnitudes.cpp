@@ -1,25 +1,16 @@
 #include "granwave/analysis/fourier_magnitudes.hpp"
 
-#include <fftw3.h>
-
 #include <cmath>
-#include <memory>
 #include <numbers>
 #include <stdexcept>
+
+#include "fftw_buffer.hpp"
 
 namespace granwave {
 
 namespace {
 
-struct FftwFree {
-  void operator()(void* p) const { fftw_free(p); }
-};
-template <class T>
-std::unique_ptr<T[], FftwFree> fftw_buffer(std::size_t n) {
-  auto* p = static_cast<T*>(fftw_malloc(sizeof(T) * (n == 0 ? 1 : n)));
-  if (p == nullptr) throw std::bad_alloc();
-  return std::unique_ptr<T[], FftwFree>(p);
-}
+using analysis_detail::fftw_buffer;
 
 void check_shape(std::span<const double> signal, int samples, int layers) {
   if (samples < 1 || layers < 1 ||
