@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "granwave/analysis/ensemble_statistics.hpp"
 #include "granwave/analysis/fourier_magnitudes.hpp"
 #include "granwave/analysis/time_of_flight.hpp"
 #include "granwave/config/input.hpp"
@@ -24,13 +25,6 @@ int field_index(const std::string& field) {
   for (std::size_t f = 0; f < names.size(); ++f)
     if (names[f] == field) return static_cast<int>(f);
   return -1;
-}
-
-Input realization_input(const EnsembleOptions& options, const Input& base, int index) {
-  std::vector<std::string> overrides = options.overrides;
-  overrides.push_back("packing.polydispersity.seed=" +
-                      std::to_string(base.packing.polydispersity.seed + index));
-  return load_input(options.input_file, overrides);
 }
 
 // First-lobe speed over the layers the front crosses before any reflection can return.
@@ -91,31 +85,19 @@ RealizationRecord run_realization(const Input& in, const std::string& field, int
 void mean_and_stderr(const std::vector<RealizationRecord>& all,
                      std::vector<double> RealizationRecord::*member, std::vector<double>& mean,
                      std::vector<double>& stderr_out) {
-  const std::size_t n = (all.front().*member).size();
-  const double count = static_cast<double>(all.size());
-  mean.assign(n, 0.0);
-  stderr_out.assign(n, 0.0);
-  for (const RealizationRecord& r : all) {
-    const std::vector<double>& x = r.*member;
-    if (x.size() != n) throw std::runtime_error("realizations of different shapes");
-    for (std::size_t i = 0; i < n; ++i) mean[i] += x[i];
+  std::vector<std::span<const double>> series;
+  for (const RealizationRecord& r : all) series.emplace_back(r.*member);
+  MeanAndError m;
+  try {
+    m = mean_and_standard_error(series);
+  } catch (const std::invalid_argument&) {
+    throw std::runtime_error("realizations of different shapes");
   }
-  for (double& m : mean) m /= count;
-  if (all.size() < 2) return;
-  for (const RealizationRecord& r : all) {
-    const std::vector<double>& x = r.*member;
-    for (std::size_t i = 0; i < n; ++i) stderr_out[i] += (x[i] - mean[i]) * (x[i] - mean[i]);
-  }
-  for (double& s : stderr_out) s = std::sqrt(s / (count - 1.0) / count);
+  mean = std::move(m.mean);
+  stderr_out = std::move(m.standard_error);
 }
 
 }  // namespace
-
-std::string realization_path(const std::string& out, int index) {
-  char name[64];
-  std::snprintf(name, sizeof name, "realization_%05d.h5", index);
-  return (std::filesystem::path(out + ".parts") / name).string();
-}
 
 EnsembleRecord average_realizations(const std::vector<RealizationRecord>& all) {
   if (all.empty()) throw std::invalid_argument("an ensemble needs at least one realization");
@@ -137,12 +119,6 @@ EnsembleRecord average_realizations(const std::vector<RealizationRecord>& all) {
 }
 
 EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world) {
-  const int g = options.ranks_per_realization;
-  if (g < 1 || world.size() % g != 0)
-    throw std::invalid_argument("--ranks-per-realization " + std::to_string(g) +
-                                " does not divide the " + std::to_string(world.size()) +
-                                " ranks of the job");
-  if (options.realizations < 1) throw std::invalid_argument("--realizations must be >= 1");
   const Input base = load_input(options.input_file, options.overrides);
   if (!base.packing.polydispersity.enabled)
     throw base.error("packing.polydispersity",
@@ -151,42 +127,34 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
   if (field_index(options.field) < 0)
     throw base.error("output", "--field '" + options.field + "' is not a layer signal");
 
-  const int groups = world.size() / g, color = world.rank() / g;
-  std::unique_ptr<Communicator> group = world.split(color);
-  if (group->rank() == 0) {
-    std::error_code error;  // several groups may create it at once
-    std::filesystem::create_directories(options.out + ".parts", error);
-  }
-  EnsembleOutcome outcome;
-  for (int r = color; r < options.realizations; r += groups) {
-    const Input in = realization_input(options, base, r);
-    const std::string part = realization_path(options.out, r);
-    if (std::filesystem::exists(part)) {
-      const RealizationRecord done = read_realization_file(part);
-      if (done.input_toml != in.toml_text || done.field != options.field)
-        throw in.error("packing.polydispersity.seed",
-                       part + " was made from another input or field; remove " + options.out +
-                           ".parts to start the ensemble afresh");
-      ++outcome.skipped;
-      continue;
-    }
+  RealizationWork work;
+  work.count = options.realizations;
+  work.ranks_per_realization = options.ranks_per_realization;
+  work.out = options.out;
+  work.check_done = [&](int r, const std::string& part) {
+    const Input in = seeded_input(options.input_file, options.overrides, base, r);
+    const RealizationRecord done = read_realization_file(part);
+    if (done.input_toml != in.toml_text || done.field != options.field)
+      throw in.error("packing.polydispersity.seed",
+                     part + " was made from another input or field; remove " + options.out +
+                         ".parts to start the ensemble afresh");
+  };
+  work.run = [&](int r, const std::string& part, Communicator& group) {
+    const Input in = seeded_input(options.input_file, options.overrides, base, r);
     const auto start = std::chrono::steady_clock::now();
-    const RealizationRecord record = run_realization(in, options.field, r, *group);
-    if (group->rank() == 0) {
-      write_realization_file(part, record);
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::printf(
-          "granwave: realization %d of %d (seed %lld) done in %.3g s: C = %.4f, speed %.5g m/s\n",
-          r + 1, options.realizations, static_cast<long long>(record.summary.seed), wall,
-          record.summary.relax.coordination_number, record.summary.speed);
-      std::fflush(stdout);
-      if (options.after_realization) options.after_realization(r);
-    }
-    ++outcome.ran;
-  }
-  std::int64_t barrier = 0;  // every realization file is written before rank 0 reads them
-  world.sum_all(std::span<std::int64_t>(&barrier, 1));
+    const RealizationRecord record = run_realization(in, options.field, r, group);
+    if (group.rank() != 0) return;
+    write_realization_file(part, record);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf(
+        "granwave: realization %d of %d (seed %lld) done in %.3g s: C = %.4f, speed %.5g m/s\n",
+        r + 1, options.realizations, static_cast<long long>(record.summary.seed), wall,
+        record.summary.relax.coordination_number, record.summary.speed);
+    std::fflush(stdout);
+    if (options.after_realization) options.after_realization(r);
+  };
+  const EnsembleOutcome outcome = run_realizations(work, world);
   if (world.rank() == 0) {
     std::vector<RealizationRecord> all;
     for (int r = 0; r < options.realizations; ++r)
@@ -195,7 +163,7 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
     e.granwave_version = GRANWAVE_VERSION;
     e.input_toml = base.toml_text;
     e.mpi_ranks = world.size();
-    e.ranks_per_realization = g;
+    e.ranks_per_realization = options.ranks_per_realization;
     const auto parent = std::filesystem::path(options.out).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
     write_ensemble_file(options.out, e);

@@ -3,15 +3,16 @@
 // split into groups of g, each group runs its share of the seeds (relax, excite, record,
 // Fourier magnitudes) and writes one realization file per seed; then rank 0 averages
 // |F| over the realizations (mean and standard error) into the ensemble file.
-// Realization r uses packing.polydispersity.seed + r and is done by group r mod (P / g),
-// so the results do not depend on g. Realization files that exist are not run again: a
-// killed ensemble resumes where it stopped and ends with the same file.
+// Realization r uses packing.polydispersity.seed + r; the grouping and resuming are those
+// of run_realizations (granwave/run/realizations.hpp), so the results do not depend on g
+// and a killed ensemble resumes where it stopped and ends with the same file.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "granwave/domain/communicator.hpp"
 #include "granwave/io/ensemble_file.hpp"
+#include "granwave/run/realizations.hpp"
 
 namespace granwave {
 
@@ -26,10 +27,7 @@ struct EnsembleOptions {
   std::function<void(int index)> after_realization;
 };
 
-struct EnsembleOutcome {
-  int ran = 0;      // realizations this rank's group ran
-  int skipped = 0;  // ... found finished and skipped
-};
+using EnsembleOutcome = RealizationOutcome;
 
 // Collective over `world`. Throws InputError for a bad input or realization files made
 // from another input, std::invalid_argument if world.size() is not a multiple of g.
@@ -37,8 +35,5 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
 
 // The averages over the realizations, in the given order.
 EnsembleRecord average_realizations(const std::vector<RealizationRecord>& realizations);
-
-// OUT.h5.parts/realization_NNNNN.h5
-std::string realization_path(const std::string& out, int index);
 
 }  // namespace granwave

@@ -1,0 +1,45 @@
+#pragma once
+// Seeded realizations worked through by groups of ranks, each saved as its own file, for
+// the jobs that average over packings (`granwave ensemble`, `granwave modes`). The job's P
+// ranks split into P / g groups of g; realization r is done by group r mod (P / g), and a
+// realization depends only on its input, so the files do not depend on g. A realization
+// whose file exists is not run again: a killed job resumes where it stopped.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "granwave/config/input.hpp"
+#include "granwave/domain/communicator.hpp"
+
+namespace granwave {
+
+struct RealizationOutcome {
+  int ran = 0;      // realizations this rank's group ran
+  int skipped = 0;  // ... found finished and skipped
+};
+
+struct RealizationWork {
+  int count = 1;
+  int ranks_per_realization = 1;
+  std::string out;  // the job's output file; realization files go to out + ".parts/"
+  // On every rank of the group that finds realization r's file at `path`: throws if the
+  // file was made from other settings (an InputError naming what to remove).
+  std::function<void(int r, const std::string& path)> check_done;
+  // Runs realization r collectively on `group`; the group's rank 0 writes `path` (whole
+  // or not at all, e.g. with a staged file).
+  std::function<void(int r, const std::string& path, Communicator& group)> run;
+};
+
+// Collective over `world`; returns once every realization file exists. Throws
+// std::invalid_argument if g does not divide world.size() or count < 1.
+RealizationOutcome run_realizations(const RealizationWork& work, Communicator& world);
+
+// OUT.h5.parts/realization_NNNNN.h5
+std::string realization_path(const std::string& out, int index);
+
+// The input of realization `index`: `overrides`, then packing.polydispersity.seed = the
+// seed of `base` (the input with `overrides`) + index.
+Input seeded_input(const std::string& input_file, const std::vector<std::string>& overrides,
+                   const Input& base, int index);
+
+}  // namespace granwave
