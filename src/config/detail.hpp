@@ -16,12 +16,14 @@
 namespace granwave::config_detail {
 
 using Vec3 = std::array<double, 3>;
-using Axes = std::array<bool, 3>;  // read from a list of axis names: ["x", "y"]
+using Axes = std::array<bool, 3>;                // read from a list of axis names: ["x", "y"]
+using IntLists = std::vector<std::vector<int>>;  // read from an array of integer arrays
+using Strings = std::vector<std::string>;
 
 // Where the value of one key lives in an Input.
 using Target =
     std::variant<double*, int*, std::uint64_t*, bool*, std::string*, std::optional<double>*,
-                 std::optional<int>*, Vec3*, std::vector<int>*, Axes*>;
+                 std::optional<int>*, Vec3*, std::vector<int>*, Axes*, IntLists*, Strings*>;
 
 struct Field {
   std::string_view key;  // full dotted key

@@ -48,6 +48,20 @@ struct ToNode {
     for (int x : *v) a.push_back(static_cast<std::int64_t>(x));
     put(std::move(a));
   }
+  void operator()(IntLists* v) const {
+    toml::array a;
+    for (const std::vector<int>& list : *v) {
+      toml::array inner;
+      for (int x : list) inner.push_back(static_cast<std::int64_t>(x));
+      a.push_back(std::move(inner));
+    }
+    put(std::move(a));
+  }
+  void operator()(Strings* v) const {
+    toml::array a;
+    for (const std::string& x : *v) a.push_back(x);
+    put(std::move(a));
+  }
   void operator()(Axes* v) const {
     toml::array a;
     for (int d = 0; d < 3; ++d)
@@ -86,6 +100,7 @@ std::string trajectory_toml(const std::string& toml_text) {
   if (interval) root.insert("output", toml::table{{"interval", *interval}});
   if (toml::table* run = root["run"].as_table()) run->erase("duration");
   root.erase("eigen");  // read by `granwave eigen` only
+  root.erase("modes");  // read by `granwave modes` only
   std::ostringstream text;
   text << root;
   return text.str();

@@ -164,6 +164,29 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("eigen.kpm_vectors", e.kpm_vectors >= 1, "must be >= 1");
   r.require("eigen.count_checks", e.count_checks >= 0, "must be >= 0");
   r.require("eigen.dispersion_bins", e.dispersion_bins >= 1, "must be >= 1");
+
+  const ModesInput& m = in.modes;
+  for (std::size_t i = 0; i < m.sets.size(); ++i) {
+    const std::vector<int>& set = m.sets[i];
+    const std::string which = "set " + std::to_string(i + 1) + " ";
+    r.need("modes.sets", !set.empty(), which + "must list at least one mode number", {});
+    for (int kappa : set)
+      r.need("modes.sets", kappa >= 1 && kappa <= p.layers / 2,
+             which + "has mode " + std::to_string(kappa) + " outside [1, " +
+                 std::to_string(p.layers / 2) + "]" + layers,
+             {});
+    for (std::size_t a = 0; a < set.size(); ++a)
+      for (std::size_t b = a + 1; b < set.size(); ++b)
+        r.need("modes.sets", set[a] != set[b],
+               which + "lists mode " + std::to_string(set[a]) + " twice", {});
+  }
+  r.require("modes.fields", !m.fields.empty(), "must list at least one layer field");
+  r.require("modes.early_steps", m.early_steps >= 1, "must be >= 1");
+  r.require("modes.fit_first", m.fit_first >= 0, "must be >= 0");
+  r.require("modes.fit_last", m.fit_last > m.fit_first,
+            "must be > modes.fit_first (" + std::to_string(m.fit_first) + ")");
+  r.require("modes.fit_last", m.fit_last <= m.early_steps,
+            "must be <= modes.early_steps (" + std::to_string(m.early_steps) + ")");
   validate_analysis(in.analysis, diag);
 }
 

@@ -11,11 +11,12 @@
 namespace granwave::config_detail {
 namespace {
 
-constexpr std::array<std::string_view, 12> kTables = {
+constexpr std::array<std::string_view, 13> kTables = {
     "particles", "packing",    "packing.polydispersity",
     "contact",   "background", "relax",
     "source",    "run",        "neighbor",
-    "output",    "analysis",   "eigen"};
+    "output",    "analysis",   "eigen",
+    "modes"};
 
 // Reads one key's node into one kind of target, reporting type errors for that key.
 class FieldReader {
@@ -47,6 +48,21 @@ class FieldReader {
     out->clear();
     for (const toml::node& entry : array(node_, "an array of integers")) {
       out->push_back(to_int(entry));
+    }
+  }
+  void operator()(IntLists* out) const {
+    out->clear();
+    for (const toml::node& entry : array(node_, "an array of integer arrays")) {
+      std::vector<int>& list = out->emplace_back();
+      for (const toml::node& value : array(entry, "an array of integer arrays")) {
+        list.push_back(to_int(value));
+      }
+    }
+  }
+  void operator()(Strings* out) const {
+    out->clear();
+    for (const toml::node& entry : array(node_, "an array of strings")) {
+      out->push_back(string(entry));
     }
   }
   void operator()(Axes* out) const {
@@ -179,6 +195,11 @@ std::vector<Field> fields_of(Input& in) {
       {"eigen.count_checks", &in.eigen.count_checks},
       {"eigen.eigenvectors", &in.eigen.eigenvectors},
       {"eigen.dispersion_bins", &in.eigen.dispersion_bins},
+      {"modes.sets", &in.modes.sets},
+      {"modes.fields", &in.modes.fields},
+      {"modes.early_steps", &in.modes.early_steps},
+      {"modes.fit_first", &in.modes.fit_first},
+      {"modes.fit_last", &in.modes.fit_last},
       {"analysis.field", &in.analysis.field},
       {"analysis.fit_layers", &in.analysis.fit_layers},
       {"analysis.window", &in.analysis.window},

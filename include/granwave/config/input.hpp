@@ -126,6 +126,16 @@ struct EigenInput {
   int dispersion_bins = 100;  // frequency bins of the dispersion image
 };
 
+// [modes]: the standing-wave protocol of `granwave modes` (docs/standing-waves.md).
+struct ModesInput {
+  // Mode sets, each run from every packing; empty: the one set source.modes.
+  std::vector<std::vector<int>> sets;
+  std::vector<std::string> fields{"v_z"};  // layer signals transformed; the first gives the rates
+  int early_steps = 100;                   // steps sampled at every step from t = 0
+  int fit_first = 1;                       // early-time fit window, in steps (samples)
+  int fit_last = 50;
+};
+
 // [analysis]: settings of `granwave analyze` (docs/analysis.md). Layer indices may be
 // negative, counting from the end (-1 = last layer).
 struct AnalysisInput {
@@ -160,6 +170,7 @@ struct Input {
   NeighborInput neighbor;
   OutputInput output;
   EigenInput eigen;
+  ModesInput modes;
   AnalysisInput analysis;
 };
 
@@ -176,10 +187,9 @@ AnalysisInput load_analysis_settings(const std::string& stored_toml, const std::
                                      const std::vector<std::string>& overrides);
 
 // The part of an input's TOML text (as stored in a run file) that fixes the trajectory:
-// everything but run.duration, [analysis], [eigen] and [output] other than output.interval (which
-// also sets
-// the default time step). Two runs whose texts agree here produce the same bits, so one
-// may continue the other.
+// everything but run.duration, [analysis], [eigen], [modes] and [output] other than
+// output.interval (which also sets the default time step). Two runs whose texts agree here produce
+// the same bits, so one may continue the other.
 std::string trajectory_toml(const std::string& toml_text);
 
 }  // namespace granwave
