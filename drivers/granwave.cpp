@@ -24,6 +24,8 @@ constexpr granwave::Subcommand kSubcommands[] = {
      granwave::ensemble_subcommand},
     {"eigen", "INPUT.toml    eigenmodes and density of states of the frozen contact network",
      granwave::eigen_subcommand},
+    {"modes", "INPUT.toml --realizations R --out FILE.h5   standing waves, mode transfer rates",
+     granwave::modes_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips

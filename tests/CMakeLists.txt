@@ -86,6 +86,15 @@ set_tests_properties(ensemble_same_for_any_group_size PROPERTIES
   LABELS mpi TIMEOUT 300 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# The standing-wave job likewise (granwave modes).
+add_test(NAME modes_same_for_any_group_size
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/modes_ranks.sh $<TARGET_FILE:granwave>
+                 ${CMAKE_SOURCE_DIR}/inputs/standing_waves_poly.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/modes_ranks)
+set_tests_properties(modes_same_for_any_group_size PROPERTIES
+  LABELS mpi TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # Packing files: relaxed and loaded the same on any number of ranks.
 add_test(NAME packing_file_bitwise_2_ranks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/packing_file_ranks.sh $<TARGET_FILE:granwave>

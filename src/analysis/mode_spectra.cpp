@@ -82,14 +82,18 @@ std::vector<double> in_phase_amplitude(std::span<const std::complex<double>> coe
     throw std::invalid_argument("in-phase amplitude: coefficients are not [samples, bands + 1]");
   if (kappa < 0 || kappa > bands)
     throw std::invalid_argument("in-phase amplitude: mode number out of range");
-  const std::complex<double> start = coefficients[kappa];
-  double largest = 0.0;
-  for (std::size_t k = 0; k < columns; ++k) largest = std::max(largest, std::abs(coefficients[k]));
-  // Below this it is round-off of the other modes' transform, with no meaningful phase.
-  if (std::abs(start) <= 1e-12 * largest || std::abs(start) == 0.0)
-    throw std::invalid_argument("in-phase amplitude: mode " + std::to_string(kappa) +
-                                " is absent at t = 0");
-  const std::complex<double> phase = std::conj(start) / std::abs(start);
+  std::size_t reference = 0;
+  double largest = 0.0;  // over all samples and bands kappa >= 1
+  for (int t = 0; t < samples; ++t) {
+    for (std::size_t k = 1; k < columns; ++k)
+      largest = std::max(largest, std::abs(coefficients[t * columns + k]));
+    if (std::abs(coefficients[t * columns + kappa]) >
+        std::abs(coefficients[reference * columns + kappa]))
+      reference = t;
+  }
+  const std::complex<double> at = coefficients[reference * columns + kappa];
+  if (std::abs(at) <= 1e-12 * largest || std::abs(at) == 0.0) return {};
+  const std::complex<double> phase = std::conj(at) / std::abs(at);
   std::vector<double> p(samples);
   for (int t = 0; t < samples; ++t) p[t] = (coefficients[t * columns + kappa] * phase).real();
   return p;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 
@@ -28,6 +29,14 @@ std::string main_help(std::span<const Subcommand> subcommands) {
 }
 
 }  // namespace
+
+int parse_positive_int(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < 1 || value > 1000000)
+    throw UsageError{option + " needs a positive integer, not '" + text + "'"};
+  return static_cast<int>(value);
+}
 
 std::string toml_string(const std::string& s) {
   std::string out = "\"";

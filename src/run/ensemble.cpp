@@ -132,7 +132,7 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
   work.ranks_per_realization = options.ranks_per_realization;
   work.out = options.out;
   work.check_done = [&](int r, const std::string& part) {
-    const Input in = seeded_input(options.input_file, options.overrides, base, r);
+    const Input in = load_input(options.input_file, seeded_overrides(options.overrides, base, r));
     const RealizationRecord done = read_realization_file(part);
     if (done.input_toml != in.toml_text || done.field != options.field)
       throw in.error("packing.polydispersity.seed",
@@ -140,7 +140,7 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
                          ".parts to start the ensemble afresh");
   };
   work.run = [&](int r, const std::string& part, Communicator& group) {
-    const Input in = seeded_input(options.input_file, options.overrides, base, r);
+    const Input in = load_input(options.input_file, seeded_overrides(options.overrides, base, r));
     const auto start = std::chrono::steady_clock::now();
     const RealizationRecord record = run_realization(in, options.field, r, group);
     if (group.rank() != 0) return;

@@ -1,6 +1,5 @@
 // `granwave ensemble INPUT.toml --realizations R [--ranks-per-realization g] --out FILE.h5`
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "granwave/run/cli.hpp"
@@ -33,14 +32,6 @@ const char* kEnsembleHelp =
 
 constexpr const char* kValued[] = {"--realizations", "--ranks-per-realization", "--field"};
 
-int positive_int(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || value < 1 || value > 1000000)
-    throw UsageError{option + " needs a positive integer, not '" + text + "'"};
-  return static_cast<int>(value);
-}
-
 }  // namespace
 
 int ensemble_subcommand(int argc, char** argv, Communicator& communicator) {
@@ -60,10 +51,10 @@ int ensemble_subcommand(int argc, char** argv, Communicator& communicator) {
   bool have_count = false;
   for (const auto& [option, value] : args.valued) {
     if (option == "--realizations") {
-      options.realizations = positive_int(option, value);
+      options.realizations = parse_positive_int(option, value);
       have_count = true;
     } else if (option == "--ranks-per-realization") {
-      options.ranks_per_realization = positive_int(option, value);
+      options.ranks_per_realization = parse_positive_int(option, value);
     } else if (option == "--field") {
       options.field = value;
     }

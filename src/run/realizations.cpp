@@ -14,12 +14,12 @@ std::string realization_path(const std::string& out, int index) {
   return (std::filesystem::path(out + ".parts") / name).string();
 }
 
-Input seeded_input(const std::string& input_file, const std::vector<std::string>& overrides,
-                   const Input& base, int index) {
+std::vector<std::string> seeded_overrides(const std::vector<std::string>& overrides,
+                                          const Input& base, int index) {
   std::vector<std::string> seeded = overrides;
   seeded.push_back("packing.polydispersity.seed=" +
                    std::to_string(base.packing.polydispersity.seed + index));
-  return load_input(input_file, seeded);
+  return seeded;
 }
 
 RealizationOutcome run_realizations(const RealizationWork& work, Communicator& world) {

@@ -84,8 +84,19 @@ TEST(ModeSpectra, BreathingAmplitudeAndSignedAmplitude) {
     EXPECT_NEAR(a[s * 25 + kappa - 1], std::abs(expected), 1e-15);
   }
   EXPECT_NEAR(oscillation_frequency(t, p), f0, 1e-6 * f0);
-  EXPECT_THROW(in_phase_amplitude(c, samples, mode_bands(layers), kappa + 1),
-               std::invalid_argument);
+  EXPECT_TRUE(in_phase_amplitude(c, samples, mode_bands(layers), kappa + 1).empty());
+  EXPECT_THROW(in_phase_amplitude(c, samples, mode_bands(layers), 26), std::invalid_argument);
+  // A displacement-like signal, zero at t = 0, takes the phase of its largest sample.
+  const auto u = standing_waves(samples, layers, dt, 0.5, {{kappa, 0.01, 0.0}});
+  std::vector<double> shifted(u.size());
+  for (int s = 0; s < samples; ++s)
+    for (int l = 0; l < layers; ++l)
+      shifted[s * layers + l] = u[s * layers + l] * std::sin(2 * kPi * f0 * s * dt);
+  const auto q =
+      in_phase_amplitude(mode_coefficients(shifted, samples, layers), samples, 25, kappa);
+  ASSERT_EQ(q.size(), std::size_t(samples));
+  for (int s = 0; s < samples; s += 7)
+    EXPECT_NEAR(std::abs(q[s]), std::abs(0.01 * std::sin(2 * kPi * f0 * s * dt)), 1e-15);
 }
 
 TEST(ModeSpectra, OscillationFrequencyFromCrossings) {

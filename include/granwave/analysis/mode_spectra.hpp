@@ -34,12 +34,12 @@ std::vector<double> mode_amplitudes(std::span<const double> signal, int samples,
 std::vector<double> scaled_mode_amplitudes(std::span<const double> amplitudes, int samples,
                                            int bands);
 
-// The signed amplitude of mode kappa in the phase it had at t = 0:
-// Re(c_kappa(t) conj(c_kappa(0))) / |c_kappa(0)|, [T], from mode_coefficients' output
-// (`bands` + 1 columns). A standing wave a sin(k z) cos(w t) gives a cos(w t): it changes
-// sign at the frequency of the mode, while A = |a cos(w t)| "breathes" at twice that.
-// Throws std::invalid_argument if the mode is absent at t = 0 (|c_kappa(0)| at most 1e-12
-// of the largest coefficient then).
+// The signed amplitude of mode kappa in a fixed phase, that of the sample where |c_kappa|
+// is largest: Re(c_kappa(t) conj(c_kappa(s))) / |c_kappa(s)|, [T], from mode_coefficients'
+// output (`bands` + 1 columns). A standing wave a sin(k z) cos(w t) gives +-a cos(w t): it
+// changes sign at the frequency of the mode, while A = |a cos(w t)| "breathes" at twice
+// that. Empty if the mode is absent (|c_kappa| never above 1e-12 of the largest
+// coefficient of kappa >= 1, i.e. round-off of the other modes, without a phase).
 std::vector<double> in_phase_amplitude(std::span<const std::complex<double>> coefficients,
                                        int samples, int bands, int kappa);
 

@@ -48,6 +48,10 @@ CommonArguments parse_common_arguments(int argc, char** argv,
 
 bool has_flag(const CommonArguments& args, const std::string& flag);
 
+// The value of a count option such as --realizations: an integer in [1, 1000000], else a
+// UsageError naming the option.
+int parse_positive_int(const std::string& option, const std::string& text);
+
 // TOML string literal of `s`, to pass a path as an override value.
 std::string toml_string(const std::string& s);
 
@@ -61,6 +65,9 @@ int relax_subcommand(int argc, char** argv, Communicator& communicator);
 int ensemble_subcommand(int argc, char** argv, Communicator& communicator);
 // The `analyze` subcommand (src/run/analyze_command.cpp).
 int analyze_subcommand(int argc, char** argv, Communicator& communicator);
+
+// The `modes` subcommand (src/run/modes_command.cpp).
+int modes_subcommand(int argc, char** argv, Communicator& communicator);
 
 // The `lattice` subcommand (src/run/lattice_command.cpp).
 int lattice_subcommand(int argc, char** argv, Communicator& communicator);

@@ -37,9 +37,9 @@ RealizationOutcome run_realizations(const RealizationWork& work, Communicator& w
 // OUT.h5.parts/realization_NNNNN.h5
 std::string realization_path(const std::string& out, int index);
 
-// The input of realization `index`: `overrides`, then packing.polydispersity.seed = the
-// seed of `base` (the input with `overrides`) + index.
-Input seeded_input(const std::string& input_file, const std::vector<std::string>& overrides,
-                   const Input& base, int index);
+// The overrides of realization `index`: `overrides`, then packing.polydispersity.seed =
+// the seed of `base` (the input with `overrides`) + index.
+std::vector<std::string> seeded_overrides(const std::vector<std::string>& overrides,
+                                          const Input& base, int index);
 
 }  // namespace granwave
