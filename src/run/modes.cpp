@@ -211,8 +211,14 @@ ModesOutcome run_modes(const ModesOptions& options, Communicator& world) {
     throw base.error("packing.polydispersity",
                      "realizations differ only in packing.polydispersity.seed: without "
                      "[packing.polydispersity] (and packing.type = \"fcc\") run one");
+  // A realization's input, as stored in its file and compared on resume, has a neutral
+  // fit window: the fits are made on the averages only, so the window may change between
+  // runs of the job without redoing the packings.
   auto overrides_of = [&](int r) {
-    return seeded ? seeded_overrides(options.overrides, base, r) : options.overrides;
+    std::vector<std::string> o =
+        seeded ? seeded_overrides(options.overrides, base, r) : options.overrides;
+    o.insert(o.end(), {"modes.fit_first=0", "modes.fit_last=1"});
+    return o;
   };
   RealizationWork work;
   work.count = options.realizations;

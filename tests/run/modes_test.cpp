@@ -113,6 +113,16 @@ TEST_F(Modes, KilledMidwayAndResumedEqualsUninterrupted) {
         << group << "/" << name;
   }
 
+  // Another fit window reuses the realizations: only the fits change.
+  ModesOptions refit = options("whole.h5", 2);
+  refit.overrides.push_back("modes.fit_first=5");
+  const ModesOutcome again = run_modes(refit, comm);
+  EXPECT_EQ(again.realizations.skipped, 2);
+  EXPECT_EQ(again.record.sets[1].fields[0].early_amplitude_mean,
+            first.record.sets[1].fields[0].early_amplitude_mean);
+  EXPECT_NE(again.record.sets[1].rates.decay, first.record.sets[1].rates.decay);
+  EXPECT_EQ(again.record.fit_first, 5);
+
   // Realization files from another input are not mixed in.
   ModesOptions changed = options("whole.h5", 2);
   changed.overrides.push_back("source.amplitude=0.02");
