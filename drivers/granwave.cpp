@@ -26,6 +26,8 @@ constexpr granwave::Subcommand kSubcommands[] = {
      granwave::eigen_subcommand},
     {"modes", "INPUT.toml --realizations R --out FILE.h5   standing waves, mode transfer rates",
      granwave::modes_subcommand},
+    {"master-equation", "--modes K1,K2 --out ME.h5   energy transfer between modes, eq. 5.2",
+     granwave::master_equation_subcommand},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips
