@@ -19,6 +19,7 @@ Writes into DIR:
   bichromatic.png           Fig. 5.17: the 8+10 image and A(kappa = 2, t) for poly-double,
                             poly-sum (8 and 10 apart) and regular-double
   regular_breathing.png     regular bar: measured mode frequency against the Bloch branch
+  window_scan.png           c_hat against the fit window, for POLY.h5 and the --sensitivity files
   amplitude.png             with --small (the same packings at a smaller amplitude):
                             kappa = 20 and 75 and the beat at both amplitudes
 With --table, prints the markdown tables of docs/validation.md to stdout; --sensitivity
@@ -340,6 +341,37 @@ def refit_c_hat(data, first=None, last=None, subtract_start=False, largest=None)
     return through_origin(ks, cs)
 
 
+def describe(path):
+    return "amplitude %s m/s, relaxed to E_kin/E_pot < %.3g, sine on the %s z" % (
+        amplitude_of(path), float(relax_of(path)), input_value(path, "source", "standing_wave_z")
+        .strip("'\""))
+
+
+def window_scan(poly, others, path):
+    """c_hat against the last step of the fit window (first = 1)."""
+    lasts = [5, 10, 15, 20, 25, 30, 40, 50, 60, 75, 100]
+    lasts = [n for n in lasts if n < len(poly["early_time"])]
+    fig, ax = plt.subplots(figsize=(8, 5))
+    ax.plot(lasts, [refit_c_hat(poly, last=n) for n in lasts], "ks-", label="protocol")
+    ax.plot(lasts, [refit_c_hat(poly, last=n, subtract_start=True) for n in lasts], "k^:",
+            label="protocol, A~(t) - A~(0) fitted")
+    ax.plot(lasts, [refit_c_hat(poly, last=n, largest=25) for n in lasts], "kv--",
+            label="protocol, inserted kappa <= 25 only")
+    for k, (file, data) in enumerate(others):
+        ax.plot(lasts, [refit_c_hat(data, last=n) for n in lasts], "o-", color="C%d" % k,
+                ms=4, lw=0.8, label=describe(file))
+    ax.axhspan(3.4e4, 3.5e4, color="orange", alpha=0.3, label="thesis: 3.4e4 - 3.5e4")
+    ax.axvline(poly["attrs"]["fit_last"], color="gray", lw=0.5)
+    ax.set_xlabel("last step of the fit window (first step 1; dt = %.2g s)" % poly["attrs"]["dt"])
+    ax.set_ylabel("c_hat [s^-2]")
+    ax.set_title("c_hat of the mean spectra of %d packings against the fit window"
+                 % len(poly["realizations"]["seed"]), fontsize=10)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def sensitivity(poly, others):
     print("| variant | c_hat [s^-2] |")
     print("|---|---|")
@@ -353,9 +385,9 @@ def sensitivity(poly, others):
     for path in others:
         d = read_modes(path)
         per = d["growth"]["c_hat_per_realization"]
-        print("| %s (amplitude %s, relax to %s): c_hat, per-packing mean ± std | %.3e; %.3e ± %.1e |"
-              % (os.path.basename(path), amplitude_of(path), relax_of(path), d["growth"]["c_hat"],
-                 per.mean(), per.std(ddof=1) if len(per) > 1 else 0.0))
+        print("| %s (%s): c_hat; per-packing mean ± std | %.3e; %.3e ± %.1e |"
+              % (os.path.basename(path), describe(path), d["growth"]["c_hat"], per.mean(),
+                 per.std(ddof=1) if len(per) > 1 else 0.0))
 
 
 def input_value(path, table, key):
@@ -471,6 +503,8 @@ def main():
         poly["amp"], small["amp"] = amplitude_of(args.poly), amplitude_of(args.small)
         amplitude_figure(poly, small, regular, small_regular,
                          os.path.join(args.out, "amplitude.png"))
+    others = [(path, read_modes(path)) for path in args.sensitivity]
+    window_scan(poly, others, os.path.join(args.out, "window_scan.png"))
     if args.table:
         tables(poly, regular)
         if args.small:

@@ -3,7 +3,8 @@
 # waves"): the thesis protocol on 8 polydisperse packings and on the regular bar, the
 # same packings at a tenth of the amplitude (a few sets), and rate-only runs that test how
 # the early-time rates depend on the amplitude and on the depth of the relaxation; then
-# the figures and tables. About 20 minutes on one core. Rerunning resumes every job.
+# the figures and tables, and the master equation against the simulations. About 25
+# minutes on one core. Rerunning resumes every job.
 # usage: scripts/standing_waves.sh [RESULTS=results] [FIGURES=docs/figures/standing_waves]
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,8 +34,15 @@ for a in 0.01 0.001; do
   run "$poly" --realizations 8 "${rates[@]}" --set source.amplitude=$a \
     --out "$results/standing_waves_rates_1e12_a$a.h5" | tee "$results/standing_waves_rates_1e12_a$a.txt"
 done
+# ... and from the protocol's packings with the sine on the lattice heights: no leakage at t = 0.
+run "$poly" --realizations 8 "${rates[@]:0:2}" "${rates[@]:4}" \
+  --set source.standing_wave_z=\"lattice\" --out "$results/standing_waves_rates_lattice_z.h5" \
+  | tee "$results/standing_waves_rates_lattice_z.txt"
 
 /usr/bin/python3 "$repo/scripts/plot_standing_waves.py" --poly "$results/standing_waves_poly.h5" \
   --regular "$results/standing_waves_regular.h5" --out "$figures" --table \
   --small "$results/standing_waves_poly_a001.h5" --small-regular "$results/standing_waves_regular_a001.h5" \
-  --sensitivity "$results/standing_waves_rates_1e12_a0.01.h5" "$results/standing_waves_rates_1e12_a0.001.h5"
+  --sensitivity "$results/standing_waves_rates_1e12_a0.01.h5" "$results/standing_waves_rates_1e12_a0.001.h5" \
+  "$results/standing_waves_rates_lattice_z.h5"
+bash "$repo/scripts/standing_waves_vs_master_equation.sh" "$results/standing_waves_poly.h5" \
+  "$results/standing_waves_me" "$figures"

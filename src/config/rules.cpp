@@ -118,6 +118,7 @@ void validate(const Input& in, const Diagnostics& diag) {
 
   r.one_of("source.type", s.type,
            {"velocity_pulse", "layer_shift", "standing_wave", "wall_cosine"});
+  r.one_of("source.standing_wave_z", s.standing_wave_z, {"mean", "lattice"});
   if (s.layer) {
     r.require("source.layer", *s.layer >= 0 && *s.layer <= p.layers - 1,
               "must lie in [0, " + std::to_string(p.layers - 1) + "]" + layers);

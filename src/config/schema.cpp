@@ -173,6 +173,7 @@ std::vector<Field> fields_of(Input& in) {
       {"source.displacement", &s.displacement},
       {"source.modes", &s.modes},
       {"source.amplitude", &s.amplitude},
+      {"source.standing_wave_z", &s.standing_wave_z},
       {"source.period", &s.period},
       {"run.dt", &in.run.dt},
       {"run.duration", &in.run.duration},

@@ -128,8 +128,10 @@ void Simulation::excite() {
   } else if (s.type == "layer_shift") {
     apply_layer_shift(p, s.layer.value_or(0), vec(s.displacement));
   } else if (s.type == "standing_wave") {
-    apply_standing_wave(p, layer_z_, packing_.box.lo.z, packing_.box.length(2), s.modes,
-                        s.amplitude);
+    // The lattice heights make the profile an exact mode over the layer index; the mean z
+    // (the default) follows a relaxed packing's layers.
+    const std::vector<double>& z = s.standing_wave_z == "lattice" ? packing_.layer_z : layer_z_;
+    apply_standing_wave(p, z, packing_.box.lo.z, packing_.box.length(2), s.modes, s.amplitude);
   } else {
     throw input_.error("source.type",
                        "source type '" + s.type + "' is not available in this version");

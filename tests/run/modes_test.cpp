@@ -146,6 +146,26 @@ TEST_F(Modes, RegularBarIsOnePackingWithoutRelaxation) {
   EXPECT_THROW(run_modes(two, comm), InputError);  // seeds would change nothing
 }
 
+TEST_F(Modes, LatticeHeightsMakeTheInsertedProfileAnExactMode) {
+  SerialCommunicator comm;
+  ModesOptions mean = options("mean.h5", 1), lattice = options("lattice.h5", 1);
+  lattice.overrides.push_back("source.standing_wave_z=\"lattice\"");
+  const ModeEnsembleRecord a = run_modes(mean, comm).record, b = run_modes(lattice, comm).record;
+  // Set {5}: at t = 0 the relaxed layers' mean heights leak into the other bands, the
+  // lattice heights do not.
+  const std::vector<double>& leaky = a.sets[1].fields[0].early_amplitude_mean;
+  const std::vector<double>& exact = b.sets[1].fields[0].early_amplitude_mean;
+  double leak = 0.0, none = 0.0;
+  for (int band = 0; band < a.bands; ++band) {
+    if (band == 4) continue;
+    leak = std::max(leak, leaky[band]);
+    none = std::max(none, exact[band]);
+  }
+  EXPECT_GT(leak, 1e-6 * 0.01);
+  EXPECT_LT(none, 1e-14 * 0.01);
+  EXPECT_NEAR(exact[4], 0.01, 1e-15);
+}
+
 TEST_F(Modes, RefusesWhatTheProtocolCannotRun) {
   SerialCommunicator comm;
   auto error_key = [&](std::vector<std::string> extra) {

@@ -89,7 +89,10 @@ struct SourceInput {
   std::array<double, 3> displacement{0.0, 0.0, 0.0};
   std::vector<int> modes;   // standing_wave mode numbers
   double amplitude = 0.01;  // standing_wave velocity amplitude [m/s]
-  double period = 0.0;      // wall_cosine period T [s]
+  // standing_wave: the z of each layer in the sine: "mean" (its particles' mean z, physics
+  // §6) or "lattice" (the nominal (l + 1/2) x spacing: an exact mode over the layers).
+  std::string standing_wave_z = "mean";
+  double period = 0.0;  // wall_cosine period T [s]
 };
 
 struct RunInput {
