@@ -4,6 +4,7 @@ mode files written by `granwave modes` (docs/file-format.md, "Mode files").
 
 usage: plot_standing_waves.py --poly POLY.h5 --regular REGULAR.h5 --out DIR [--table]
            [--small POLY_SMALL.h5 --small-regular REGULAR_SMALL.h5]
+           [--loose POLY_1E7.h5 --rest POLY_1E7_REST.h5]
            [--sensitivity RATES.h5 ...]
 
 Writes into DIR:
@@ -20,6 +21,8 @@ Writes into DIR:
                             poly-sum (8 and 10 apart) and regular-double
   regular_breathing.png     regular bar: measured mode frequency against the Bloch branch
   window_scan.png           c_hat against the fit window, for POLY.h5 and the --sensitivity files
+  relaxation.png            with --loose and --rest: the residual motion of packings relaxed
+                            only to E_kin/E_pot < 1e-7
   amplitude.png             with --small (the same packings at a smaller amplitude):
                             kappa = 20 and 75 and the beat at both amplitudes
 With --table, prints the markdown tables of docs/validation.md to stdout; --sensitivity
@@ -439,6 +442,36 @@ def amplitude_figure(poly, small, regular, small_regular, path):
     plt.close(fig)
 
 
+def relaxation_figure(poly, loose, rest, path):
+    """kappa = 20 and 75 from packings relaxed to 1e-7 and to the protocol's depth, and the
+    longest wave kappa = 1, also with nothing inserted."""
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8))
+    t = poly["time"] * 1e3
+    for row, (data, name) in enumerate(((loose, "E_kin/E_pot < 1e-7"),
+                                        (poly, "E_kin/E_pot < 1e-12 (protocol)"))):
+        for col, kappa in enumerate(("20", "75")):
+            a = data["sets"][kappa]["amplitude_mean"]
+            mode_image(axes[row, col], data, t, a, np.percentile(a, 99.8))
+            axes[row, col].set_title("kappa = %s, relaxed to %s" % (kappa, name), fontsize=8)
+    ax = axes[0, 2]
+    ax.plot(t, rest["sets"]["20"]["amplitude_mean"][:, 0], "k-", lw=1,
+            label="relaxed to 1e-7, nothing inserted")
+    ax.plot(t, loose["sets"]["20"]["amplitude_mean"][:, 0], "r:", lw=1,
+            label="relaxed to 1e-7, kappa = 20 inserted")
+    ax.plot(t, poly["sets"]["20"]["amplitude_mean"][:, 0], "b-", lw=1,
+            label="relaxed to 1e-12, kappa = 20 inserted")
+    ax.set_xlabel("t [ms]")
+    ax.set_ylabel("A(kappa = 1, t) [m/s]")
+    ax.set_title("the longest wave", fontsize=9)
+    ax.legend(fontsize=7)
+    axes[1, 2].axis("off")
+    fig.suptitle("residual motion of packings relaxed to the thesis's E_kin/E_pot < 1e-7 "
+                 "(amplitude 0.01 m/s, mean of 8 packings)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def tables(poly, regular):
     sets = mono(poly)
     g = poly["growth"]
@@ -486,6 +519,8 @@ def main():
     parser.add_argument("--table", action="store_true")
     parser.add_argument("--small")
     parser.add_argument("--small-regular")
+    parser.add_argument("--loose", help="mode file from packings relaxed to 1e-7 (sets 20, 75)")
+    parser.add_argument("--rest", help="the same packings with nothing inserted (set 20)")
     parser.add_argument("--sensitivity", nargs="*", default=[])
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
@@ -503,6 +538,9 @@ def main():
         poly["amp"], small["amp"] = amplitude_of(args.poly), amplitude_of(args.small)
         amplitude_figure(poly, small, regular, small_regular,
                          os.path.join(args.out, "amplitude.png"))
+    if args.loose:
+        loose, rest = read_modes(args.loose), read_modes(args.rest)
+        relaxation_figure(poly, loose, rest, os.path.join(args.out, "relaxation.png"))
     others = [(path, read_modes(path)) for path in args.sensitivity]
     window_scan(poly, others, os.path.join(args.out, "window_scan.png"))
     if args.table:

@@ -44,6 +44,6 @@ for modes in 2 10 20 75 8,10; do
   /usr/bin/python3 "$root/scripts/plot_master_equation.py" "$work/me_$tag.h5" \
     --overlay "$poly" --dataset "$set/$field/scaled" --time-dataset /modes/time \
     --t-max "$t_max" --out "$figures/master_equation_$tag.png" \
-    --title "kappa_i = ${modes//,/ & }: master equation (c_hat = $(printf %.3g "$c_hat") s^-2) and A~ of the simulations"
+    --title "kappa_i = ${modes//,/ and }: master equation (c_hat = $(printf %.3g "$c_hat") s^-2) and A~ of the simulations"
   echo "wrote $figures/master_equation_$tag.png"
 done

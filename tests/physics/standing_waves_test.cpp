@@ -98,10 +98,13 @@ double beat(const ModeSetAverage& set, int bands) {
 }
 
 TEST_F(StandingWaves, BiChromaticBeatIsStrongestInThePolydisperseBar) {
-  // 0.8 ms of thesis Fig. 5.17 (right) on one packing.
+  // 0.8 ms of thesis Fig. 5.17 (right) on one packing, relaxed to the thesis's 1e-7 only
+  // (a quarter of the steps of the input's 1e-12; the beat is far above the residual
+  // motion this leaves, which sits at kappa = 1).
   const std::vector<std::string> shortened = {"run.duration=8e-4"};
   std::vector<std::string> poly = shortened, regular = shortened;
   poly.push_back("modes.sets=[[8], [10], [8, 10]]");
+  poly.push_back("relax.ekin_epot_ratio=1e-7");
   regular.push_back("modes.sets=[[8, 10]]");
   const ModeEnsembleRecord p = run("standing_waves_poly.toml", "poly.h5", poly);
   const ModeEnsembleRecord r = run("standing_waves_regular.toml", "regular.h5", regular);
