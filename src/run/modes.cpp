@@ -125,7 +125,7 @@ ModeFieldSpectra field_spectra(const std::vector<double>& early, const std::vect
   x.inserted_frequency.assign(n, kNoValue);
   for (std::size_t i = 0; i < n; ++i) {
     const std::vector<double> p = in_phase_amplitude(c, samples, mode_bands(layers), inserted[i]);
-    if (p.empty()) continue;  // e.g. an energy field, which has the inserted mode at 2 kappa
+    if (p.empty()) continue;  // the field does not carry this mode (e.g. w_z)
     for (int t = 0; t < samples; ++t) x.inserted_amplitude[t * n + i] = p[t];
     x.inserted_frequency[i] = oscillation_frequency(time, p);
   }

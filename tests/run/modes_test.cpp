@@ -166,6 +166,30 @@ TEST_F(Modes, LatticeHeightsMakeTheInsertedProfileAnExactMode) {
   EXPECT_NEAR(exact[4], 0.01, 1e-15);
 }
 
+TEST_F(Modes, DisplacementAndEnergySpectraToo) {
+  SerialCommunicator comm;
+  ModesOptions o = options("fields.h5", 1, "standing_waves_regular.toml");
+  o.overrides.push_back("modes.fields=[\"v_z\", \"u_z\", \"epot\"]");
+  o.overrides.push_back("run.duration=4e-4");  // two periods of kappa = 2 on 20 layers
+  const ModeEnsembleRecord m = run_modes(o, comm).record;
+  ASSERT_EQ(m.fields, (std::vector<std::string>{"v_z", "u_z", "epot"}));
+  const ModeSetAverage& set = m.sets[0];  // kappa = 2
+  ASSERT_EQ(set.fields.size(), 3u);
+  const double f_v = set.fields[0].inserted_frequency_mean[0];
+  const double f_u = set.fields[1].inserted_frequency_mean[0];
+  EXPECT_NEAR(f_u / f_v, 1.0, 0.01);  // the displacement oscillates with the velocity
+  EXPECT_NEAR(f_v / m.lattice_frequency[1], 1.0, 0.01);
+  // The displacement starts at zero and peaks a quarter period later.
+  EXPECT_EQ(set.fields[1].amplitude_mean[1], 0.0);
+  // The contacts carry a preload f0, so a layer's elastic energy changes to first order in
+  // the strain (by f0 times the change of overlap): it oscillates in mode kappa as well.
+  EXPECT_NEAR(set.fields[2].inserted_frequency_mean[0] / f_v, 1.0, 0.01);
+  // The rates come from the first field.
+  EXPECT_EQ(set.rates.decay, run_modes(options("vz.h5", 1, "standing_waves_regular.toml"), comm)
+                                 .record.sets[0]
+                                 .rates.decay);
+}
+
 TEST_F(Modes, RefusesWhatTheProtocolCannotRun) {
   SerialCommunicator comm;
   auto error_key = [&](std::vector<std::string> extra) {
