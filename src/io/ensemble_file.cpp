@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "granwave/io/hdf5_io.hpp"
+#include "realization_summaries.hpp"
 #include "relax_attributes.hpp"
 #include "staged_file.hpp"
 
@@ -110,25 +111,7 @@ void write_ensemble_file(const std::string& path, const EnsembleRecord& e) {
     put(g, "spectrum_stderr", e.spectrum_stderr, {f, l});
     put(g, "dispersion_mean", e.dispersion_mean, {f, l});
     put(g, "dispersion_stderr", e.dispersion_stderr, {f, l});
-    // Per-realization summaries, one row per realization in index order.
-    const h5::Group table = h5::open_or_create_group(g, "realizations");
-    const hid_t s = table.get();
-    auto column = [&](const char* name, auto value) {
-      std::vector<double> v;
-      for (const RealizationSummary& r : e.realizations) v.push_back(static_cast<double>(value(r)));
-      put(s, name, v);
-    };
-    column("index", [](const RealizationSummary& r) { return r.index; });
-    column("seed", [](const RealizationSummary& r) { return r.seed; });
-    column("relax_converged", [](const RealizationSummary& r) { return r.relax.converged; });
-    column("relax_steps", [](const RealizationSummary& r) { return r.relax.steps; });
-    column("relax_ekin_epot_ratio", [](const RealizationSummary& r) { return r.relax.ratio; });
-    column("epot", [](const RealizationSummary& r) { return r.relax.epot; });
-    column("coordination_number",
-           [](const RealizationSummary& r) { return r.relax.coordination_number; });
-    column("n_contacts", [](const RealizationSummary& r) { return r.relax.n_contacts; });
-    column("speed", [](const RealizationSummary& r) { return r.speed; });
-    column("clapping", [](const RealizationSummary& r) { return r.clapping; });
+    write_realization_summaries(g, e.realizations, true);
     h5::write_int_attribute(root, "complete", 1);
   });
 }

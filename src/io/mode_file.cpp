@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "granwave/io/hdf5_io.hpp"
+#include "realization_summaries.hpp"
 #include "relax_attributes.hpp"
 #include "staged_file.hpp"
 
@@ -100,25 +101,6 @@ void write_rate_columns(hid_t g, const std::vector<ModeRates>& all, hsize_t band
   std::vector<double> into;
   for (const ModeRates& r : all) into.insert(into.end(), r.into.begin(), r.into.end());
   put(g, "into", into, {all.size(), bands});
-}
-
-void write_summaries(hid_t parent, const std::vector<RealizationSummary>& all) {
-  const h5::Group table = h5::open_or_create_group(parent, "realizations");
-  const hid_t s = table.get();
-  auto column = [&](const char* name, auto value) {
-    std::vector<double> v;
-    for (const RealizationSummary& r : all) v.push_back(static_cast<double>(value(r)));
-    put(s, name, v);
-  };
-  column("index", [](const RealizationSummary& r) { return r.index; });
-  column("seed", [](const RealizationSummary& r) { return r.seed; });
-  column("relax_converged", [](const RealizationSummary& r) { return r.relax.converged; });
-  column("relax_steps", [](const RealizationSummary& r) { return r.relax.steps; });
-  column("relax_ekin_epot_ratio", [](const RealizationSummary& r) { return r.relax.ratio; });
-  column("epot", [](const RealizationSummary& r) { return r.relax.epot; });
-  column("coordination_number",
-         [](const RealizationSummary& r) { return r.relax.coordination_number; });
-  column("n_contacts", [](const RealizationSummary& r) { return r.relax.n_contacts; });
 }
 
 }  // namespace
@@ -244,7 +226,7 @@ void write_mode_ensemble_file(const std::string& path, const ModeEnsembleRecord&
     put(g, "mode_number", kappa);
     put(g, "wavelength", wavelength);
     put(g, "lattice_frequency", m.lattice_frequency, {b});
-    write_summaries(g, m.realizations);
+    write_realization_summaries(g, m.realizations, false);
     for (std::size_t s = 0; s < m.sets.size(); ++s) {
       const ModeSetAverage& a = m.sets[s];
       const h5::Group set = h5::open_or_create_group(g, set_name(s));

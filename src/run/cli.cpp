@@ -38,6 +38,21 @@ int parse_positive_int(const std::string& option, const std::string& text) {
   return static_cast<int>(value);
 }
 
+RealizationArguments parse_realization_arguments(const CommonArguments& args, int job_ranks,
+                                                 const std::string& name) {
+  RealizationArguments out;
+  for (const auto& [option, value] : args.valued) {
+    if (option == "--realizations") out.realizations = parse_positive_int(option, value);
+    if (option == "--ranks-per-realization")
+      out.ranks_per_realization = parse_positive_int(option, value);
+  }
+  if (out.realizations == 0) throw UsageError{name + " needs --realizations R"};
+  if (job_ranks % out.ranks_per_realization != 0)
+    throw UsageError{"--ranks-per-realization " + std::to_string(out.ranks_per_realization) +
+                     " does not divide the " + std::to_string(job_ranks) + " ranks of the job"};
+  return out;
+}
+
 std::string toml_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {

@@ -48,22 +48,12 @@ int ensemble_subcommand(int argc, char** argv, Communicator& communicator) {
   options.overrides = args.overrides;
   options.out = args.out;
   options.overrides.push_back("output.progress=false");
-  bool have_count = false;
-  for (const auto& [option, value] : args.valued) {
-    if (option == "--realizations") {
-      options.realizations = parse_positive_int(option, value);
-      have_count = true;
-    } else if (option == "--ranks-per-realization") {
-      options.ranks_per_realization = parse_positive_int(option, value);
-    } else if (option == "--field") {
-      options.field = value;
-    }
-  }
-  if (!have_count) throw UsageError{"ensemble needs --realizations R"};
-  if (communicator.size() % options.ranks_per_realization != 0)
-    throw UsageError{"--ranks-per-realization " + std::to_string(options.ranks_per_realization) +
-                     " does not divide the " + std::to_string(communicator.size()) +
-                     " ranks of the job"};
+  const RealizationArguments grouped =
+      parse_realization_arguments(args, communicator.size(), "ensemble");
+  options.realizations = grouped.realizations;
+  options.ranks_per_realization = grouped.ranks_per_realization;
+  for (const auto& [option, value] : args.valued)
+    if (option == "--field") options.field = value;
   const EnsembleOutcome outcome = run_ensemble(options, communicator);
   if (communicator.rank() == 0)
     std::printf("granwave: wrote %s (%d realizations; this group ran %d, skipped %d)\n",

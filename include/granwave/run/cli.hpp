@@ -52,6 +52,16 @@ bool has_flag(const CommonArguments& args, const std::string& flag);
 // UsageError naming the option.
 int parse_positive_int(const std::string& option, const std::string& text);
 
+// `--realizations R` (required) and `--ranks-per-realization g` (default 1, dividing the
+// job's ranks) of the grouped subcommands (ensemble, modes); `name` is the subcommand's,
+// for the messages.
+struct RealizationArguments {
+  int realizations = 0;
+  int ranks_per_realization = 1;
+};
+RealizationArguments parse_realization_arguments(const CommonArguments& args, int job_ranks,
+                                                 const std::string& name);
+
 // TOML string literal of `s`, to pass a path as an override value.
 std::string toml_string(const std::string& s);
 
