@@ -12,7 +12,7 @@
 //                what hi would compute itself) and add the hi-side columns;
 //   lo planes    vectorised over particles, plane after plane: plain loads, and padding
 //                items add zeros, which leave every sum unchanged (a sum that starts at
-//                +0.0 and only adds is never -0.0);
+//                +0.0 and only adds or subtracts is never -0.0);
 //   other lo     the few particles with more lo entries than planes, scalar.
 #include <algorithm>
 #include <type_traits>
