@@ -4,6 +4,7 @@
 #include <span>
 #include <stdexcept>
 
+#include "double_datasets.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "realization_summaries.hpp"
 #include "relax_attributes.hpp"
@@ -12,21 +13,11 @@
 namespace granwave {
 namespace {
 
+using io_detail::get;
+using io_detail::put;
+
 constexpr const char* kRealizationKind = "granwave_realization";
 constexpr const char* kEnsembleKind = "granwave_ensemble";
-
-void put(hid_t g, const char* name, const std::vector<double>& v, std::vector<hsize_t> dims = {}) {
-  if (dims.empty()) dims = {v.size()};
-  h5::write_dataset<double>(g, name, std::span<const double>(v), dims);
-}
-
-std::vector<double> get(hid_t g, const char* name, const std::vector<hsize_t>& expected,
-                        const std::string& where) {
-  std::vector<hsize_t> dims;
-  std::vector<double> v = h5::read_dataset<double>(g, name, &dims);
-  if (dims != expected) throw std::runtime_error(where + "/" + name + ": unexpected shape");
-  return v;
-}
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <span>
 #include <stdexcept>
 
+#include "double_datasets.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "realization_summaries.hpp"
 #include "relax_attributes.hpp"
@@ -13,25 +14,15 @@
 namespace granwave {
 namespace {
 
+using io_detail::get;
+using io_detail::put;
+
 constexpr const char* kRealizationKind = "granwave_mode_realization";
 constexpr const char* kEnsembleKind = "granwave_modes";
-
-void put(hid_t g, const char* name, const std::vector<double>& v, std::vector<hsize_t> dims = {}) {
-  if (dims.empty()) dims = {v.size()};
-  h5::write_dataset<double>(g, name, std::span<const double>(v), dims);
-}
 
 void put_ints(hid_t g, const char* name, const std::vector<int>& v) {
   const std::vector<std::int64_t> wide(v.begin(), v.end());
   h5::write_dataset<std::int64_t>(g, name, std::span<const std::int64_t>(wide), {wide.size()});
-}
-
-std::vector<double> get(hid_t g, const char* name, const std::vector<hsize_t>& expected,
-                        const std::string& where) {
-  std::vector<hsize_t> dims;
-  std::vector<double> v = h5::read_dataset<double>(g, name, &dims);
-  if (dims != expected) throw std::runtime_error(where + "/" + name + ": unexpected shape");
-  return v;
 }
 
 std::string set_name(std::size_t s) {
