@@ -4,16 +4,47 @@
 // the loop vectorises (`omp simd`); lanes compute exactly what scalar code would (no
 // reassociation, no contraction). Plain pointers marked restrict: the byte-sized contact
 // flags written here could otherwise alias every column.
+#include <algorithm>
+
 #include "granwave/contact/pair_kernel.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/integrate/force_pass.hpp"
 
 namespace granwave::detail {
 
-// Contacts per vector. Measured on this AMD EPYC (docs/performance.md): the frictional
-// kernel is fastest with 8 (AVX-512), the frictionless one, bound by its gathers, with 4.
+// Contacts per vector. Measured on this AMD EPYC (docs/performance.md): loops bound by
+// their gathers (the frictionless laws' one loop, and the geometry stage of the
+// tangential laws) are fastest with 4, the tangential stage with 8 (AVX-512).
 template <class Law>
 inline constexpr int kLanes = Law::TangentialType::is_active ? 8 : 4;
+inline constexpr int kGeometryLanes = 4;
+
+// The geometry of one block of items between the two loops of a tangential law's pass.
+struct GeometryColumns {
+  static constexpr std::size_t kBlock = 256;  // 13 columns of 2 kB: well inside L1
+  alignas(64) double touching[kBlock];
+  alignas(64) double n0[kBlock], n1[kBlock], n2[kBlock];
+  alignas(64) double vt0[kBlock], vt1[kBlock], vt2[kBlock];
+  alignas(64) double lever_self[kBlock], lever_other[kBlock], overlap[kBlock];
+  alignas(64) double force[kBlock], coulomb[kBlock], energy[kBlock];
+  [[gnu::always_inline]] void store(std::size_t j, const PairGeometry& g) {
+    touching[j] = g.touching ? 1.0 : 0.0;
+    n0[j] = g.normal[0], n1[j] = g.normal[1], n2[j] = g.normal[2];
+    vt0[j] = g.vt[0], vt1[j] = g.vt[1], vt2[j] = g.vt[2];
+    lever_self[j] = g.lever_self, lever_other[j] = g.lever_other, overlap[j] = g.overlap;
+    force[j] = g.normal_force.force, coulomb[j] = g.normal_force.coulomb;
+    energy[j] = g.normal_force.energy;
+  }
+  [[gnu::always_inline]] PairGeometry load(std::size_t j) const {
+    return {touching[j] != 0.0,
+            {n0[j], n1[j], n2[j]},
+            {vt0[j], vt1[j], vt2[j]},
+            lever_self[j],
+            lever_other[j],
+            overlap[j],
+            {force[j], coulomb[j], energy[j], 0.0}};
+  }
+};
 
 // Returns the number of owned list entries whose contact opened or closed.
 template <class Law, bool kRecord>
@@ -45,7 +76,7 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
   // A copy the loop can keep in registers: through the reference, the parameters (and
   // what is computed from them alone, such as 1/k_t) were reloaded for every vector.
   const Law local_law = law;
-  const auto item = [&](std::size_t w, std::size_t a, std::size_t b)
+  const auto geometry = [&](std::size_t w, std::size_t a, std::size_t b)
       __attribute__((always_inline)) {
     const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
                        radius_lo[w],
@@ -54,7 +85,10 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
                        {vx[b], vy[b], vz[b]},
                        {wx[a], wy[a], wz[a]},
                        {wx[b], wy[b], wz[b]}};
-    const PairOutput c = evaluate_pair(local_law, in, History{history + w, items}, dt);
+    return pair_geometry(local_law, in, History{history + w, items});
+  };
+  const auto finish = [&](std::size_t w, PairGeometry g) __attribute__((always_inline)) {
+    const PairOutput c = finish_pair(local_law, g, History{history + w, items}, dt);
     const std::uint64_t state = c.touching ? 1 : 0;
     const std::int64_t changed = state != touching[w] ? owned_entries[w] : 0;
     touching[w] = state;
@@ -86,15 +120,43 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
     return changed;
   };
   std::int64_t changes = 0;
-  // Lo planes (pair_plan.hpp): lo is the index along the plane, read without gathers.
   const std::size_t width = plan.plane_width, stride = plan.plane_stride;
-  for (std::size_t s = 0; s < plan.planes; ++s) {
-    const std::size_t first = s * stride;
+  const std::size_t general = plan.planes * stride;
+  if constexpr (!Law::TangentialType::is_active) {
+    // Lo planes (pair_plan.hpp): lo is the index along the plane, read without gathers.
+    for (std::size_t s = 0; s < plan.planes; ++s) {
+      const std::size_t first = s * stride;
 #pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
-    for (std::size_t i = 0; i < width; ++i) changes += item(first + i, i, hi[first + i]);
+      for (std::size_t i = 0; i < width; ++i)
+        changes += finish(first + i, geometry(first + i, i, hi[first + i]));
+    }
+#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
+    for (std::size_t w = general; w < items; ++w) changes += finish(w, geometry(w, lo[w], hi[w]));
+  } else {
+    // Two loops per block of items, the stages of evaluate_pair, with the geometry kept
+    // in L1-resident columns in between: each loop body is short enough for the core to
+    // overlap consecutive vectors, whose square roots and divisions otherwise serialise.
+    GeometryColumns g;  // on the stack: 26 kB, and nothing allocated
+    const auto block = [&](std::size_t first, std::size_t count, auto lo_of)
+        __attribute__((always_inline)) {
+#pragma omp simd simdlen(kGeometryLanes)
+      for (std::size_t j = 0; j < count; ++j) {
+        const std::size_t w = first + j;
+        g.store(j, geometry(w, lo_of(w, j), hi[w]));
+      }
+#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
+      for (std::size_t j = 0; j < count; ++j) changes += finish(first + j, g.load(j));
+    };
+    for (std::size_t s = 0; s < plan.planes; ++s)
+      for (std::size_t begin = 0; begin < width; begin += GeometryColumns::kBlock) {
+        const std::size_t first = s * stride + begin;
+        block(first, std::min(GeometryColumns::kBlock, width - begin),
+              [begin](std::size_t, std::size_t j) { return begin + j; });
+      }
+    for (std::size_t first = general; first < items; first += GeometryColumns::kBlock)
+      block(first, std::min(GeometryColumns::kBlock, items - first),
+            [lo](std::size_t w, std::size_t) { return lo[w]; });
   }
-#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
-  for (std::size_t w = plan.planes * stride; w < items; ++w) changes += item(w, lo[w], hi[w]);
   return changes;
 }
 

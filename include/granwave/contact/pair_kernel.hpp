@@ -39,13 +39,25 @@ inline void contact_torque(const PairOutput& c, double lever, double* torque) {
   torque[2] = -lever * (n[0] * ft[1] - n[1] * ft[0]);
 }
 
-// Always inlined: returned through memory, the output struct costs more than the math.
+// What the tangential stage of a pair needs from the normal stage: the contact frame,
+// the tangential relative velocity and the normal force. The force pass keeps it in
+// columns between its two loops (evaluate_items.hpp).
+struct PairGeometry {
+  bool touching;
+  double normal[3];  // unit, from other to self
+  double vt[3];      // tangential part of the surface relative velocity
+  double lever_self, lever_other, overlap;
+  NormalResult normal_force;
+};
+
+// Stage 1 of evaluate_pair: geometry, relative velocity and the normal part.
+// Always inlined: returned through memory, the structs cost more than the math.
 // Without branches: an open pair is evaluated like a touching one and its results are
 // replaced by zeros at the end (its history too: an open contact forgets), so that a
 // loop over pairs vectorises. Touching pairs get exactly the values of the plain code.
 template <class Law>
-[[gnu::always_inline]] inline PairOutput evaluate_pair(const Law& law, const PairInput& in,
-                                                       History history, double dt) {
+[[gnu::always_inline]] inline PairGeometry pair_geometry(const Law& law, const PairInput& in,
+                                                         History history) {
   const double dist2 = in.d[0] * in.d[0] + in.d[1] * in.d[1] + in.d[2] * in.d[2];
   const double reach = in.radius_self + in.radius_other;
   const bool touching = dist2 < reach * reach;
@@ -71,16 +83,30 @@ template <class Law>
   }
   const double vn = vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2];
   const double reduced_radius = in.radius_self * in.radius_other / reach;
-  const NormalResult normal = law.normal.force(delta, -vn, reduced_radius, history);
-  double energy = normal.energy;
+  // Built whole, not field by field: a default-initialised local then filled in is a
+  // memset the vectoriser gives up on.
+  return {touching,
+          {n[0], n[1], n[2]},
+          {vrel[0] - vn * n[0], vrel[1] - vn * n[1], vrel[2] - vn * n[2]},
+          lever_self,
+          lever_other,
+          delta,
+          law.normal.force(delta, -vn, reduced_radius, history)};
+}
+
+// Stage 2 of evaluate_pair: the tangential part, and zeros for an open pair.
+template <class Law>
+[[gnu::always_inline]] inline PairOutput finish_pair(const Law& law, PairGeometry g,
+                                                     History history, double dt) {
+  const double* n = g.normal;
+  double energy = g.normal_force.energy;
   double force[3], tangential[3] = {0.0, 0.0, 0.0};
-  for (int k = 0; k < 3; ++k) force[k] = normal.force * n[k];
+  for (int k = 0; k < 3; ++k) force[k] = g.normal_force.force * n[k];
 
   if constexpr (Law::TangentialType::is_active) {
-    double vt[3];
-    for (int k = 0; k < 3; ++k) vt[k] = vrel[k] - vn * n[k];
     const History tangential_history{&history[Law::tangential_offset], history.stride};
-    const TangentialResult t = law.tangential.force(n, vt, normal.coulomb, dt, tangential_history);
+    const TangentialResult t =
+        law.tangential.force(n, g.vt, g.normal_force.coulomb, dt, tangential_history);
     energy += t.energy;
     for (int k = 0; k < 3; ++k) {
       tangential[k] = t.force[k];
@@ -88,6 +114,7 @@ template <class Law>
     }
   }
 
+  const bool touching = g.touching;
   for (int k = 0; k < Law::history_size; ++k) history[k] = touching ? history[k] : 0.0;
   // Built whole, not field by field: a zero-initialised local then filled in is a memset
   // the vectoriser gives up on.
@@ -96,11 +123,17 @@ template <class Law>
           {open_is_zero(n[0]), open_is_zero(n[1]), open_is_zero(n[2])},
           {open_is_zero(force[0]), open_is_zero(force[1]), open_is_zero(force[2])},
           {open_is_zero(tangential[0]), open_is_zero(tangential[1]), open_is_zero(tangential[2])},
-          open_is_zero(lever_self),
-          open_is_zero(lever_other),
-          open_is_zero(delta),
+          open_is_zero(g.lever_self),
+          open_is_zero(g.lever_other),
+          open_is_zero(g.overlap),
           open_is_zero(energy),
-          open_is_zero(normal.stiffness)};
+          open_is_zero(g.normal_force.stiffness)};
+}
+
+template <class Law>
+[[gnu::always_inline]] inline PairOutput evaluate_pair(const Law& law, const PairInput& in,
+                                                       History history, double dt) {
+  return finish_pair(law, pair_geometry(law, in, history), history, dt);
 }
 
 }  // namespace granwave

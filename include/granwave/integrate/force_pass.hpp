@@ -10,6 +10,7 @@
 #include "granwave/contact/laws.hpp"
 #include "granwave/core/contact_list.hpp"
 #include "granwave/core/particles.hpp"
+#include "granwave/core/staggered_allocator.hpp"
 #include "granwave/integrate/pair_plan.hpp"
 
 namespace granwave {
@@ -31,19 +32,23 @@ struct ContactRecord {
 // Columns "per side" hold the lo values of all items, then the hi values (index
 // items + w), so that each list entry reads its own (PairPlan::side_of_entry).
 struct PairResults {
-  std::vector<double> fx, fy, fz;  // force on lo (hi's is its exact negative)
-  std::vector<double> torque[3];   // per side (tangential laws)
+  // Columns read at the same index in one loop: staggered, so that they do not evict
+  // each other from the caches.
+  template <class T>
+  using Column = StaggeredColumn<T>;
+  Column<double> fx, fy, fz;  // force on lo (hi's is its exact negative)
+  Column<double> torque[3];   // per side (tangential laws)
   // Contact state of each item after the last pass (0 or 1; 64-bit, see PairPlan::lo).
-  std::vector<std::uint64_t> touching;
+  Column<std::uint64_t> touching;
   // The items' contact history while the plan lasts, one column per history value
   // (value k of item w at k * items + w), so that consecutive items are consecutive in
   // memory. The list entries are brought up to date by store_history().
-  std::vector<double> history;
+  Column<double> history;
   // Recording passes: half of each contact's energy, the normal and each side's lever
   // arm -a', from which the gather forms the moments -a' n_a f_b.
-  std::vector<double> half_energy;
-  std::vector<double> normal[3];
-  std::vector<double> lever_lo, lever_hi;
+  Column<double> half_energy;
+  Column<double> normal[3];
+  Column<double> lever_lo, lever_hi;
 };
 
 // Sizes `results` for `plan` and takes the items' contact state and history from the

@@ -20,6 +20,7 @@
 
 #include "granwave/core/contact_list.hpp"
 #include "granwave/core/particles.hpp"
+#include "granwave/core/staggered_allocator.hpp"
 
 namespace granwave {
 
@@ -27,11 +28,12 @@ struct PairPlan {
   // Work items, structure of arrays.
   // Store indices, 64-bit like the doubles: the item loop then holds as many items per
   // vector as doubles (a narrower type makes the compiler widen every double column).
-  std::vector<std::uint64_t> lo, hi;
-  std::vector<double> sx, sy, sz;            // periodic shift for r_lo - r_hi
-  std::vector<double> radius_lo, radius_hi;  // radii are constant: no gathers for them
-  std::vector<std::uint32_t> entry;          // list entry holding the history (kNoEntry: padding)
-  std::vector<std::uint64_t> owned_entries;  // list entries of this rank naming the item (0-2)
+  // Staggered columns (staggered_allocator.hpp): the item loop reads them all at one index.
+  StaggeredColumn<std::uint64_t> lo, hi;
+  StaggeredColumn<double> sx, sy, sz;            // periodic shift for r_lo - r_hi
+  StaggeredColumn<double> radius_lo, radius_hi;  // radii are constant: no gathers for them
+  StaggeredColumn<std::uint32_t> entry;  // list entry holding the history (kNoEntry: padding)
+  StaggeredColumn<std::uint64_t> owned_entries;  // list entries of this rank naming the item (0-2)
   // Lo planes: plane_width = owned particles; plane s starts at item s * plane_stride.
   // The stride is padded so that the planes do not start at the same offset modulo
   // 4 KiB, where the cache would map the rows of all planes to the same sets.
@@ -39,8 +41,8 @@ struct PairPlan {
   // Per list entry: its item, and its side: an index into the force pass's per-side
   // columns, which hold every item's value for lo followed by the value for hi (side w
   // where the owner is the item's lo particle, items + w where it is hi).
-  std::vector<std::uint32_t> item_of_entry;
-  std::vector<std::uint32_t> side_of_entry;
+  StaggeredColumn<std::uint32_t> item_of_entry;
+  StaggeredColumn<std::uint32_t> side_of_entry;
   // Per list entry that is a mirror: the entry it copies history from (else itself).
   std::vector<std::uint32_t> history_source;
   // Per owned particle: its first entry whose partner has a higher id. The entries before
