@@ -27,9 +27,8 @@ template <class Law, bool kRecord>
 void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& plan,
                    const PairResults& r, ContactRecord* record) {
   constexpr bool kTorque = Law::TangentialType::is_active;
-  const std::uint32_t *__restrict item = plan.item_of_entry.data(),
-                                  *__restrict side = plan.side_of_entry.data(),
-                                  *__restrict first_lo = plan.first_lo_entry.data();
+  const std::uint32_t* __restrict item = plan.item_of_entry.data(), * __restrict first_lo =
+                                                                        plan.first_lo_entry.data();
   const std::uint64_t* __restrict now = r.touching.data();
   const double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
   const double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
@@ -88,10 +87,11 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
     }
   };
   const std::size_t n = p.n_local(), width = plan.plane_width, stride = plan.plane_stride;
+  const std::size_t items = plan.items();
   for (std::size_t i = 0; i < n; ++i) {
     Sums s{{0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0, 0, 0, 0}, 0};
     for (std::size_t k = list.begin(i); k < first_lo[i]; ++k)
-      add(s, item[k], side[k], std::true_type{});
+      add(s, item[k], items + item[k], std::true_type{});
     store(i, s);
   }
   // In blocks of particles whose sums stay in the L1 cache from one plane to the next.
@@ -124,7 +124,7 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
     if (first_lo[i] + plan.planes >= list.end(i)) continue;
     Sums s = load(i);
     for (std::size_t k = first_lo[i] + plan.planes; k < list.end(i); ++k)
-      add(s, item[k], side[k], std::false_type{});
+      add(s, item[k], item[k], std::false_type{});
     store(i, s);
   }
 }

@@ -123,9 +123,6 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   const auto items = static_cast<std::uint32_t>(plan.items());
   plan.owned_entries.assign(items, 0);
   for (std::size_t k = 0; k < entries; ++k) ++plan.owned_entries[plan.item_of_entry[k]];
-  plan.side_of_entry.resize(entries);
-  for (std::size_t k = 0; k < entries; ++k)
-    plan.side_of_entry[k] = plan.item_of_entry[k] + (sign[k] > 0.0 ? 0 : items);
   return plan;
 }
 

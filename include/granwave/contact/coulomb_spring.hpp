@@ -46,7 +46,9 @@ struct CoulombSpring {
     const bool sticks = test2 <= limit * limit;
     // Sliding: at the dynamic limit, with the spring shortened to match it (eq. 4.7).
     const double dynamic = mu_d * normal;
-    const double inv_norm = 1.0 / std::sqrt(sticks ? 1.0 : test2);
+    // Not waiting for the test: where the contact sticks this is discarded (and may be
+    // 1/0 there, whose inf and NaN are never selected).
+    const double inv_norm = 1.0 / std::sqrt(test2);
     const double inv_kt = kt > 0.0 ? 1.0 / kt : 0.0;
     double force[3];
     for (int d = 0; d < 3; ++d) {

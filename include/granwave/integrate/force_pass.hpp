@@ -30,7 +30,7 @@ struct ContactRecord {
 
 // Results of the pair evaluations of one pass, kept between passes to avoid allocation.
 // Columns "per side" hold the lo values of all items, then the hi values (index
-// items + w), so that each list entry reads its own (PairPlan::side_of_entry).
+// items + w), so that each list entry reads its own (PairPlan::item_of_entry).
 struct PairResults {
   // Columns read at the same index in one loop: staggered, so that they do not evict
   // each other from the caches.

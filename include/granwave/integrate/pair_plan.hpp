@@ -38,11 +38,10 @@ struct PairPlan {
   // The stride is padded so that the planes do not start at the same offset modulo
   // 4 KiB, where the cache would map the rows of all planes to the same sets.
   std::size_t planes = 0, plane_width = 0, plane_stride = 0;
-  // Per list entry: its item, and its side: an index into the force pass's per-side
-  // columns, which hold every item's value for lo followed by the value for hi (side w
-  // where the owner is the item's lo particle, items + w where it is hi).
+  // Per list entry: its item. The force pass's per-side columns hold every item's value
+  // for lo followed by the value for hi: an entry reads item w's at w if its owner is the
+  // item's lo particle (partner id higher), at items + w if it is hi.
   StaggeredColumn<std::uint32_t> item_of_entry;
-  StaggeredColumn<std::uint32_t> side_of_entry;
   // Per list entry that is a mirror: the entry it copies history from (else itself).
   std::vector<std::uint32_t> history_source;
   // Per owned particle: its first entry whose partner has a higher id. The entries before
