@@ -76,19 +76,18 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
   // A copy the loop can keep in registers: through the reference, the parameters (and
   // what is computed from them alone, such as 1/k_t) were reloaded for every vector.
   const Law local_law = law;
-  const auto geometry = [&](std::size_t w, std::size_t a, std::size_t b)
+  const auto input = [&](std::size_t w, std::size_t a, std::size_t b)
       __attribute__((always_inline)) {
-    const PairInput in{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
-                       radius_lo[w],
-                       radius_hi[w],
-                       {vx[a], vy[a], vz[a]},
-                       {vx[b], vy[b], vz[b]},
-                       {wx[a], wy[a], wz[a]},
-                       {wx[b], wy[b], wz[b]}};
-    return pair_geometry(local_law, in, History{history + w, items});
+    return PairInput{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
+                     radius_lo[w],
+                     radius_hi[w],
+                     {vx[a], vy[a], vz[a]},
+                     {vx[b], vy[b], vz[b]},
+                     {wx[a], wy[a], wz[a]},
+                     {wx[b], wy[b], wz[b]}};
   };
-  const auto finish = [&](std::size_t w, PairGeometry g) __attribute__((always_inline)) {
-    const PairOutput c = finish_pair(local_law, g, History{history + w, items}, dt);
+  // Stores item w's results; returns the change of its owned entries' contact state.
+  const auto store = [&](std::size_t w, PairOutput c) __attribute__((always_inline)) {
     const std::uint64_t state = c.touching ? 1 : 0;
     const std::int64_t changed = state != touching[w] ? owned_entries[w] : 0;
     touching[w] = state;
@@ -124,14 +123,17 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
   const std::size_t general = plan.planes * stride;
   if constexpr (!Law::TangentialType::is_active) {
     // Lo planes (pair_plan.hpp): lo is the index along the plane, read without gathers.
+    const auto item = [&](std::size_t w, std::size_t a, std::size_t b)
+        __attribute__((always_inline)) {
+      return store(w, evaluate_pair(local_law, input(w, a, b), History{history + w, items}, dt));
+    };
     for (std::size_t s = 0; s < plan.planes; ++s) {
       const std::size_t first = s * stride;
 #pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
-      for (std::size_t i = 0; i < width; ++i)
-        changes += finish(first + i, geometry(first + i, i, hi[first + i]));
+      for (std::size_t i = 0; i < width; ++i) changes += item(first + i, i, hi[first + i]);
     }
 #pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
-    for (std::size_t w = general; w < items; ++w) changes += finish(w, geometry(w, lo[w], hi[w]));
+    for (std::size_t w = general; w < items; ++w) changes += item(w, lo[w], hi[w]);
   } else {
     // Two loops per block of items, the stages of evaluate_pair, with the geometry kept
     // in L1-resident columns in between: each loop body is short enough for the core to
@@ -142,10 +144,14 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
 #pragma omp simd simdlen(kGeometryLanes)
       for (std::size_t j = 0; j < count; ++j) {
         const std::size_t w = first + j;
-        g.store(j, geometry(w, lo_of(w, j), hi[w]));
+        const PairInput in = input(w, lo_of(w, j), hi[w]);  // named: else built in memory
+        g.store(j, pair_geometry(local_law, in, History{history + w, items}));
       }
 #pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
-      for (std::size_t j = 0; j < count; ++j) changes += finish(first + j, g.load(j));
+      for (std::size_t j = 0; j < count; ++j) {
+        const std::size_t w = first + j;
+        changes += store(w, finish_pair(local_law, g.load(j), History{history + w, items}, dt));
+      }
     };
     for (std::size_t s = 0; s < plan.planes; ++s)
       for (std::size_t begin = 0; begin < width; begin += GeometryColumns::kBlock) {

@@ -133,7 +133,8 @@ template <class Law>
 template <class Law>
 [[gnu::always_inline]] inline PairOutput evaluate_pair(const Law& law, const PairInput& in,
                                                        History history, double dt) {
-  return finish_pair(law, pair_geometry(law, in, history), history, dt);
+  const PairGeometry g = pair_geometry(law, in, history);
+  return finish_pair(law, g, history, dt);
 }
 
 }  // namespace granwave
