@@ -120,8 +120,7 @@ void gather_forces(ParticleStore& p, const ContactList& list, const PairPlan& pl
       }
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (first_lo[i] + plan.planes >= list.end(i)) continue;
+  for (const std::size_t i : plan.beyond_planes) {
     Sums s = load(i);
     for (std::size_t k = first_lo[i] + plan.planes; k < list.end(i); ++k)
       add(s, item[k], item[k], std::false_type{});

@@ -55,6 +55,8 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
     plan.first_lo_entry[i] = static_cast<std::uint32_t>(list.end(i) - lo_pairs[i]);
   }
   plan.planes = choose_planes(lo_pairs);
+  for (std::size_t i = 0; i < owners; ++i)
+    if (lo_pairs[i] > plan.planes) plan.beyond_planes.push_back(static_cast<std::uint32_t>(i));
   plan.plane_width = owners;
   plan.plane_stride = plane_stride(owners);
   const std::size_t padded = plan.planes * plan.plane_stride;

@@ -47,6 +47,8 @@ struct PairPlan {
   // Per owned particle: its first entry whose partner has a higher id. The entries before
   // it have the particle as hi, and subtract the item's force (lo's) instead of adding it.
   std::vector<std::uint32_t> first_lo_entry;
+  // The owned particles with more such pairs than planes, in increasing order.
+  std::vector<std::uint32_t> beyond_planes;
 
   static constexpr std::uint32_t kNoEntry = 0xffffffffu;
   std::size_t items() const { return lo.size(); }
