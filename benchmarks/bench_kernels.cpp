@@ -21,7 +21,9 @@
 // ProbeSample/L times LayerProbe::sample for the 1600 particles of one rank's slab of
 // 100 layers (a 4x4x100 FCC bar) in a bar of L layers, serially: the per-rank local part
 // of a sample at P = L / 100 ranks (rows, sums, and the O(L) per-layer means that every
-// rank computes for all L layers), without the communication.
+// rank computed for all L layers before the home-rank sums), without the communication.
+// ProbeSampleHomeLayers/L: the same slab with the communicator's home layers being its own
+// 100 (what an MpiCommunicator rank does now): independent of L.
 //
 // The simulation keeps running across iterations (the pulse travels and reflects); the
 // contact set of these bars does not change, so the cost per step does not depend on
@@ -112,7 +114,7 @@ void BM_StepSample(benchmark::State& state, const Case* c) {
   Prepared p(*c);
   for (auto _ : state) {
     p.sim->step(true);
-    granwave::Sample s = p.sim->sample();
+    const granwave::Sample& s = p.sim->sample();
     benchmark::DoNotOptimize(s.layers.data());
   }
   set_counters(state, p, 1);
@@ -123,7 +125,7 @@ void BM_RunMix(benchmark::State& state, const Case* c) {
   for (auto _ : state) {
     for (int k = 0; k < 4; ++k) p.sim->step(false);
     p.sim->step(true);
-    granwave::Sample s = p.sim->sample();
+    const granwave::Sample& s = p.sim->sample();
     benchmark::DoNotOptimize(s.layers.data());
   }
   set_counters(state, p, 5);
@@ -192,7 +194,7 @@ void BM_ProbeSample(benchmark::State& state) {
   granwave::LayerProbe probe(L, slab.box.length(0) * slab.box.length(1) * slab.layer_spacing);
   SerialCommunicator comm;
   for (auto _ : state) {
-    granwave::Sample s = probe.sample(slab.particles, record, 0, comm);
+    const granwave::Sample& s = probe.sample(slab.particles, record, 0, comm);
     benchmark::DoNotOptimize(s.layers.data());
   }
   state.counters["layers"] = L;
@@ -200,6 +202,71 @@ void BM_ProbeSample(benchmark::State& state) {
 }
 BENCHMARK(BM_ProbeSample)
     ->Arg(100)
+    ->Arg(200)
+    ->Arg(20000)
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(0.2);
+
+// One rank's view of a bar of many layers: it owns (and sums) the first `slab` of them,
+// with nothing to exchange, as an MpiCommunicator rank without strays.
+class OneSlabCommunicator final : public granwave::Communicator {
+ public:
+  explicit OneSlabCommunicator(int slab) : slab_(slab) {}
+  int rank() const override { return 0; }
+  int size() const override { return 1; }
+  void abort(int) override {}
+  void distribute(granwave::ParticleStore&, granwave::ContactList*, const granwave::Box&,
+                  const std::vector<double>&, double) override {}
+  void migrate_and_rebuild_halo(granwave::ParticleStore&, granwave::ContactList&) override {}
+  void update_halo(granwave::ParticleStore&) override {}
+  const granwave::HaloBinning& binning() const override { return binning_; }
+  double max_all(double v) override { return v; }
+  void sum_all(std::span<std::int64_t>) override {}
+  granwave::LayerRange home_layers(int) const override { return {0, slab_}; }
+  void home_layer_sums(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
+                       std::span<const granwave::GlobalId>, int, std::span<std::int64_t>,
+                       std::vector<double>& home_sums) override {
+    granwave::sum_rows_by_layer(rows, width, layer, slab_, home_sums);
+  }
+  std::vector<double> layer_sums(std::span<const double>, int, std::span<const std::int32_t>,
+                                 std::span<const granwave::GlobalId>, int) override {
+    return {};
+  }
+  void gather_layers_to_root(std::span<const double> block, int, int,
+                             std::vector<double>& all) override {
+    all.assign(block.begin(), block.end());
+  }
+  std::vector<double> gather_to_root(std::span<const double> v) override {
+    return {v.begin(), v.end()};
+  }
+  std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> v) override {
+    return {v.begin(), v.end()};
+  }
+
+ private:
+  int slab_;
+  granwave::HaloBinning binning_;
+};
+
+// ProbeSample's slab with home-rank layer sums: the local part of a sample for one rank of
+// an L-layer bar now that each rank sums and averages only its own 100 layers.
+void BM_ProbeSampleHomeLayers(benchmark::State& state) {
+  const int L = static_cast<int>(state.range(0));
+  granwave::FccBarSpec spec;
+  spec.layers = 100;
+  granwave::Packing slab = granwave::build_fcc_bar(spec);
+  granwave::ContactRecord record;
+  record.resize(slab.particles.n_local());
+  granwave::LayerProbe probe(L, slab.box.length(0) * slab.box.length(1) * slab.layer_spacing);
+  OneSlabCommunicator comm(spec.layers);
+  for (auto _ : state) {
+    const granwave::Sample& s = probe.sample(slab.particles, record, 0, comm);
+    benchmark::DoNotOptimize(s.layers.data());
+  }
+  state.counters["layers"] = L;
+  state.counters["particles"] = static_cast<double>(slab.particles.n_local());
+}
+BENCHMARK(BM_ProbeSampleHomeLayers)
     ->Arg(200)
     ->Arg(20000)
     ->Unit(benchmark::kMicrosecond)

@@ -11,7 +11,9 @@
 // call is preceded by a timed MPI_Barrier, which separates load-imbalance waiting
 // ("wait") from the call itself (the barriers add their own cost to the wall time).
 // Part 2 (isolated loops, ranks in lock-step after a barrier): K calls of update_halo,
-// max_all, sample() (layer_sums + sum_all inside it), migrate_and_rebuild_halo on a copy
+// max_all, sample() (home_layer_sums with the sample's one reduction inside it), sample()
+// with the SampleBuffer and its Gatherv to rank 0 (run()'s per-sample path without the
+// file, per sample), migrate_and_rebuild_halo on a copy
 // of the store (nothing actually moves) and NeighborList::build on the slab; R loops, the
 // median of the per-call time, each loop's time the maximum over ranks.
 // Rank 0 prints one JSON object. One rank uses SerialCommunicator like the granwave
@@ -39,6 +41,7 @@
 #include "granwave/domain/communicator.hpp"
 #include "granwave/neighbor/neighbor_list.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
+#include "granwave/run/sample_buffer.hpp"
 #include "granwave/run/simulation.hpp"
 
 namespace {
@@ -80,6 +83,17 @@ class TimingCommunicator final : public Communicator {
   }
   void sum_all(std::span<std::int64_t> v) override {
     timed(kSumAll, [&] { inner_.sum_all(v); });
+  }
+  LayerRange home_layers(int n_layers) const override { return inner_.home_layers(n_layers); }
+  void home_layer_sums(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
+                       std::span<const GlobalId> id, int n_layers, std::span<std::int64_t> also_sum,
+                       std::vector<double>& home_sums) override {
+    timed(kLayerSums,
+          [&] { inner_.home_layer_sums(rows, width, layer, id, n_layers, also_sum, home_sums); });
+  }
+  void gather_layers_to_root(std::span<const double> block, int rows, int n_layers,
+                             std::vector<double>& all) override {
+    timed(kGather, [&] { inner_.gather_layers_to_root(block, rows, n_layers, all); });
   }
   std::vector<double> layer_sums(std::span<const double> rows, int width,
                                  std::span<const std::int32_t> layer, std::span<const GlobalId> id,
@@ -308,10 +322,7 @@ int main(int argc, char** argv) {
         ++s;
         const bool record = s % per_sample == 0;
         sim.step(record);
-        if (record) {
-          Sample smp = sim.sample();
-          (void)smp;
-        }
+        if (record) (void)sim.sample();
       }
     };
 
@@ -349,14 +360,23 @@ int main(int argc, char** argv) {
     const double t_max = per_call(a, [&] { (void)inner->max_all(1.0); });
     comm.reset();
     comm.enabled = true;
-    const double t_sample = per_call(a, [&] {
-      Sample smp = sim.sample();
-      (void)smp;
-    });
+    const double t_sample = per_call(a, [&] { (void)sim.sample(); });
     comm.enabled = false;
     const double calls_sample = static_cast<double>(a.loops) * a.repeat;
     const double t_sample_layer_sums = max_over_ranks(comm.seconds[kLayerSums]) / calls_sample;
     const double t_sample_sum_all = max_over_ranks(comm.seconds[kSumAll]) / calls_sample;
+    // The whole per-sample path of run() without the file: sample, keep it in the buffer,
+    // and move a full buffer to rank 0 (Gatherv), per sample.
+    const int layer_fields = static_cast<int>(layer_field_names().size());
+    SampleBuffer buffer(SampleBuffer::default_capacity(sim.packing().n_layers, layer_fields),
+                        layer_fields, static_cast<int>(global_field_names().size()));
+    const double t_sample_buffered = per_call(a, [&] {
+      buffer.add(sim.time(), sim.sample());
+      if (buffer.full()) buffer.flush(*inner, nullptr);
+    });
+    buffer.flush(*inner, nullptr);
+    const int buffer_capacity =
+        SampleBuffer::default_capacity(sim.packing().n_layers, layer_fields);
     const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
     NeighborList list(skin);
     ContactList nl_contacts = sim.contacts();
@@ -405,6 +425,8 @@ int main(int argc, char** argv) {
                   t_max);
       std::printf("\"sample\": %.9g, \"sample_layer_sums\": %.9g, \"sample_sum_all\": %.9g, ",
                   t_sample, t_sample_layer_sums, t_sample_sum_all);
+      std::printf("\"sample_buffered_and_gathered\": %.9g, \"samples_per_gather\": %d, ",
+                  t_sample_buffered, buffer_capacity);
       std::printf("\"neighbor_build\": %.9g, ", t_nbuild);
       std::printf("\"migrate_rebuild\": %.9g}}\n", t_migrate_call);
     }

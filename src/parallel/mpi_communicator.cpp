@@ -75,65 +75,6 @@ void MpiCommunicator::sum_all(std::span<std::int64_t> values) {
                 comm_);
 }
 
-std::vector<double> MpiCommunicator::layer_sums(std::span<const double> rows, int width,
-                                                std::span<const std::int32_t> layer,
-                                                std::span<const GlobalId> id, int n_layers) {
-  // Every layer is summed by its home rank (the one whose slab holds it in the
-  // decomposition) over all its particles in increasing id. Particles that migrated away
-  // send their rows home; without such strays this is the serial sum of the home slab.
-  std::vector<std::vector<double>> away(size_);
-  std::vector<std::vector<std::int64_t>> away_keys(size_);
-  std::vector<std::size_t> home_rows;
-  for (std::size_t i = 0; i < layer.size(); ++i) {
-    const int home = decomposition_->rank_of_layer(layer[i]);
-    if (home == rank_) {
-      home_rows.push_back(i);
-      continue;
-    }
-    away[home].insert(away[home].end(), rows.begin() + i * width, rows.begin() + (i + 1) * width);
-    away_keys[home].insert(away_keys[home].end(), {id[i], layer[i]});
-  }
-  const std::vector<double> strays = all_to_all(comm_, away);
-  const std::vector<std::int64_t> stray_keys = all_to_all(comm_, away_keys);
-
-  const Slab& slab = decomposition_->slab(rank_);
-  const int first = slab.first_layer, count = slab.end_layer - slab.first_layer;
-  std::vector<double> own(static_cast<std::size_t>(count) * width, 0.0);
-  auto add = [&](int l, const double* row) {
-    double* target = own.data() + static_cast<std::size_t>(l - first) * width;
-    for (int k = 0; k < width; ++k) target[k] += row[k];
-  };
-  if (stray_keys.empty()) {
-    for (std::size_t i : home_rows) add(layer[i], rows.data() + i * width);
-  } else {
-    struct Entry {
-      GlobalId id;
-      int layer;
-      const double* row;
-    };
-    std::vector<Entry> entries;
-    for (std::size_t i : home_rows) entries.push_back({id[i], layer[i], rows.data() + i * width});
-    for (std::size_t k = 0; k < stray_keys.size() / 2; ++k)
-      entries.push_back(
-          {stray_keys[2 * k], static_cast<int>(stray_keys[2 * k + 1]), strays.data() + k * width});
-    std::sort(entries.begin(), entries.end(),
-              [](const Entry& a, const Entry& b) { return a.id < b.id; });
-    for (const Entry& e : entries) add(e.layer, e.row);
-  }
-  // Every rank gets all layers: copies of the home blocks, never sums, so the bits are
-  // those of the home rank.
-  std::vector<int> counts(size_), displs(size_);
-  for (int q = 0; q < size_; ++q) {
-    const Slab& s = decomposition_->slab(q);
-    counts[q] = (s.end_layer - s.first_layer) * width;
-    displs[q] = s.first_layer * width;
-  }
-  std::vector<double> all(static_cast<std::size_t>(n_layers) * width);
-  MPI_Allgatherv(own.data(), static_cast<int>(own.size()), MPI_DOUBLE, all.data(), counts.data(),
-                 displs.data(), MPI_DOUBLE, comm_);
-  return all;
-}
-
 template <class T>
 static std::vector<T> gather_impl(MPI_Comm comm, int rank, int size, std::span<const T> values) {
   int n = static_cast<int>(values.size());

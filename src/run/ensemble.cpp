@@ -59,9 +59,10 @@ RealizationRecord run_realization(const Input& in, const std::string& field, int
   r.layer_z = sim.reference_layer_z();
   const int f = field_index(field);
   auto keep = [&] {
-    const Sample s = sim.sample();
+    const Sample& s = sim.sample_on_root();
     r.time.push_back(sim.time());
-    for (int l = 0; l < r.layers; ++l) r.signal.push_back(s.layer(f, l));
+    if (group.rank() == 0)  // the spectra are computed there
+      for (int l = 0; l < r.layers; ++l) r.signal.push_back(s.layer(f, l));
     r.clapping.push_back(s.global(kClapping));
   };
   keep();

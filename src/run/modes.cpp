@@ -79,10 +79,11 @@ SetSignals record_set(const Input& in, const std::vector<int>& fields, Communica
   out.early.resize(fields.size());
   out.late.resize(fields.size());
   auto keep = [&](const Sample& s, std::vector<std::vector<double>>& into) {
+    if (group.rank() != 0) return;  // the spectra are computed there
     for (std::size_t f = 0; f < fields.size(); ++f)
       for (int l = 0; l < layers; ++l) into[f].push_back(s.layer(fields[f], l));
   };
-  const Sample first = sim.sample();
+  const Sample first = sim.sample_on_root();
   if (out.relax.method == "none") {  // e.g. the regular bar: its state at excitation
     out.relax.coordination_number = first.global(kCoordination);
     out.relax.n_contacts = static_cast<std::int64_t>(first.global(kContacts));
@@ -97,7 +98,7 @@ SetSignals record_set(const Input& in, const std::vector<int>& fields, Communica
     const bool early = step <= in.modes.early_steps, late = step % ts.steps_per_sample == 0;
     sim.step(early || late);
     if (!early && !late) continue;
-    const Sample s = sim.sample();
+    const Sample& s = sim.sample_on_root();
     if (early) {
       keep(s, out.early);
       out.early_time.push_back(sim.time());

@@ -38,7 +38,7 @@ const RelaxRecord& Simulation::relax() {
 }
 
 bool Simulation::check_relaxed(RelaxRecord& outcome) {
-  const Sample now = sample();
+  const Sample& now = sample();
   outcome.ekin = now.global(kGlobalEkin);
   outcome.epot = now.global(kGlobalEpot);
   outcome.ratio = outcome.epot > 0.0 ? outcome.ekin / outcome.epot : 0.0;

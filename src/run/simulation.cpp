@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "granwave/run/packing_state.hpp"
+#include "granwave/run/sample_buffer.hpp"
 #include "granwave/sources/sources.hpp"
 
 #ifndef GRANWAVE_VERSION
@@ -72,9 +73,14 @@ std::int64_t Simulation::particle_count() {
   return n;
 }
 
-Sample Simulation::sample() {
+const Sample& Simulation::sample(std::span<std::int64_t> also_sum) {
   return probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(),
-                       communicator_);
+                       communicator_, also_sum);
+}
+
+const Sample& Simulation::sample_on_root() {
+  sample();
+  return probe_.gather_to_root(communicator_);
 }
 
 void Simulation::step(bool record) {
@@ -172,16 +178,31 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   }
   const int snapshot_every = input_.output.snapshot_every;
   const int checkpoint_every = input_.output.checkpoint_every;
+  // Samples reach the file in batches; rank 0's clock says when a batch is due (at least
+  // once a second, so that a crash loses little), through the sample's reduction, so that
+  // every rank flushes at the same sample.
+  SampleBuffer buffer(
+      SampleBuffer::default_capacity(packing_.n_layers, int(layer_field_names().size())),
+      int(layer_field_names().size()), int(global_field_names().size()));
+  auto last_flush = std::chrono::steady_clock::now();
+  auto flush_samples = [&] {
+    buffer.flush(communicator_, writer.get());
+    last_flush = std::chrono::steady_clock::now();
+  };
   auto record_sample = [&](long sample_index) {
-    const Sample s = sample();
-    if (writes) writer->append_sample(time(), s.layers, s.globals);
+    std::int64_t due =
+        writes && std::chrono::steady_clock::now() - last_flush >= std::chrono::seconds(1);
+    const Sample& s = sample(std::span<std::int64_t>(&due, 1));
+    buffer.add(time(), s);
     ++samples;
+    const bool checkpoint = checkpoint_every > 0 && sample_index % checkpoint_every == 0;
+    if (due > 0 || buffer.full() || checkpoint) flush_samples();
     if (snapshot_every > 0 && sample_index % snapshot_every == 0) {
       const SnapshotRecord snap = snapshot();
       if (writes) writer->write_snapshot(snap);
       ++snapshots;
     }
-    if (checkpoint_every > 0 && sample_index % checkpoint_every == 0) {
+    if (checkpoint) {
       const CheckpointRecord state = checkpoint_record(samples, snapshots);
       if (writes) write_checkpoint(*writer, state);
     }
@@ -201,6 +222,7 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     // Counted from the start of this segment, so that rate and ETA hold after a resume.
     if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
   }
+  flush_samples();
   wall_seconds_ = elapsed();
   const long steps_run = std::max(0L, steps - first_step + 1);
   const std::int64_t particles = particle_count();

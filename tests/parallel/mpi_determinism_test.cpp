@@ -28,7 +28,7 @@ Trace run(const Input& input, Communicator& comm, long steps, double drift) {
     if (!p.fixed[i]) p.v[2][i] += drift;
   Trace t;
   auto keep = [&] {
-    const Sample s = sim.sample();
+    const Sample& s = sim.sample_on_root();  // all layers on rank 0, which compares
     t.layers.push_back(s.layers);
     t.globals.push_back(s.globals);
   };

@@ -17,6 +17,13 @@ namespace granwave {
 // How the neighbour search must bin particles along z. A rank that holds the whole
 // periodic length wraps its cell grid; a slab does not, and places each ghost at the
 // periodic image next to the slab (z + ghost_z_shift) for binning only.
+// A contiguous range of layers [first, end).
+struct LayerRange {
+  int first = 0;
+  int end = 0;
+  int count() const { return end - first; }
+};
+
 struct HaloBinning {
   bool wrap_z = true;
   std::vector<double> ghost_z_shift;  // [ghosts]
@@ -50,13 +57,34 @@ class Communicator {
   virtual double max_all(double value) = 0;
   virtual void sum_all(std::span<std::int64_t> values) = 0;
 
+  // The layers this rank sums (its slab's; all of them on one process). Valid after
+  // distribute().
+  virtual LayerRange home_layers(int n_layers) const = 0;
+
   // Per-layer sums of per-particle rows (`width` numbers per owned particle, owned
-  // particles ordered by id), each layer summed in increasing global id whatever the
-  // decomposition, so the result is bitwise the same on any number of ranks. Returns
-  // [n_layers * width] on every rank.
+  // particles ordered by id) of this rank's home layers only, each layer summed in
+  // increasing global id whatever the decomposition, so the sums are bitwise the same on
+  // any number of ranks: [home_layers().count() * width] into `home_sums` (its capacity is
+  // reused, so a caller that keeps it allocates nothing). Rows of particles that left their
+  // layer's home slab go home point-to-point to the two z neighbours; only when a row
+  // somewhere must go further (agreed in the reduction below) do all ranks exchange.
+  // `also_sum` is summed over all ranks in place within that same integer reduction, so a
+  // caller's own counters cost no extra collective.
+  virtual void home_layer_sums(std::span<const double> rows, int width,
+                               std::span<const std::int32_t> layer, std::span<const GlobalId> id,
+                               int n_layers, std::span<std::int64_t> also_sum,
+                               std::vector<double>& home_sums) = 0;
+  // The same sums of every layer, [n_layers * width] on every rank: home_layer_sums and a
+  // copy of every home block to every rank. For code that needs all layers everywhere
+  // (relaxation checks, layer heights), not for the per-sample path.
   virtual std::vector<double> layer_sums(std::span<const double> rows, int width,
                                          std::span<const std::int32_t> layer,
                                          std::span<const GlobalId> id, int n_layers) = 0;
+  // Blocks of home-layer values gathered on rank 0: `block` is [rows * home count] (row r,
+  // home layer k at r * count + k) on every rank; rank 0 gets `all` = [rows * n_layers]
+  // (row r, layer l at r * n_layers + l); the other ranks get `all` empty. Collective.
+  virtual void gather_layers_to_root(std::span<const double> block, int rows, int n_layers,
+                                     std::vector<double>& all) = 0;
 
   // Concatenation over ranks in rank order, on rank 0 (empty elsewhere).
   virtual std::vector<double> gather_to_root(std::span<const double> values) = 0;
@@ -71,6 +99,9 @@ class Communicator {
 // Sums rows by layer in the given (id) order: the serial meaning of layer_sums.
 std::vector<double> sum_rows_by_layer(std::span<const double> rows, int width,
                                       std::span<const std::int32_t> layer, int n_layers);
+// The same into `sums` ([n_layers * width], capacity reused).
+void sum_rows_by_layer(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
+                       int n_layers, std::vector<double>& sums);
 
 // One process: periodic images are resolved per pair (Box::minimum_image_shift), so
 // there are no ghosts and nothing to exchange.
@@ -86,6 +117,14 @@ class SerialCommunicator final : public Communicator {
   const HaloBinning& binning() const override { return binning_; }
   double max_all(double value) override { return value; }
   void sum_all(std::span<std::int64_t>) override {}
+  LayerRange home_layers(int n_layers) const override { return {0, n_layers}; }
+  void home_layer_sums(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
+                       std::span<const GlobalId> id, int n_layers, std::span<std::int64_t> also_sum,
+                       std::vector<double>& home_sums) override;
+  void gather_layers_to_root(std::span<const double> block, int, int,
+                             std::vector<double>& all) override {
+    all.assign(block.begin(), block.end());
+  }
   std::vector<double> layer_sums(std::span<const double> rows, int width,
                                  std::span<const std::int32_t> layer, std::span<const GlobalId>,
                                  int n_layers) override {

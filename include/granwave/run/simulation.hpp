@@ -43,8 +43,13 @@ class Simulation {
   const RelaxRecord& relax_record() const { return relax_; }
   // The current state as a packing file (collective; complete on rank 0 only).
   PackingFileRecord packing_file_record();
-  // Signals at the current time (after prepare() or a recording step).
-  Sample sample();
+  // Signals at the current time (after prepare() or a recording step): this rank's home
+  // layers and the global fields (collective; valid until the next sample). `also_sum` is
+  // summed over ranks in the sample's reduction (LayerProbe::sample).
+  const Sample& sample(std::span<std::int64_t> also_sum = {});
+  // The same with every layer on rank 0 (none elsewhere), for drivers that keep whole
+  // signals in memory; the gather costs what the bar's size costs, so run() does not use it.
+  const Sample& sample_on_root();
   // Advances one step; `record` makes the step's force pass keep probe quantities.
   void step(bool record);
 

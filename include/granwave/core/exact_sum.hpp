@@ -1,0 +1,43 @@
+#pragma once
+// An exact, order-independent sum of doubles: a fixed-point accumulator wide enough for
+// every finite double (bit 0 is 2^-1074, the smallest subnormal), in 32-bit digits held in
+// int64 words so that additions need no carries. Summing the same values in any order, or
+// split over any number of partial accumulators whose words are added as integers (an
+// MPI_SUM over ranks), gives the same words, and round() gives the correctly rounded
+// (nearest, ties to even) double of the exact sum. This is how the global energies stay
+// bitwise independent of the decomposition without any rank seeing every layer.
+#include <array>
+#include <cstdint>
+#include <span>
+
+namespace granwave {
+
+class ExactSum {
+ public:
+  // 2046 possible bit positions of a double's lowest mantissa bit, 53 mantissa bits, and
+  // room for 2^64 terms above the largest double: 68 digits of 32 bits.
+  static constexpr int kDigits = 68;
+  // The digits, then the counts of NaN, +inf and -inf terms (non-finite terms are not
+  // added to the digits; they decide the result as IEEE addition would).
+  static constexpr int kWords = kDigits + 3;
+
+  void add(double x);
+  void clear() { words_.fill(0); }
+  // Carries every digit into [0, 2^32) but the top one, which keeps the sign. The value is
+  // unchanged; add() calls it before any word could overflow.
+  void normalize();
+  // The correctly rounded double of the exact sum (inf on overflow, NaN for inf - inf).
+  double round() const;
+
+  // The words, for reduction over processes: normalize() first, add the words of every
+  // partial sum as integers (at most 2^31 partial sums), then assign them and round().
+  std::span<std::int64_t, kWords> words() { return words_; }
+  std::span<const std::int64_t, kWords> words() const { return words_; }
+
+ private:
+  std::array<std::int64_t, kWords> words_{};
+  // Additions since the last normalize(): each changes a word by less than 2^32.
+  std::int64_t pending_ = 0;
+};
+
+}  // namespace granwave
