@@ -4,7 +4,7 @@
 // run file, on a communicator wrapped in a timing decorator, so nothing in src/ changes.
 //
 //   mpirun -n 2 build/bin/bench_mpi_phases inputs/fcc_p_wave.toml [--set key=value]...
-//       [--steps N] [--warmup N] [--loops K] [--repeat R] [--sync] [--force-mpi]
+//       [--steps N] [--warmup N] [--loops K] [--repeat R] [--sync] [--force-mpi] [--out FILE]
 //
 // Part 1 (the step loop): wall time of N steps and, per rank, the seconds spent inside
 // each Communicator call; compute = wall - communicator time. With --sync every timed
@@ -13,7 +13,8 @@
 // Part 2 (isolated loops, ranks in lock-step after a barrier): K calls of update_halo,
 // max_all, sample() (home_layer_sums with the sample's one reduction inside it), sample()
 // with the SampleBuffer and its Gatherv to rank 0 (run()'s per-sample path without the
-// file, per sample), migrate_and_rebuild_halo on a copy
+// file, per sample), with --out FILE the same written to a run file as run() does
+// (RunOutput: parallel HDF5 on several ranks), migrate_and_rebuild_halo on a copy
 // of the store (nothing actually moves) and NeighborList::build on the slab; R loops, the
 // median of the per-call time, each loop's time the maximum over ranks.
 // Rank 0 prints one JSON object. One rank uses SerialCommunicator like the granwave
@@ -41,6 +42,7 @@
 #include "granwave/domain/communicator.hpp"
 #include "granwave/neighbor/neighbor_list.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
+#include "granwave/run/run_output.hpp"
 #include "granwave/run/sample_buffer.hpp"
 #include "granwave/run/simulation.hpp"
 
@@ -146,6 +148,7 @@ struct Args {
   long steps = 2000, warmup = 200;
   int loops = 1000, repeat = 5;
   bool sync = false, force_mpi = false;
+  std::string out;                // --out: also time run()'s per-sample path with its run file
   std::vector<long> collectives;  // layer counts for --collectives
 };
 
@@ -153,7 +156,7 @@ struct Args {
   if (rank == 0)
     std::fprintf(stderr,
                  "usage: bench_mpi_phases INPUT [--set key=value]... [--steps N] [--warmup N] "
-                 "[--loops K] [--repeat R] [--sync] [--force-mpi]\n"
+                 "[--loops K] [--repeat R] [--sync] [--force-mpi] [--out FILE]\n"
                  "       bench_mpi_phases --collectives L1,L2,... [--loops K] [--repeat R]\n");
   MPI_Finalize();
   std::exit(2);
@@ -181,6 +184,8 @@ Args parse(int argc, char** argv, int rank) {
       a.sync = true;
     else if (s == "--force-mpi")
       a.force_mpi = true;
+    else if (s == "--out")
+      a.out = next();
     else if (s == "--collectives") {
       const std::string list = next();
       std::size_t pos = 0;
@@ -375,6 +380,21 @@ int main(int argc, char** argv) {
       if (buffer.full()) buffer.flush(*inner, nullptr);
     });
     buffer.flush(*inner, nullptr);
+    // With --out, the per-sample path of run() itself: sample, buffer, and every full
+    // buffer written to the run file (collectively on several ranks), per sample.
+    double t_sample_written = 0.0;
+    if (!a.out.empty()) {
+      RunOutput output(a.out, *inner, sim.packing().n_layers);
+      output.create({"bench", input.toml_text, ranks},
+                    {layer_field_names(), global_field_names(), sim.reference_layer_z()},
+                    [](RunFileWriter&) {});
+      t_sample_written = per_call(a, [&] {
+        buffer.add(sim.time(), sim.sample());
+        if (buffer.full()) output.write_samples(buffer, false);
+      });
+      output.write_samples(buffer, true);
+      output.finish([](RunFileWriter&) {});
+    }
     const int buffer_capacity =
         SampleBuffer::default_capacity(sim.packing().n_layers, layer_fields);
     const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
@@ -427,6 +447,7 @@ int main(int argc, char** argv) {
                   t_sample, t_sample_layer_sums, t_sample_sum_all);
       std::printf("\"sample_buffered_and_gathered\": %.9g, \"samples_per_gather\": %d, ",
                   t_sample_buffered, buffer_capacity);
+      if (!a.out.empty()) std::printf("\"sample_buffered_and_written\": %.9g, ", t_sample_written);
       std::printf("\"neighbor_build\": %.9g, ", t_nbuild);
       std::printf("\"migrate_rebuild\": %.9g}}\n", t_migrate_call);
     }

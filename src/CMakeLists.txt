@@ -1,6 +1,7 @@
 # One static library per layer; dependencies point down only:
 # core -> contact -> domain -> neighbor -> integrate -> {sources, probes, packing, io,
-# analysis, config, lattice} -> eigen -> run -> drivers.
+# analysis, config, lattice} -> eigen -> run -> drivers; parallel (the MPI communicator) and
+# parallel_io (parallel HDF5 file access) are the MPI users besides eigen and the drivers.
 function(granwave_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -26,11 +27,13 @@ granwave_layer(probes DEPS granwave_integrate)
 granwave_layer(packing DEPS granwave_domain)
 granwave_layer(config DEPS PkgConfig::TOMLPP)
 granwave_layer(io DEPS granwave_core HDF5::HDF5 MPI::MPI_C)
+# Parallel I/O: the run file opened from every rank (MPI-IO driver of parallel HDF5).
+granwave_layer(parallel_io DEPS granwave_parallel granwave_io)
 granwave_layer(analysis DEPS granwave_core PkgConfig::FFTW LAPACK::LAPACK)
 granwave_layer(lattice DEPS granwave_core LAPACK::LAPACK)
 # The only PETSc/SLEPc user.
 granwave_layer(eigen DEPS granwave_packing granwave_neighbor granwave_config granwave_io
                PkgConfig::SLEPC PkgConfig::PETSC MPI::MPI_CXX LAPACK::LAPACK)
-granwave_layer(run DEPS granwave_parallel granwave_integrate granwave_sources granwave_probes granwave_packing
+granwave_layer(run DEPS granwave_parallel granwave_parallel_io granwave_integrate granwave_sources granwave_probes granwave_packing
                granwave_config granwave_io granwave_analysis granwave_lattice granwave_eigen)
 target_compile_definitions(granwave_run PRIVATE GRANWAVE_VERSION="${PROJECT_VERSION}")

@@ -63,6 +63,20 @@ foreach(ranks 2 3 4)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
 
+# Written on some ranks (collective parallel HDF5 /signals), continued with --resume on
+# others: the same bits as one uninterrupted process, snapshots and checkpoints included.
+foreach(pair "2;3" "4;1" "1;4" "3;2")
+  list(GET pair 0 first)
+  list(GET pair 1 second)
+  add_test(NAME resume_bitwise_${first}_then_${second}_ranks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/resume_ranks.sh $<TARGET_FILE:granwave>
+                   ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml ${first} ${second}
+                   ${CMAKE_CURRENT_BINARY_DIR}/resume_ranks_${first}_${second})
+  set_tests_properties(resume_bitwise_${first}_then_${second}_ranks PROPERTIES
+    LABELS mpi TIMEOUT 300 PROCESSORS 4
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
+
 # The eigen layer (PETSc/SLEPc): serial tests, then the same problems on 1-4 ranks.
 granwave_test_dir(eigen LIBS granwave_eigen)
 file(GLOB _eigen_mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eigen_mpi/*.cpp)

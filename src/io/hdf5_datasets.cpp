@@ -111,6 +111,12 @@ Dataset create_growing_dataset(hid_t parent, const std::string& name, hsize_t ro
       check_id(H5Pcreate(H5P_DATASET_CREATE), parent, "create a dataset creation property list"));
   check_status(H5Pset_chunk(creation.get(), rank, chunk), parent,
                "set the chunking of '" + name + "'");
+  // Chunks are allocated as the dataset grows, not at the first write into them: parallel
+  // HDF5 (1.10) cannot allocate chunks during a collective write to a dataset created by
+  // one process, and the run file's series are written collectively on several ranks.
+  // Without a fill value set nothing is written at allocation.
+  check_status(H5Pset_alloc_time(creation.get(), H5D_ALLOC_TIME_EARLY), parent,
+               "set the allocation time of '" + name + "'");
   remove_link_if_present(parent, name);
   return Dataset(check_id(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
                                      creation.get(), H5P_DEFAULT),

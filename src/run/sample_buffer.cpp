@@ -42,6 +42,10 @@ void SampleBuffer::flush(Communicator& comm, RunFileWriter* writer) {
                             std::span<const double>(globals_).subspan(
                                 static_cast<std::size_t>(k) * global_fields_, global_fields_));
   }
+  clear();
+}
+
+void SampleBuffer::clear() {
   time_.clear();
   layers_.clear();
   globals_.clear();

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include "granwave/run/packing_state.hpp"
+#include "granwave/run/run_output.hpp"
 #include "granwave/run/sample_buffer.hpp"
 #include "granwave/sources/sources.hpp"
 
@@ -148,19 +150,17 @@ void Simulation::excite() {
 
 void Simulation::run(const std::string& out_path, const ProgressFn& progress, bool resume) {
   const bool writes = communicator_.rank() == 0;
-  std::unique_ptr<RunFileWriter> writer;
+  RunOutput output(out_path, communicator_, packing_.n_layers);
   long first_step = 1;
   std::int64_t samples = 0, snapshots = 0;
+  const RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
   if (resume) {
     const CheckpointRecord saved = resume_checkpoint(out_path);
     restore(saved);
     first_step = static_cast<long>(saved.step) + 1;
     samples = saved.samples_written;
     snapshots = saved.snapshots_written;
-    if (writes) {
-      writer = RunFileWriter::reopen(out_path, samples, snapshots);
-      writer->update_header({GRANWAVE_VERSION, input_.toml_text, communicator_.size()});
-    }
+    output.reopen(samples, snapshots, header);
   } else {
     prepare();
     const PackingRecord packing = packing_record();
@@ -168,26 +168,26 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     if (writes) {
       const auto parent = std::filesystem::path(out_path).parent_path();
       if (!parent.empty()) std::filesystem::create_directories(parent);
-      RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
-      writer = std::make_unique<RunFileWriter>(
-          out_path, header, SignalLayout{layer_field_names(), global_field_names(), layer_z_});
-      writer->write_packing(packing);
-      writer->write_contacts(network);
-      write_relax_record(*writer, relax_);
     }
+    output.create(header, SignalLayout{layer_field_names(), global_field_names(), layer_z_},
+                  [&](RunFileWriter& writer) {
+                    writer.write_packing(packing);
+                    writer.write_contacts(network);
+                    write_relax_record(writer, relax_);
+                  });
   }
   const int snapshot_every = input_.output.snapshot_every;
   const int checkpoint_every = input_.output.checkpoint_every;
   // Samples reach the file in batches; rank 0's clock says when a batch is due (at least
   // once a second, so that a crash loses little), through the sample's reduction, so that
-  // every rank flushes at the same sample.
+  // every rank writes at the same sample.
   SampleBuffer buffer(
       SampleBuffer::default_capacity(packing_.n_layers, int(layer_field_names().size())),
       int(layer_field_names().size()), int(global_field_names().size()));
   auto last_flush = std::chrono::steady_clock::now();
-  auto flush_samples = [&] {
-    buffer.flush(communicator_, writer.get());
-    last_flush = std::chrono::steady_clock::now();
+  auto write_samples = [&](bool to_disk) {
+    output.write_samples(buffer, to_disk);
+    if (to_disk) last_flush = std::chrono::steady_clock::now();
   };
   auto record_sample = [&](long sample_index) {
     std::int64_t due =
@@ -196,15 +196,15 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     buffer.add(time(), s);
     ++samples;
     const bool checkpoint = checkpoint_every > 0 && sample_index % checkpoint_every == 0;
-    if (due > 0 || buffer.full() || checkpoint) flush_samples();
+    if (due > 0 || buffer.full() || checkpoint) write_samples(due > 0 || checkpoint);
     if (snapshot_every > 0 && sample_index % snapshot_every == 0) {
       const SnapshotRecord snap = snapshot();
-      if (writes) writer->write_snapshot(snap);
+      output.write_snapshot(snap);
       ++snapshots;
     }
     if (checkpoint) {
       const CheckpointRecord state = checkpoint_record(samples, snapshots);
-      if (writes) write_checkpoint(*writer, state);
+      output.on_root([&](RunFileWriter& writer) { write_checkpoint(writer, state); });
     }
   };
   if (!resume) record_sample(0);
@@ -222,24 +222,22 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     // Counted from the start of this segment, so that rate and ETA hold after a resume.
     if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
   }
-  flush_samples();
+  write_samples(true);
   wall_seconds_ = elapsed();
   const long steps_run = std::max(0L, steps - first_step + 1);
   const std::int64_t particles = particle_count();
   speed_ = wall_seconds_ > 0.0 ? double(particles) * double(steps_run) / wall_seconds_ : 0.0;
-  if (checkpoint_every > 0) {
-    const CheckpointRecord state = checkpoint_record(samples, snapshots);
-    if (writes) write_checkpoint(*writer, state);
-  }
-  if (writes) {
-    PerfRecord perf;
-    perf.steps = steps_run;
-    perf.particles = particles;
-    perf.wall_seconds = wall_seconds_;
-    perf.particle_steps_per_second = speed_;
-    writer->write_perf(perf);
-    writer->finish();
-  }
+  std::optional<CheckpointRecord> final_state;
+  if (checkpoint_every > 0) final_state = checkpoint_record(samples, snapshots);
+  PerfRecord perf;
+  perf.steps = steps_run;
+  perf.particles = particles;
+  perf.wall_seconds = wall_seconds_;
+  perf.particle_steps_per_second = speed_;
+  output.finish([&](RunFileWriter& writer) {
+    if (final_state) write_checkpoint(writer, *final_state);
+    writer.write_perf(perf);
+  });
 }
 
 CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Exits 0 when two granwave run files hold bitwise identical /signals and /packing."""
+"""Exits 0 when two granwave run files hold bitwise identical /signals and /packing (and
+/snapshots when either has them)."""
 import sys
 
 import h5py
@@ -21,7 +22,13 @@ def main(a_path, b_path):
             print("incomplete run file")
             return 1
         differences = 0
-        for group in ("signals", "packing"):
+        groups = ["signals", "packing"]
+        if "snapshots" in a or "snapshots" in b:
+            groups.append("snapshots")
+        for group in groups:
+            if group not in a or group not in b:
+                print(f"{group}: only in one file")
+                return 1
             left = dict(datasets(a[group], "/" + group))
             right = dict(datasets(b[group], "/" + group))
             if left.keys() != right.keys():

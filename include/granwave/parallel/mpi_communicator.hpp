@@ -46,6 +46,8 @@ class MpiCommunicator final : public Communicator {
   std::unique_ptr<Communicator> split(int color) override;
 
   const SlabDecomposition& decomposition() const { return *decomposition_; }
+  // For the parallel-I/O layer, which opens files on this communicator's ranks.
+  MPI_Comm native() const { return comm_; }
 
  private:
   int owner_of(double z) const;

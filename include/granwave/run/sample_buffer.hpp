@@ -1,10 +1,11 @@
 #pragma once
 // Samples of a run kept in memory between writes: each rank holds its home layers of up to
-// `capacity` samples, and flush() moves them into the run file in one go. Every rank must
-// call flush() at the same samples (it is collective); Simulation::run decides that from
-// values all ranks share (the buffer filling up, checkpoints, and rank 0's clock carried in
-// the sample's reduction).
+// `capacity` samples, which go into the run file in one go (RunOutput::write_samples).
+// Writing is collective, so every rank must write at the same samples; Simulation::run
+// decides that from values all ranks share (the buffer filling up, checkpoints, and rank
+// 0's clock carried in the sample's reduction).
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "granwave/domain/communicator.hpp"
@@ -23,10 +24,16 @@ class SampleBuffer {
   bool full() const { return size() >= capacity_; }
   // Keeps the sample's home layers, time and globals.
   void add(double time, const Sample& sample);
-  // Writes the buffered samples and empties the buffer. Collective. This gathers the home
-  // blocks to rank 0 (MPI_Gatherv), which appends them through `writer` (null elsewhere);
-  // stage 2 of the parallel output replaces the gather by collective writes of every rank's
-  // own layers.
+  // The buffered samples: times [size], home layers [size][layer fields][home layers],
+  // globals [size][global fields].
+  std::span<const double> times() const { return time_; }
+  std::span<const double> layers() const { return layers_; }
+  std::span<const double> globals() const { return globals_; }
+  void clear();
+  // Gathers the buffered home blocks to rank 0 (MPI_Gatherv), which appends them through
+  // `writer` (null elsewhere), and empties the buffer. Collective. Runs on several ranks
+  // write their own layers instead (RunOutput, parallel HDF5); this is the one-process
+  // path, where the gather is a copy, and a benchmark of what a gather would cost.
   void flush(Communicator& communicator, RunFileWriter* writer);
 
  private:
