@@ -6,9 +6,10 @@
 
 namespace granwave {
 
-int SampleBuffer::default_capacity(int n_layers, int layer_fields) {
-  const long per_sample = static_cast<long>(std::max(n_layers, 1)) * std::max(layer_fields, 1) * 8;
-  return static_cast<int>(std::clamp<long>((1L << 20) / per_sample, 1, 64));
+int SampleBuffer::default_capacity(int home_layers, int layer_fields) {
+  const long per_sample =
+      static_cast<long>(std::max(home_layers, 1)) * std::max(layer_fields, 1) * 8;
+  return static_cast<int>(std::clamp<long>((4L << 20) / per_sample, 1, 1024));
 }
 
 SampleBuffer::SampleBuffer(int capacity, int layer_fields, int global_fields)

@@ -182,7 +182,8 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   // once a second, so that a crash loses little), through the sample's reduction, so that
   // every rank writes at the same sample.
   SampleBuffer buffer(
-      SampleBuffer::default_capacity(packing_.n_layers, int(layer_field_names().size())),
+      SampleBuffer::default_capacity(communicator_.home_layers(packing_.n_layers).count(),
+                                     int(layer_field_names().size())),
       int(layer_field_names().size()), int(global_field_names().size()));
   auto last_flush = std::chrono::steady_clock::now();
   auto write_samples = [&](bool to_disk) {

@@ -16,8 +16,11 @@ namespace granwave {
 
 class SampleBuffer {
  public:
-  // Enough samples that a batch of the bar's layers is about a mebibyte on the writer.
-  static int default_capacity(int n_layers, int layer_fields);
+  // Samples per batch for a rank holding `home_layers` layers: as many as fit in 4 MiB
+  // (at most 1024). A collective write costs about the same for any batch size up to there
+  // (measured: some 15 ms per batch for 23 datasets on 2 ranks of this machine), so
+  // batches are made large; rank 0's once-a-second flush still bounds what a crash loses.
+  static int default_capacity(int home_layers, int layer_fields);
 
   SampleBuffer(int capacity, int layer_fields, int global_fields);
   int size() const { return static_cast<int>(time_.size()); }
