@@ -77,6 +77,15 @@ foreach(pair "2;3" "4;1" "1;4" "3;2")
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
 
+# Killed on 2 ranks past 40 %, resumed on 3: a readable incomplete file, then the same bits.
+add_test(NAME crash_resume_bitwise_2_then_3_ranks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/crash_resume_ranks.sh $<TARGET_FILE:granwave>
+                 ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/crash_resume_ranks)
+set_tests_properties(crash_resume_bitwise_2_then_3_ranks PROPERTIES
+  LABELS mpi TIMEOUT 300 PROCESSORS 3
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # The eigen layer (PETSc/SLEPc): serial tests, then the same problems on 1-4 ranks.
 granwave_test_dir(eigen LIBS granwave_eigen)
 file(GLOB _eigen_mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eigen_mpi/*.cpp)
