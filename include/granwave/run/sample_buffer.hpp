@@ -17,9 +17,10 @@ namespace granwave {
 class SampleBuffer {
  public:
   // Samples per batch for a rank holding `home_layers` layers: as many as fit in 4 MiB
-  // (at most 1024). A collective write costs about the same for any batch size up to there
-  // (measured: some 15 ms per batch for 23 datasets on 2 ranks of this machine), so
-  // batches are made large; rank 0's once-a-second flush still bounds what a crash loses.
+  // (at most 1024). Each batch costs a collective set_extent and H5Dwrite per dataset, with
+  // a large fixed part (measured about 0.7 ms per dataset on 2 ranks of a loaded 2-core
+  // machine), so batches are made large; rank 0's once-a-second write still bounds what a
+  // crash loses.
   static int default_capacity(int home_layers, int layer_fields);
 
   SampleBuffer(int capacity, int layer_fields, int global_fields);
