@@ -1,0 +1,52 @@
+#pragma once
+// Samples of a run kept in memory between writes: each rank holds its home layers of up to
+// `capacity` samples, which go into the run file in one go (RunOutput::write_samples).
+// Writing is collective, so every rank must write at the same samples; Simulation::run
+// decides that from values all ranks share (the buffer filling up, checkpoints, and rank
+// 0's clock carried in the sample's reduction).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "granwave/domain/communicator.hpp"
+#include "granwave/io/run_file.hpp"
+#include "granwave/probes/layer_probe.hpp"
+
+namespace granwave {
+
+class SampleBuffer {
+ public:
+  // Samples per batch for a rank holding `home_layers` layers: as many as fit in 4 MiB
+  // (at most 1024). Each batch costs a collective set_extent and H5Dwrite per dataset, with
+  // a large fixed part (measured about 0.7 ms per dataset on 2 ranks of a loaded 2-core
+  // machine), so batches are made large; rank 0's once-a-second write still bounds what a
+  // crash loses.
+  static int default_capacity(int home_layers, int layer_fields);
+
+  SampleBuffer(int capacity, int layer_fields, int global_fields);
+  int size() const { return static_cast<int>(time_.size()); }
+  bool full() const { return size() >= capacity_; }
+  // Keeps the sample's home layers, time and globals.
+  void add(double time, const Sample& sample);
+  // The buffered samples: times [size], home layers [size][layer fields][home layers],
+  // globals [size][global fields].
+  std::span<const double> times() const { return time_; }
+  std::span<const double> layers() const { return layers_; }
+  std::span<const double> globals() const { return globals_; }
+  void clear();
+  // Gathers the buffered home blocks to rank 0 (MPI_Gatherv), which appends them through
+  // `writer` (null elsewhere), and empties the buffer. Collective. Runs on several ranks
+  // write their own layers instead (RunOutput, parallel HDF5); this is the one-process
+  // path, where the gather is a copy, and a benchmark of what a gather would cost.
+  void flush(Communicator& communicator, RunFileWriter* writer);
+
+ private:
+  int capacity_, layer_fields_, global_fields_;
+  int n_layers_ = 0;
+  std::vector<double> time_;
+  std::vector<double> layers_;   // [samples][fields][home layers]
+  std::vector<double> globals_;  // [samples][global fields]
+  std::vector<double> gathered_;
+};
+
+}  // namespace granwave
