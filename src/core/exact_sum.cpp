@@ -7,32 +7,10 @@
 namespace granwave {
 
 namespace {
-constexpr int kNaN = ExactSum::kDigits, kPlusInf = kNaN + 1, kMinusInf = kNaN + 2;
-constexpr std::int64_t kNormalizeAfter = std::int64_t{1} << 30;
-using u128 = unsigned __int128;
+constexpr int kNaN = ExactSum::kNaNWord, kPlusInf = ExactSum::kPlusInfWord,
+              kMinusInf = ExactSum::kMinusInfWord;
+__extension__ typedef unsigned __int128 u128;  // a GCC and Clang extension
 }  // namespace
-
-void ExactSum::add(double x) {
-  const auto bits = std::bit_cast<std::uint64_t>(x);
-  const auto biased = static_cast<int>((bits >> 52) & 0x7ff);
-  const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
-  const bool negative = (bits >> 63) != 0;
-  if (biased == 0x7ff) {
-    ++words_[fraction != 0 ? kNaN : (negative ? kMinusInf : kPlusInf)];
-    return;
-  }
-  if (biased == 0 && fraction == 0) return;
-  // x = mantissa * 2^(lowest - 1074): normal numbers carry the implicit bit.
-  const std::uint64_t mantissa = biased ? fraction | (std::uint64_t{1} << 52) : fraction;
-  const int lowest = biased ? biased - 1 : 0;
-  const u128 shifted = static_cast<u128>(mantissa) << (lowest & 31);
-  const int digit = lowest >> 5;
-  for (int k = 0; k < 3; ++k) {
-    const auto part = static_cast<std::int64_t>((shifted >> (32 * k)) & 0xffffffffu);
-    words_[digit + k] += negative ? -part : part;
-  }
-  if (++pending_ >= kNormalizeAfter) normalize();
-}
 
 void ExactSum::normalize() {
   for (int k = 0; k + 1 < kDigits; ++k) {

@@ -114,9 +114,12 @@ Dataset create_growing_dataset(hid_t parent, const std::string& name, hsize_t ro
   // Chunks are allocated as the dataset grows, not at the first write into them: parallel
   // HDF5 (1.10) cannot allocate chunks during a collective write to a dataset created by
   // one process, and the run file's series are written collectively on several ranks.
-  // Without a fill value set nothing is written at allocation.
+  // Every row is written right after the dataset grows to hold it, so the chunks are not
+  // filled at allocation (by default they are, with zeros: a memset of every new chunk).
   check_status(H5Pset_alloc_time(creation.get(), H5D_ALLOC_TIME_EARLY), parent,
                "set the allocation time of '" + name + "'");
+  check_status(H5Pset_fill_time(creation.get(), H5D_FILL_TIME_NEVER), parent,
+               "set the fill time of '" + name + "'");
   remove_link_if_present(parent, name);
   return Dataset(check_id(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
                                      creation.get(), H5P_DEFAULT),
