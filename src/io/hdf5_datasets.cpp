@@ -127,30 +127,41 @@ Dataset create_growing_dataset(hid_t parent, const std::string& name, hsize_t ro
 }
 
 void append_row(hid_t dataset, hsize_t row_index, std::span<const double> row) {
+  append_rows(dataset, row_index, 1, row, row.size());
+}
+
+void append_rows(hid_t dataset, hsize_t first_row, hsize_t rows, std::span<const double> values,
+                 hsize_t stride) {
   std::vector<hsize_t> dims = dataset_dims(dataset);
   if (dims.empty() || dims.size() > 2) throw_error_at(dataset, "append to a non-1-D/2-D dataset");
   const hsize_t row_length = dims.size() == 2 ? dims[1] : 1;
-  if (row.size() != row_length) {
-    throw std::invalid_argument(describe_location(dataset) + ": a row of " +
-                                std::to_string(row.size()) + " values, expected " +
-                                std::to_string(row_length));
+  if (rows == 0) return;
+  if (stride < row_length || values.size() < (rows - 1) * stride + row_length) {
+    throw std::invalid_argument(describe_location(dataset) + ": " + std::to_string(rows) +
+                                " rows of " + std::to_string(row_length) +
+                                " values do not fit in " + std::to_string(values.size()));
   }
-  dims[0] = row_index + 1;
+  dims[0] = first_row + rows;
   check_status(H5Dset_extent(dataset, dims.data()), dataset, "extend along time");
-  if (row_length == 0) return;  // nothing to store in a zero-width row
+  if (row_length == 0) return;  // nothing to store in zero-width rows
 
   Dataspace file_space(check_id(H5Dget_space(dataset), dataset, "get the dataspace"));
-  const hsize_t start[2] = {row_index, 0};
-  const hsize_t count[2] = {1, row_length};
+  const hsize_t start[2] = {first_row, 0};
+  const hsize_t count[2] = {rows, row_length};
   check_status(
       H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
-      dataset, "select row " + std::to_string(row_index));
-  const hsize_t memory_size = row_length;
+      dataset, "select rows from " + std::to_string(first_row));
+  // The values as a [rows, stride] array of which the first row_length columns are taken.
+  const hsize_t memory_dims[2] = {rows, stride};
   Dataspace memory_space(
-      check_id(H5Screate_simple(1, &memory_size, nullptr), dataset, "create the row dataspace"));
+      check_id(H5Screate_simple(2, memory_dims, nullptr), dataset, "create the rows' dataspace"));
+  const hsize_t memory_start[2] = {0, 0};
+  check_status(H5Sselect_hyperslab(memory_space.get(), H5S_SELECT_SET, memory_start, nullptr, count,
+                                   nullptr),
+               dataset, "select the rows in memory");
   check_status(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
-                        H5P_DEFAULT, row.data()),
-               dataset, "write row " + std::to_string(row_index));
+                        H5P_DEFAULT, values.data()),
+               dataset, "write rows from " + std::to_string(first_row));
 }
 
 #define GRANWAVE_INSTANTIATE_DATASET_IO(T)                                         \

@@ -139,26 +139,33 @@ RunFileWriter::~RunFileWriter() {
 
 void RunFileWriter::append_sample(double time, std::span<const double> layer_values,
                                   std::span<const double> global_values) {
+  append_samples(std::span<const double>(&time, 1), layer_values, global_values);
+}
+
+void RunFileWriter::append_samples(std::span<const double> times,
+                                   std::span<const double> layer_values,
+                                   std::span<const double> global_values) {
   Impl& impl = *impl_;
   impl.require_open();
-  const std::size_t layers = impl.layout.layer_z.size();
-  if (layer_values.size() != impl.layer_fields.size() * layers ||
-      global_values.size() != impl.global_fields.size()) {
-    throw std::invalid_argument(impl.path + ": append_sample got " +
-                                std::to_string(layer_values.size()) + " layer values and " +
-                                std::to_string(global_values.size()) +
-                                " global values, which do not match the signal layout");
+  const std::size_t layers = impl.layout.layer_z.size(), samples = times.size();
+  const std::size_t per_sample = impl.layer_fields.size() * layers;
+  const std::size_t globals = impl.global_fields.size();
+  if (layer_values.size() != samples * per_sample || global_values.size() != samples * globals) {
+    throw std::invalid_argument(
+        impl.path + ": append_samples got " + std::to_string(layer_values.size()) +
+        " layer values and " + std::to_string(global_values.size()) + " global values for " +
+        std::to_string(samples) + " samples, which do not match the signal layout");
   }
+  if (samples == 0) return;
   const h5::ScopedErrorSilence silence;
   const hsize_t row = impl.samples;
-  h5::append_row(impl.time.get(), row, std::span<const double>(&time, 1));
-  for (std::size_t f = 0; f < impl.layer_fields.size(); ++f) {
-    h5::append_row(impl.layer_fields[f].get(), row, layer_values.subspan(f * layers, layers));
-  }
-  for (std::size_t g = 0; g < impl.global_fields.size(); ++g) {
-    h5::append_row(impl.global_fields[g].get(), row, global_values.subspan(g, 1));
-  }
-  impl.samples = row + 1;
+  h5::append_rows(impl.time.get(), row, samples, times, 1);
+  for (std::size_t f = 0; f < impl.layer_fields.size(); ++f)
+    h5::append_rows(impl.layer_fields[f].get(), row, samples, layer_values.subspan(f * layers),
+                    per_sample);
+  for (std::size_t g = 0; g < globals; ++g)
+    h5::append_rows(impl.global_fields[g].get(), row, samples, global_values.subspan(g), globals);
+  impl.samples = row + samples;
   // A flush costs about half a millisecond (as much as ~3e3 particle-steps); once a second
   // keeps a crashed run's file readable with all but its last second of samples.
   const auto now = std::chrono::steady_clock::now();

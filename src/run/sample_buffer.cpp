@@ -35,14 +35,7 @@ void SampleBuffer::flush(Communicator& comm, RunFileWriter* writer) {
   // Rows of the gather are (sample, field) pairs, so rank 0 receives each sample's fields
   // over all layers, field-major, as append_sample takes them.
   comm.gather_layers_to_root(layers_, samples * layer_fields_, n_layers_, gathered_);
-  if (writer) {
-    const std::size_t per_sample = static_cast<std::size_t>(layer_fields_) * n_layers_;
-    for (int k = 0; k < samples; ++k)
-      writer->append_sample(time_[k],
-                            std::span<const double>(gathered_).subspan(k * per_sample, per_sample),
-                            std::span<const double>(globals_).subspan(
-                                static_cast<std::size_t>(k) * global_fields_, global_fields_));
-  }
+  if (writer) writer->append_samples(time_, gathered_, globals_);
   clear();
 }
 

@@ -79,5 +79,9 @@ Dataset create_growing_dataset(hid_t parent, const std::string& name, hsize_t ro
 // Extends the dataset to row_index + 1 rows and writes `row` (row_length values, or one
 // value for a 1-D dataset) there.
 void append_row(hid_t dataset, hsize_t row_index, std::span<const double> row);
+// Extends the dataset to first_row + rows rows and writes them in one call: row k's
+// row_length values start at values[k * stride] (stride >= row_length).
+void append_rows(hid_t dataset, hsize_t first_row, hsize_t rows, std::span<const double> values,
+                 hsize_t stride);
 
 }  // namespace granwave::h5

@@ -96,6 +96,11 @@ class RunFileWriter {
   // global_values: [n_global_fields].
   void append_sample(double time, std::span<const double> layer_values,
                      std::span<const double> global_values);
+  // Several samples at once (one HDF5 write per dataset): times [K], layer_values
+  // [K * n_layer_fields * L] (sample after sample, each as append_sample takes it),
+  // global_values [K * n_global_fields].
+  void append_samples(std::span<const double> times, std::span<const double> layer_values,
+                      std::span<const double> global_values);
   // Stored under /snapshots/NNNNNN; also rewrites the XDMF sidecar (path + ".xdmf").
   void write_snapshot(const SnapshotRecord& snapshot);
   void write_perf(const PerfRecord& perf);
