@@ -241,6 +241,39 @@ TEST_F(RunFileTest, RewritingPackingReplacesIt) {
   EXPECT_EQ(contents.packing.position0, second.position0);
 }
 
+// Batches of samples (SampleBuffer's path) land in the same rows as single appends,
+// across chunk boundaries, mixed with single appends.
+TEST_F(RunFileTest, BatchesOfSamplesEqualSingleAppends) {
+  const std::string path = file("batches.h5");
+  const SignalLayout layout = io_test::spec_layout(3);
+  const std::size_t layers = layout.layer_z.size(), fields = layout.layer_fields.size();
+  const std::size_t globals = layout.global_fields.size();
+  const auto append_batch = [&](RunFileWriter& writer, std::size_t first, std::size_t count) {
+    std::vector<double> times, layer_values, global_values;
+    for (std::size_t t = first; t < first + count; ++t) {
+      times.push_back(2.0e-7 * t);
+      for (std::size_t f = 0; f < fields; ++f)
+        for (std::size_t l = 0; l < layers; ++l) layer_values.push_back(layer_value(t, f, l));
+      for (std::size_t g = 0; g < globals; ++g) global_values.push_back(global_value(t, g));
+    }
+    writer.append_samples(times, layer_values, global_values);
+  };
+  {
+    RunFileWriter writer(path, io_test::test_header(), layout);
+    append_batch(writer, 0, 5);
+    append_samples(writer, layout, 5, 2);
+    append_batch(writer, 7, 0);   // nothing
+    append_batch(writer, 7, 90);  // across the 64-row chunks
+    append_batch(writer, 97, 1);
+    writer.finish();
+  }
+  expect_samples(read_run_file(path), layout, 98);
+  RunFileWriter writer(file("wrong.h5"), io_test::test_header(), layout);
+  const std::vector<double> times{0.0, 1.0};
+  const std::vector<double> one_sample(fields * layers, 0.0), two_globals(2 * globals, 0.0);
+  EXPECT_THROW(writer.append_samples(times, one_sample, two_globals), std::invalid_argument);
+}
+
 TEST_F(RunFileTest, RejectsMismatchedSampleSizes) {
   const SignalLayout layout = io_test::spec_layout(2);
   RunFileWriter writer(file("run.h5"), io_test::test_header(), layout);
