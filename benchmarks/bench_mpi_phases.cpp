@@ -25,13 +25,15 @@
 // instead times the raw MPI operations the communicator is made of, for the cost model of
 // docs/performance.md: MPI_Allreduce of one double (max_all), a halo-sized exchange with
 // the neighbouring ranks (Isend/Irecv of 16 particles x 9 doubles each way, as
-// update_halo), MPI_Alltoall of one int (the counts of every all_to_all), and
+// update_halo), MPI_Alltoall of one int (the counts of every all_to_all), MPI_Allreduce
+// of 148 int64 (the sample's one reduction in home_layer_sums), and
 // MPI_Allgatherv of L x 18 doubles split evenly over the ranks (the per-sample layer sums
 // of an L-layer bar), for each L given.
 #include <mpi.h>
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -265,6 +267,14 @@ void collectives(const Args& a, int rank, int ranks) {
     }
     MPI_Waitall(n, req, MPI_STATUSES_IGNORE);
   });
+  // The sample's one integer reduction (home_layer_sums): 4 counters, 2 ExactSum
+  // accumulators of 71 words, the far-stray count and rank 0's flush flag.
+  constexpr int kSampleReduction = 148;
+  std::vector<std::int64_t> words(kSampleReduction, 1), summed(kSampleReduction, 0);
+  const double t_sample_reduction = per_call(a, [&] {
+    MPI_Allreduce(words.data(), summed.data(), kSampleReduction, MPI_INT64_T, MPI_SUM,
+                  MPI_COMM_WORLD);
+  });
   std::vector<int> cs(ranks, 1), cr(ranks, 0);
   const double t_alltoall = per_call(
       a, [&] { MPI_Alltoall(cs.data(), 1, MPI_INT, cr.data(), 1, MPI_INT, MPI_COMM_WORLD); });
@@ -272,8 +282,8 @@ void collectives(const Args& a, int rank, int ranks) {
     std::printf(
         "{\"mode\": \"collectives\", \"ranks\": %d, \"allreduce_1_double_s\": %.9g, "
         "\"halo_exchange_16x9_doubles_s\": %.9g, \"alltoall_1_int_s\": %.9g, "
-        "\"allgatherv_layer_sums_s\": {",
-        ranks, t_allreduce, t_halo, t_alltoall);
+        "\"allreduce_148_int64_s\": %.9g, \"allgatherv_layer_sums_s\": {",
+        ranks, t_allreduce, t_halo, t_alltoall, t_sample_reduction);
   for (std::size_t k = 0; k < a.collectives.size(); ++k) {
     const long L = a.collectives[k];
     const long total = L * 18;
