@@ -184,7 +184,9 @@ BENCHMARK(BM_AppendSample)
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(100);
 
-void BM_ProbeSample(benchmark::State& state) {
+// Times LayerProbe::sample of a 4x4x100 slab in an L-layer bar (L = the benchmark's
+// argument), with `comm` deciding which layers this process sums.
+void time_probe_sample(benchmark::State& state, granwave::Communicator& comm) {
   const int L = static_cast<int>(state.range(0));
   granwave::FccBarSpec spec;
   spec.layers = 100;
@@ -192,13 +194,17 @@ void BM_ProbeSample(benchmark::State& state) {
   granwave::ContactRecord record;
   record.resize(slab.particles.n_local());
   granwave::LayerProbe probe(L, slab.box.length(0) * slab.box.length(1) * slab.layer_spacing);
-  SerialCommunicator comm;
   for (auto _ : state) {
     const granwave::Sample& s = probe.sample(slab.particles, record, 0, comm);
     benchmark::DoNotOptimize(s.layers.data());
   }
   state.counters["layers"] = L;
   state.counters["particles"] = static_cast<double>(slab.particles.n_local());
+}
+
+void BM_ProbeSample(benchmark::State& state) {
+  SerialCommunicator comm;
+  time_probe_sample(state, comm);
 }
 BENCHMARK(BM_ProbeSample)
     ->Arg(100)
@@ -251,20 +257,8 @@ class OneSlabCommunicator final : public granwave::Communicator {
 // ProbeSample's slab with home-rank layer sums: the local part of a sample for one rank of
 // an L-layer bar now that each rank sums and averages only its own 100 layers.
 void BM_ProbeSampleHomeLayers(benchmark::State& state) {
-  const int L = static_cast<int>(state.range(0));
-  granwave::FccBarSpec spec;
-  spec.layers = 100;
-  granwave::Packing slab = granwave::build_fcc_bar(spec);
-  granwave::ContactRecord record;
-  record.resize(slab.particles.n_local());
-  granwave::LayerProbe probe(L, slab.box.length(0) * slab.box.length(1) * slab.layer_spacing);
-  OneSlabCommunicator comm(spec.layers);
-  for (auto _ : state) {
-    const granwave::Sample& s = probe.sample(slab.particles, record, 0, comm);
-    benchmark::DoNotOptimize(s.layers.data());
-  }
-  state.counters["layers"] = L;
-  state.counters["particles"] = static_cast<double>(slab.particles.n_local());
+  OneSlabCommunicator comm(100);  // the slab's own 100 layers
+  time_probe_sample(state, comm);
 }
 BENCHMARK(BM_ProbeSampleHomeLayers)
     ->Arg(200)
