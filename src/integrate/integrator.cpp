@@ -1,5 +1,9 @@
 #include "granwave/integrate/integrator.hpp"
 
+#include <utility>
+#include <variant>
+#include <vector>
+
 namespace granwave {
 
 void kick(ParticleStore& p, double half_dt) {
@@ -62,11 +66,39 @@ ForcePassStats Integrator::forces(ParticleStore& particles, ContactList& contact
   return compute_forces(law_, damping_, dt_, particles, contacts, plan_, results_, record);
 }
 
+namespace {
+
+// The history values [first, end) of the law's tangential part.
+std::pair<std::size_t, std::size_t> tangential_history(const AnyContactLaw& law) {
+  return std::visit(
+      [](const auto& l) {
+        using Law = std::decay_t<decltype(l)>;
+        return std::pair<std::size_t, std::size_t>(Law::tangential_offset, Law::history_size);
+      },
+      law);
+}
+
+}  // namespace
+
 void Integrator::initialize(ParticleStore& particles, ContactList& contacts,
                             ContactRecord* record) {
   if (contacts.history_size() != history_size(law_)) contacts = ContactList(history_size(law_));
   refresh_neighbors(particles, contacts, true);
-  forces(particles, contacts, record);
+  // The forces at t = 0 are evaluated, not integrated (physics.md 2): no time has passed,
+  // so no tangential spring may move, not even a sliding one shortened to its limit. A
+  // spring advanced here by v_t(0) dt would lead the motion by one step for the rest of
+  // the run, a first-order error in dt. LAMMPS's setup pass does the same. The normal
+  // part's history (Luding's maximum overlap) is a state, not an integral, and keeps the
+  // t = 0 overlap.
+  const auto [first, end] = tangential_history(law_);
+  const std::size_t items = plan_.items();
+  const std::vector<double> springs(results_.history.begin() + first * items,
+                                    results_.history.begin() + end * items);
+  compute_forces(law_, damping_, 0.0, particles, contacts, plan_, results_, record);
+  for (std::size_t k = first; k < end; ++k)
+    for (std::size_t w = 0; w < items; ++w)
+      results_.history[k * items + w] =
+          results_.touching[w] != 0 ? springs[(k - first) * items + w] : 0.0;
   sync_history(contacts);  // the list's contact state is that of t = 0
   state_changes_ = 0;
 }

@@ -40,7 +40,8 @@ class Integrator {
   void set_dt(double dt) { dt_ = dt; }
   const BackgroundDamping& damping() const { return damping_; }
 
-  // Builds halo and neighbour list and computes the forces at the current state.
+  // Builds halo and neighbour list and computes the forces at the current state, without
+  // advancing any tangential spring (the t = 0 rule of physics.md 2).
   void initialize(ParticleStore& particles, ContactList& contacts, ContactRecord* record);
   // Continues from a restored state (positions, velocities, forces and contact history
   // of a checkpoint): rebuilds halo and neighbour list but, unlike initialize(), does not

@@ -1,0 +1,86 @@
+// The t = 0 rule (physics.md 2): the force evaluation before the first step advances no
+// tangential spring; the first step advances it by v_t dt once.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "granwave/integrate/integrator.hpp"
+
+namespace granwave {
+namespace {
+
+// A light touch: the normal force, which pushes the spheres apart and turns with the
+// normal as the upper one moves, stays a few 1e-7 of the tangential one.
+constexpr double kRadius = 1e-3, kOverlap = 1e-10, kKn = 1e5, kKt = 2e4, kDt = 2e-7;
+constexpr double kSpeed = 0.01;
+
+// Two free spheres touching along z in a large box; the upper one slides along x.
+ParticleStore sliding_pair() {
+  ParticleStore p;
+  ParticleSpec lower;
+  lower.id = 0;
+  lower.radius = kRadius;
+  lower.density = 2000;
+  ParticleSpec upper = lower;
+  upper.id = 1;
+  upper.layer = 1;
+  upper.position = {0.0, 0.0, 2 * kRadius - kOverlap};
+  upper.velocity = {kSpeed, 0.0, 0.0};
+  p.add_local(lower);
+  p.add_local(upper);
+  return p;
+}
+
+Box big_box() { return Box{{-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}, {false, false, false}}; }
+
+LinearFrictional sticking_law() { return {{kKn, 0.0}, {kKt, 0.0, 1e3, 1e3}}; }
+
+// The spring of the pair as seen from its first list entry.
+double spring_x(const ContactList& contacts) { return contacts.history[0]; }
+
+TEST(InitialSprings, TimeZeroLeavesNewSpringsAtZero) {
+  ParticleStore p = sliding_pair();
+  SerialCommunicator comm;
+  Integrator integrator(sticking_law(), {}, kDt, big_box(), 1e-4, comm);
+  ContactList contacts;
+  integrator.initialize(p, contacts, nullptr);
+  ASSERT_EQ(contacts.count_touching(), 2u);
+  for (double h : contacts.history) EXPECT_EQ(h, 0.0);
+  EXPECT_EQ(p.f[0][0], 0.0);  // no tangential force before anything moved
+  EXPECT_EQ(p.f[0][1], 0.0);
+}
+
+TEST(InitialSprings, FirstStepAdvancesTheSpringOnce) {
+  ParticleStore p = sliding_pair();
+  SerialCommunicator comm;
+  Integrator integrator(sticking_law(), {}, kDt, big_box(), 1e-4, comm);
+  ContactList contacts;
+  integrator.initialize(p, contacts, nullptr);
+  integrator.step(p, contacts, nullptr);
+  integrator.sync_history(contacts);
+  // Nothing pushed the pair along x before the step, so |v_t| = kSpeed throughout it.
+  EXPECT_NEAR(std::abs(spring_x(contacts)), kSpeed * kDt, 1e-6 * kSpeed * kDt);
+  // The upper sphere is held back by k_t v dt, not by twice that.
+  EXPECT_NEAR(p.f[0][1], -kKt * kSpeed * kDt, 1e-6 * kKt * kSpeed * kDt);
+}
+
+TEST(InitialSprings, StoredSpringsAreKeptAtTimeZero) {
+  ParticleStore p = sliding_pair();
+  SerialCommunicator comm;
+  Integrator first(sticking_law(), {}, kDt, big_box(), 1e-4, comm);
+  ContactList contacts;
+  first.initialize(p, contacts, nullptr);
+  for (int s = 0; s < 5; ++s) first.step(p, contacts, nullptr);
+  first.sync_history(contacts);
+  const std::vector<double> stored = contacts.history;
+  ASSERT_NE(spring_x(contacts), 0.0);
+  // As a run from a packing file starts: a new integrator on the saved state.
+  Integrator second(sticking_law(), {}, kDt, big_box(), 1e-4, comm);
+  second.initialize(p, contacts, nullptr);
+  EXPECT_EQ(contacts.history, stored);
+  // The force at t = 0 is the stored spring's, -k_t xi on lo.
+  EXPECT_NEAR(p.f[0][0], -kKt * spring_x(contacts), 1e-6 * kKt * std::abs(spring_x(contacts)));
+}
+
+}  // namespace
+}  // namespace granwave
