@@ -49,8 +49,9 @@ int main(int argc, char** argv) {
   }
   const granwave::Input input = granwave::load_input(argv[1], overrides);
   const granwave::Packing packing = granwave::build_packing(input);
-  const granwave::FrozenNetwork net = granwave::freeze_network(
-      packing, {input.contact.kn, input.contact.kt, input.eigen.rotations});
+  const granwave::FrozenNetwork net =
+      granwave::freeze_network(packing, {input.contact.kn, input.contact.kt, input.eigen.rotations,
+                                         granwave::lever_arm_named(input.contact.lever_arm)});
   std::printf("n_dofs %lld\n", static_cast<long long>(net.n_dofs()));
 
   granwave::PetscSession session;

@@ -32,7 +32,7 @@ granwave_layer(parallel_io DEPS granwave_parallel granwave_io)
 granwave_layer(analysis DEPS granwave_core PkgConfig::FFTW LAPACK::LAPACK)
 granwave_layer(lattice DEPS granwave_core LAPACK::LAPACK)
 # The only PETSc/SLEPc user.
-granwave_layer(eigen DEPS granwave_packing granwave_neighbor granwave_config granwave_io
+granwave_layer(eigen DEPS granwave_packing granwave_neighbor granwave_contact granwave_config granwave_io
                PkgConfig::SLEPC PkgConfig::PETSC MPI::MPI_CXX LAPACK::LAPACK)
 granwave_layer(run DEPS granwave_parallel granwave_parallel_io granwave_integrate granwave_sources granwave_probes granwave_packing
                granwave_config granwave_io granwave_analysis granwave_lattice granwave_eigen)

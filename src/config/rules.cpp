@@ -96,6 +96,7 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("contact.gamma_t", c.gamma_t >= 0, "must be >= 0");
   r.require("contact.mu_d", c.mu_d >= 0, "must be >= 0");
   r.require("contact.mu_s", c.mu_s >= c.mu_d, "must be >= contact.mu_d (" + num(c.mu_d) + ")");
+  r.one_of("contact.lever_arm", c.lever_arm, {"contact_point", "radius"});
   if (c.normal == "luding") {
     const std::string luding = " for contact.normal = \"luding\"";
     r.require("contact.k1", c.k1 > 0, "must be > 0" + luding);

@@ -158,6 +158,7 @@ std::vector<Field> fields_of(Input& in) {
       {"contact.k2", &c.k2},
       {"contact.kc", &c.kc},
       {"contact.phi_f", &c.phi_f},
+      {"contact.lever_arm", &c.lever_arm},
       {"background.gamma_b", &in.background.gamma_b},
       {"background.gamma_br", &in.background.gamma_br},
       {"relax.enabled", &in.relax.enabled},

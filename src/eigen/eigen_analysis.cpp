@@ -20,7 +20,8 @@ SpringModel spring_model(const Input& input) {
   if (input.eigen.rotations && input.contact.kt <= 0.0)
     throw input.error("eigen.rotations",
                       "rotations couple to translations only through contact.kt > 0");
-  return {input.contact.kn, input.contact.kt, input.eigen.rotations};
+  return {input.contact.kn, input.contact.kt, input.eigen.rotations,
+          lever_arm_named(input.contact.lever_arm)};
 }
 
 // Dispersion amplitudes and eigenvectors of every mode, accumulated on rank 0.

@@ -117,9 +117,9 @@ BlockRows stiffness_rows(const FrozenNetwork& net, std::int64_t first_block,
       const Vec3 d = separation(net, i, k);
       const double distance = norm(d);
       const double overlap = p.radius[i] + p.radius[j] - distance;
-      const ContactBlocks c =
-          contact_blocks(net.model, (1.0 / distance) * d, p.radius[i] - 0.5 * overlap,
-                         p.radius[j] - 0.5 * overlap);
+      const double arm_cut = lever_overlap_share(net.model.lever_arm) * overlap;
+      const ContactBlocks c = contact_blocks(net.model, (1.0 / distance) * d, p.radius[i] - arm_cut,
+                                             p.radius[j] - arm_cut);
       std::vector<double>& self = row[b];
       for (std::size_t e = 0; e < block_entries; ++e) self[e] += c.self[e];
       const std::int64_t column = net.particle_block[j];

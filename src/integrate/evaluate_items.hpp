@@ -113,8 +113,9 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
       nx[w] = c.normal[0];
       ny[w] = c.normal[1];
       nz[w] = c.normal[2];
-      lever_lo[w] = -c.lever_self;
-      lever_hi[w] = -c.lever_other;
+      // The stress takes the arm to the contact point whatever the torque's lever arm.
+      lever_lo[w] = -(c.touching ? radius_lo[w] - 0.5 * c.overlap : 0.0);
+      lever_hi[w] = -(c.touching ? radius_hi[w] - 0.5 * c.overlap : 0.0);
     }
     return changed;
   };

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "granwave/contact/parts.hpp"
+
 namespace granwave {
 
 double lattice_contact_distance(const Input& in) {
@@ -32,7 +34,8 @@ BlochParameters lattice_parameters(const Input& in, bool preload) {
   p.kt = in.contact.kt;
   p.mass = in.particles.density * 4.0 / 3.0 * M_PI * a * a * a;
   p.inertia = 0.4 * p.mass * a * a;  // as the engine's particles
-  p.lever = a - 0.5 * delta;         // the corrected radius of the contact law
+  // The contact law's lever arm (a - delta/2, or a with contact.lever_arm = "radius").
+  p.lever = a - lever_overlap_share(lever_arm_named(in.contact.lever_arm)) * delta;
   return p;
 }
 

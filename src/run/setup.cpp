@@ -13,19 +13,20 @@ namespace granwave {
 AnyContactLaw make_contact_law(const ContactInput& c) {
   const CoulombSpring spring{c.kt, c.gamma_t, c.mu_s, c.mu_d};
   const bool frictional = c.kt > 0.0;
+  const double lever = lever_overlap_share(lever_arm_named(c.lever_arm));
   if (c.normal == "hertz") {
     const HertzNormal normal{c.kh, c.gamma_n};
-    if (frictional) return HertzFrictional{normal, spring};
-    return HertzFrictionless{normal, {}};
+    if (frictional) return HertzFrictional{normal, spring, lever};
+    return HertzFrictionless{normal, {}, lever};
   }
   if (c.normal == "luding") {
     const LudingNormal normal{c.k1, c.k2, c.kc, c.phi_f, c.gamma_n};
-    if (frictional) return LudingFrictional{normal, spring};
-    return LudingFrictionless{normal, {}};
+    if (frictional) return LudingFrictional{normal, spring, lever};
+    return LudingFrictionless{normal, {}, lever};
   }
   const LinearNormal normal{c.kn, c.gamma_n};
-  if (frictional) return LinearFrictional{normal, spring};
-  return LinearFrictionless{normal, {}};
+  if (frictional) return LinearFrictional{normal, spring, lever};
+  return LinearFrictionless{normal, {}, lever};
 }
 
 double stiffest_normal_stiffness(const ContactInput& c, double typical_overlap) {

@@ -60,6 +60,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "must be > contact.k1"},
         RangeCase{"[contact]\nphi_f = 1.0\nnormal = \"luding\"\nk1 = 1.0\nk2 = 2.0\n",
                   "contact.phi_f", "must lie in (0, 1)"},
+        RangeCase{"[contact]\nlever_arm = \"centre\"\n", "contact.lever_arm",
+                  "must be one of \"contact_point\", \"radius\""},
         RangeCase{"[background]\ngamma_br = -1\n", "background.gamma_br", "must be >= 0"},
         RangeCase{"[relax]\nekin_epot_ratio = 0\n", "relax.ekin_epot_ratio", "must be > 0"},
         RangeCase{"[source]\nlayer = 200\n", "source.layer", "must lie in [0, 199]"},

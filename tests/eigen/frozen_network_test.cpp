@@ -71,6 +71,19 @@ TEST(FrozenNetwork, RotatingPairHasClosedFormSpectrum) {
   expect_same_spectrum(lambda, expected, 1e-10, 2.0 * kKn / m);
 }
 
+TEST(FrozenNetwork, RadiusLeverArmSetsTheRotationalStiffness) {
+  // As above with the arm a (contact.lever_arm = "radius"), as the force pass then uses.
+  const double kt = 0.4 * kKn;
+  const FrozenNetwork net = freeze_network(sphere_pair(), {kKn, kt, true, LeverArm::radius});
+  const std::vector<double> lambda = dense_eigenvalues(dense_stiffness(net), mass_diagonal(net));
+  const double m = particle_mass(), inertia = 0.4 * m * kRadius * kRadius;
+  const double shear = 2.0 * kt * (1.0 / m + kRadius * kRadius / inertia);
+  std::vector<double> expected(9, 0.0);
+  expected.insert(expected.end(), {2.0 * kKn / m, shear, shear});
+  std::sort(expected.begin(), expected.end());
+  expect_same_spectrum(lambda, expected, 1e-10, 2.0 * kKn / m);
+}
+
 TEST(FrozenNetwork, FixedParticlesAreRemovedAndFreeOnesOrderedByLayer) {
   const FrozenNetwork net = freeze_network(fixed_chain(7), {kKn, 0.0, false});
   EXPECT_EQ(net.n_blocks(), 5);

@@ -61,6 +61,8 @@ struct ContactInput {
   double mu_s = 0.5;
   double mu_d = 0.5;
   double k1 = 0.0, k2 = 0.0, kc = 0.0, phi_f = 0.0;  // luding
+  // Lever arm of the spin velocity and the torque: "contact_point" (a - delta/2) | "radius"
+  std::string lever_arm = "contact_point";
 };
 
 struct BackgroundInput {

@@ -23,7 +23,7 @@ struct PairOutput {
   double normal[3] = {0, 0, 0};                // unit, from other to self
   double force[3] = {0, 0, 0};                 // on self; the other gets the opposite
   double tangential[3] = {0, 0, 0};            // tangential part of force
-  double lever_self = 0.0, lever_other = 0.0;  // corrected radii a' = a - delta/2
+  double lever_self = 0.0, lever_other = 0.0;  // torque arms (a - delta/2 or a: LeverArm)
   double overlap = 0.0;
   double energy = 0.0;
   double stiffness = 0.0;
@@ -66,8 +66,8 @@ template <class Law>
   const double delta = reach - dist;
   double n[3];
   for (int k = 0; k < 3; ++k) n[k] = in.d[k] * inv_dist;
-  const double lever_self = in.radius_self - 0.5 * delta;
-  const double lever_other = in.radius_other - 0.5 * delta;
+  const double lever_self = in.radius_self - law.lever_share * delta;
+  const double lever_other = in.radius_other - law.lever_share * delta;
 
   // Surface relative velocity v_ij = v_self - v_other + n x (a'_self w_self + a'_other w_other);
   // spins do not change its normal part, so frictionless laws skip them.

@@ -5,6 +5,7 @@
 // zeroes when the contact opens.
 #include <concepts>
 #include <cstddef>
+#include <string_view>
 
 namespace granwave {
 
@@ -50,12 +51,29 @@ concept TangentialPart = requires(const P part, const double* n, const double* v
   { part.force(n, vt, 1.0, 1.0, history) } -> std::same_as<TangentialResult>;
 };
 
+// Where the contact's lever arm ends: at the contact point, a' = a - delta/2 (the thesis's
+// choice, physics.md 2), or at the full radius a, as LAMMPS and LIGGGHTS do. It sets both
+// the spin part of the surface velocity and the torque; the recorded stress always uses
+// the contact point.
+enum class LeverArm { contact_point, radius };
+
+// The share of the overlap taken off the radius: a' = a - share * delta. A number rather
+// than a branch, so that the pair loop stays one vectorised body for either choice.
+constexpr double lever_overlap_share(LeverArm arm) { return arm == LeverArm::radius ? 0.0 : 0.5; }
+
+// The input's name for it (contact.lever_arm); anything but "radius" is the contact point,
+// the names having been checked when the input was read.
+constexpr LeverArm lever_arm_named(std::string_view name) {
+  return name == "radius" ? LeverArm::radius : LeverArm::contact_point;
+}
+
 template <NormalPart Normal, TangentialPart Tangential>
 struct ContactLaw {
   using NormalType = Normal;
   using TangentialType = Tangential;
   Normal normal;
   Tangential tangential;
+  double lever_share = lever_overlap_share(LeverArm::contact_point);
   static constexpr int history_size = Normal::history_size + Tangential::history_size;
   static constexpr int tangential_offset = Normal::history_size;
 };

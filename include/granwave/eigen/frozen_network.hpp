@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "granwave/contact/parts.hpp"
 #include "granwave/core/contact_list.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 
@@ -17,6 +18,7 @@ struct SpringModel {
   double kn = 0.0;
   double kt = 0.0;         // tangential spring; 0 = central springs only
   bool rotations = false;  // 6 DOFs per particle (translations, then rotations)
+  LeverArm lever_arm = LeverArm::contact_point;  // as the contact law's (contact.lever_arm)
   int block_size() const { return rotations ? 6 : 3; }
 };
 
@@ -42,8 +44,8 @@ struct FrozenNetwork {
 FrozenNetwork freeze_network(const Packing& packing, const SpringModel& model);
 
 // bs x bs blocks of the stiffness of one contact seen from particle i (normal n from the
-// partner j to i, lever arms arm_i = a_i - delta/2, arm_j): the diagonal block K_ii and the
-// coupling block K_ij, row-major.
+// partner j to i, lever arms arm_i = a_i - delta/2 or a_i (SpringModel::lever_arm), arm_j): the
+// diagonal block K_ii and the coupling block K_ij, row-major.
 struct ContactBlocks {
   std::vector<double> self, partner;
 };
