@@ -383,8 +383,9 @@ int main(int argc, char** argv) {
     // The whole per-sample path of run() without the file: sample, keep it in the buffer,
     // and move a full buffer to rank 0 (Gatherv), per sample.
     const int layer_fields = static_cast<int>(layer_field_names().size());
-    const int home_layers = inner->home_layers(sim.packing().n_layers).count();
-    SampleBuffer buffer(SampleBuffer::default_capacity(home_layers, layer_fields), layer_fields,
+    const int buffer_capacity =
+        SampleBuffer::shared_capacity(*inner, sim.packing().n_layers, layer_fields);
+    SampleBuffer buffer(buffer_capacity, layer_fields,
                         static_cast<int>(global_field_names().size()));
     const double t_sample_buffered = per_call(a, [&] {
       buffer.add(sim.time(), sim.sample());
@@ -406,7 +407,6 @@ int main(int argc, char** argv) {
       output.write_samples(buffer, true);
       output.finish([](RunFileWriter&) {});
     }
-    const int buffer_capacity = SampleBuffer::default_capacity(home_layers, layer_fields);
     const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
     NeighborList list(skin);
     ContactList nl_contacts = sim.contacts();

@@ -1,15 +1,28 @@
 #include "granwave/run/sample_buffer.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <span>
 #include <stdexcept>
 
 namespace granwave {
 
-int SampleBuffer::default_capacity(int home_layers, int layer_fields) {
+long SampleBuffer::batch_bytes() {
+  if (const char* text = std::getenv("GRANWAVE_SAMPLE_BATCH_BYTES")) {
+    char* end = nullptr;
+    const long bytes = std::strtol(text, &end, 10);
+    if (end != text && *end == '\0' && bytes >= 1) return bytes;
+  }
+  return 4L << 20;
+}
+
+int SampleBuffer::shared_capacity(Communicator& communicator, int n_layers, int layer_fields) {
+  const int home_layers = communicator.home_layers(n_layers).count();
   const long per_sample =
       static_cast<long>(std::max(home_layers, 1)) * std::max(layer_fields, 1) * 8;
-  return static_cast<int>(std::clamp<long>((4L << 20) / per_sample, 1, 1024));
+  const int own = static_cast<int>(std::clamp<long>(batch_bytes() / per_sample, 1, 1024));
+  // The smallest over ranks, so that the environment too may differ between ranks.
+  return static_cast<int>(-communicator.max_all(-static_cast<double>(own)));
 }
 
 SampleBuffer::SampleBuffer(int capacity, int layer_fields, int global_fields)

@@ -178,13 +178,13 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   }
   const int snapshot_every = input_.output.snapshot_every;
   const int checkpoint_every = input_.output.checkpoint_every;
-  // Samples reach the file in batches; rank 0's clock says when a batch is due (at least
-  // once a second, so that a crash loses little), through the sample's reduction, so that
-  // every rank writes at the same sample.
-  SampleBuffer buffer(
-      SampleBuffer::default_capacity(communicator_.home_layers(packing_.n_layers).count(),
-                                     int(layer_field_names().size())),
-      int(layer_field_names().size()), int(global_field_names().size()));
+  // Samples reach the file in batches, written collectively, so every rank must write at
+  // the same sample: the buffer holds the same number of samples on every rank, and rank
+  // 0's clock says when a batch is due earlier (at least once a second, so that a crash
+  // loses little) through the sample's reduction.
+  SampleBuffer buffer(SampleBuffer::shared_capacity(communicator_, packing_.n_layers,
+                                                    int(layer_field_names().size())),
+                      int(layer_field_names().size()), int(global_field_names().size()));
   auto last_flush = std::chrono::steady_clock::now();
   auto write_samples = [&](bool to_disk) {
     output.write_samples(buffer, to_disk);

@@ -16,12 +16,19 @@ namespace granwave {
 
 class SampleBuffer {
  public:
-  // Samples per batch for a rank holding `home_layers` layers: as many as fit in 4 MiB
-  // (at most 1024). Each batch costs a collective set_extent and H5Dwrite per dataset, with
-  // a large fixed part (measured about 0.7 ms per dataset on 2 ranks of a loaded 2-core
-  // machine), so batches are made large; rank 0's once-a-second write still bounds what a
-  // crash loses.
-  static int default_capacity(int home_layers, int layer_fields);
+  // Samples per batch, the same on every rank (collective: the smallest of the ranks'
+  // values). A rank's value is as many samples of its home layers as fit in
+  // batch_bytes() (at most 1024); the smallest is that of the rank with the most layers.
+  // Every rank must write at the same samples (the writes are collective), so a capacity
+  // that followed each rank's own layer count would fill at different samples on ranks
+  // holding different numbers of layers, and the job would hang in the first write.
+  // Each batch costs a collective set_extent and H5Dwrite per dataset, with a large fixed
+  // part (measured about 0.7 ms per dataset on 2 ranks of a loaded 2-core machine), so
+  // batches are made large; rank 0's once-a-second write still bounds what a crash loses.
+  static int shared_capacity(Communicator& communicator, int n_layers, int layer_fields);
+  // 4 MiB, or GRANWAVE_SAMPLE_BATCH_BYTES (bytes, >= 1) when set: tests shrink batches
+  // with it so that short runs fill and write many of them.
+  static long batch_bytes();
 
   SampleBuffer(int capacity, int layer_fields, int global_fields);
   int size() const { return static_cast<int>(time_.size()); }
