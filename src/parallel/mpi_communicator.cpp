@@ -4,6 +4,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "granwave/domain/debug_jitter.hpp"
 #include "mpi_exchange.hpp"
 
 namespace granwave {
@@ -21,6 +22,7 @@ MpiCommunicator::~MpiCommunicator() {
 
 std::unique_ptr<Communicator> MpiCommunicator::split(int color) {
   MPI_Comm group = MPI_COMM_NULL;
+  debug_jitter();
   MPI_Comm_split(comm_, color, rank_, &group);
   int size = 1;
   MPI_Comm_size(group, &size);
@@ -66,11 +68,13 @@ void MpiCommunicator::distribute(ParticleStore& particles, ContactList* contacts
 
 double MpiCommunicator::max_all(double value) {
   double out = value;
+  debug_jitter();
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
   return out;
 }
 
 void MpiCommunicator::sum_all(std::span<std::int64_t> values) {
+  debug_jitter();
   MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T, MPI_SUM,
                 comm_);
 }
@@ -79,12 +83,14 @@ template <class T>
 static std::vector<T> gather_impl(MPI_Comm comm, int rank, int size, std::span<const T> values) {
   int n = static_cast<int>(values.size());
   std::vector<int> counts(size), displs(size);
+  debug_jitter();
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
   std::vector<T> out;
   if (rank == 0) {
     std::exclusive_scan(counts.begin(), counts.end(), displs.begin(), 0);
     out.resize(displs.back() + counts.back());
   }
+  debug_jitter();
   MPI_Gatherv(values.data(), n, mpi_detail::datatype<T>(), out.data(), counts.data(), displs.data(),
               mpi_detail::datatype<T>(), 0, comm);
   return out;

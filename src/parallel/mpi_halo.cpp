@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "granwave/domain/debug_jitter.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
 #include "mpi_exchange.hpp"
 
@@ -139,6 +140,7 @@ void MpiCommunicator::update_halo(ParticleStore& p) {
   constexpr int kValues = 9;
   std::vector<MPI_Request> requests;
   std::vector<std::vector<double>> outgoing(size_);
+  debug_jitter();
   for (int q = 0; q < size_; ++q) {
     if (halo_send_[q].empty()) continue;
     auto& buffer = outgoing[q];
@@ -159,6 +161,7 @@ void MpiCommunicator::update_halo(ParticleStore& p) {
               comm_, &requests.back());
     offset += halo_receive_[q];
   }
+  debug_jitter();
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
   const std::size_t first_ghost = p.n_local();
   for (std::size_t g = 0; g < p.n_ghost(); ++g) {

@@ -8,6 +8,7 @@
 #include <bit>
 #include <numeric>
 
+#include "granwave/domain/debug_jitter.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
 #include "mpi_exchange.hpp"
 
@@ -37,6 +38,7 @@ void MpiCommunicator::exchange_with_neighbours() {
   long long send_up = static_cast<long long>(b.to_up.size()),
             send_down = static_cast<long long>(b.to_down.size()), from_down = 0, from_up = 0;
   MPI_Request requests[4];
+  debug_jitter();
   MPI_Irecv(&from_down, 1, MPI_LONG_LONG, down, kTagUp, comm_, &requests[0]);
   MPI_Irecv(&from_up, 1, MPI_LONG_LONG, up, kTagDown, comm_, &requests[1]);
   MPI_Isend(&send_up, 1, MPI_LONG_LONG, up, kTagUp, comm_, &requests[2]);
@@ -45,6 +47,7 @@ void MpiCommunicator::exchange_with_neighbours() {
   b.from_down.resize(static_cast<std::size_t>(from_down));
   b.from_up.resize(static_cast<std::size_t>(from_up));
   int n = 0;
+  debug_jitter();
   if (from_down > 0)
     MPI_Irecv(b.from_down.data(), static_cast<int>(from_down), MPI_DOUBLE, down, kTagUp, comm_,
               &requests[n++]);
@@ -161,6 +164,7 @@ std::vector<double> MpiCommunicator::layer_sums(std::span<const double> rows, in
     displs[q] = s.first_layer * width;
   }
   std::vector<double> all(static_cast<std::size_t>(n_layers) * width);
+  debug_jitter();
   MPI_Allgatherv(own.data(), static_cast<int>(own.size()), MPI_DOUBLE, all.data(), counts.data(),
                  displs.data(), MPI_DOUBLE, comm_);
   return all;
@@ -179,6 +183,7 @@ void MpiCommunicator::gather_layers_to_root(std::span<const double> block, int r
   }
   std::exclusive_scan(b.counts.begin(), b.counts.end(), b.displs.begin(), 0);
   if (rank_ == 0) b.gathered.resize(static_cast<std::size_t>(n_layers) * rows);
+  debug_jitter();
   MPI_Gatherv(block.data(), static_cast<int>(block.size()), MPI_DOUBLE, b.gathered.data(),
               b.counts.data(), b.displs.data(), MPI_DOUBLE, 0, comm_);
   if (rank_ != 0) {

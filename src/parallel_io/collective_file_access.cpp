@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "granwave/domain/debug_jitter.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
 
 namespace granwave {
@@ -12,6 +13,7 @@ namespace granwave {
 std::unique_ptr<SharedFileAccess> collective_file_access(Communicator& communicator) {
   auto* mpi = dynamic_cast<MpiCommunicator*>(&communicator);
   if (mpi == nullptr || mpi->size() < 2) return nullptr;
+  debug_jitter();  // the files opened with this access are opened collectively
   const hid_t file_access = H5Pcreate(H5P_FILE_ACCESS);
   const hid_t transfer = H5Pcreate(H5P_DATASET_XFER);
   // Owned from here on, so that a failure below closes them.

@@ -2,6 +2,7 @@
 
 #include <span>
 
+#include "granwave/domain/debug_jitter.hpp"
 #include "granwave/parallel_io/collective_file_access.hpp"
 
 namespace granwave {
@@ -56,12 +57,14 @@ void RunOutput::reopen(std::int64_t samples, std::int64_t snapshots, const RunFi
 void RunOutput::open_series() {
   barrier(comm_);
   const LayerRange home = comm_.home_layers(n_layers_);
+  debug_jitter();  // opening the shared file is collective
   series_ = std::make_unique<SignalSeriesWriter>(path_, samples_, home.first, home.count(),
                                                  shared_.get());
 }
 
 void RunOutput::close_series() {
   if (!series_) return;
+  debug_jitter();
   series_->close();
   series_.reset();
   barrier(comm_);
@@ -80,7 +83,10 @@ void RunOutput::write_samples(SampleBuffer& buffer, bool to_disk) {
   const int count = buffer.size();
   if (count == 0) return;
   if (series_) {
+    // Collective writes (and flush): every rank must come here at the same samples.
+    debug_jitter();
     series_->append(count, buffer.times(), buffer.layers(), buffer.globals());
+    debug_jitter();
     if (to_disk) series_->flush();
     buffer.clear();
   } else {

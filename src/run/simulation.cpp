@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "granwave/domain/debug_jitter.hpp"
 #include "granwave/run/packing_state.hpp"
 #include "granwave/run/run_output.hpp"
 #include "granwave/run/sample_buffer.hpp"
@@ -86,6 +87,7 @@ const Sample& Simulation::sample_on_root() {
 }
 
 void Simulation::step(bool record) {
+  debug_jitter();
   integrator_.step(packing_.particles, contacts_, record ? &record_ : nullptr);
 }
 
