@@ -221,6 +221,7 @@ class OneSlabCommunicator final : public granwave::Communicator {
   int rank() const override { return 0; }
   int size() const override { return 1; }
   void abort(int) override {}
+  int count_failed_ranks(bool failed, double) override { return failed ? 1 : 0; }
   void distribute(granwave::ParticleStore&, granwave::ContactList*, const granwave::Box&,
                   const std::vector<double>&, double) override {}
   void migrate_and_rebuild_halo(granwave::ParticleStore&, granwave::ContactList&) override {}

@@ -69,6 +69,7 @@ class TimingCommunicator final : public Communicator {
   int rank() const override { return inner_.rank(); }
   int size() const override { return inner_.size(); }
   void abort(int s) override { inner_.abort(s); }
+  int count_failed_ranks(bool f, double w) override { return inner_.count_failed_ranks(f, w); }
   void distribute(ParticleStore& p, ContactList* c, const Box& b, const std::vector<double>& z,
                   double h) override {
     inner_.distribute(p, c, b, z, h);

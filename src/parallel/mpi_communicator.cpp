@@ -1,8 +1,10 @@
 #include "granwave/parallel/mpi_communicator.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 #include "granwave/domain/debug_jitter.hpp"
 #include "mpi_exchange.hpp"
@@ -14,10 +16,30 @@ using mpi_detail::all_to_all;
 MpiCommunicator::MpiCommunicator(MPI_Comm comm, bool owned) : comm_(comm), owned_(owned) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
+  MPI_Comm_dup(comm_, &failure_comm_);
 }
 
 MpiCommunicator::~MpiCommunicator() {
+  MPI_Comm_free(&failure_comm_);
   if (owned_) MPI_Comm_free(&comm_);
+}
+
+int MpiCommunicator::count_failed_ranks(bool failed, double wait_seconds) {
+  // A reduction that may give up: the ranks that failed alike and those that finished all
+  // come here; a rank waiting in a collective on comm_ never does, and then only an abort
+  // ends the job.
+  int mine = failed ? 1 : 0, count = 0;
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Iallreduce(&mine, &count, 1, MPI_INT, MPI_SUM, failure_comm_, &request);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_seconds);
+  for (;;) {
+    int done = 0;
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return count;
+    if (wait_seconds >= 0.0 && std::chrono::steady_clock::now() >= deadline) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 std::unique_ptr<Communicator> MpiCommunicator::split(int color) {

@@ -28,6 +28,36 @@ std::string main_help(std::span<const Subcommand> subcommands) {
   return help;
 }
 
+// How long a rank that met a bad input waits for the others to end too: they read the
+// same input at about the same time, so a rank that is not there by then never comes.
+constexpr double kFailureAgreementSeconds = 10.0;
+
+// Ends every rank of the job with `status` after this rank's message (with its rank, as
+// the others may have said nothing); returns only on a single process.
+void end_job(Communicator& communicator, int status, const char* what, const char* message) {
+  std::fprintf(stderr, "granwave: %s (rank %d): %s\n", what, communicator.rank(), message);
+  std::fflush(stderr);
+  communicator.abort(status);
+}
+
+int dispatch(int argc, char** argv, Communicator& communicator,
+             std::span<const Subcommand> subcommands) {
+  const bool talk = communicator.rank() == 0;
+  if (argc < 2) throw UsageError{"missing SUBCOMMAND"};
+  const std::string sub = argv[1];
+  if (sub == "--help" || sub == "-h" || sub == "help") {
+    if (talk) std::fputs(main_help(subcommands).c_str(), stdout);
+    return kExitOk;
+  }
+  if (sub == "--version") {
+    if (talk) std::printf("granwave %s\n", GRANWAVE_VERSION);
+    return kExitOk;
+  }
+  for (const Subcommand& s : subcommands)
+    if (sub == s.name) return s.main(argc, argv, communicator);
+  throw UsageError{"unknown subcommand '" + sub + "'"};
+}
+
 }  // namespace
 
 int parse_positive_int(const std::string& option, const std::string& text) {
@@ -121,35 +151,39 @@ CommonArguments parse_common_arguments(int argc, char** argv,
 int cli_main(int argc, char** argv, Communicator& communicator,
              std::span<const Subcommand> subcommands) {
   const bool talk = communicator.rank() == 0;
+  int status = kExitOk;
+  std::string what, message;  // of a usage or input error
   try {
-    if (argc < 2) throw UsageError{"missing SUBCOMMAND"};
-    const std::string sub = argv[1];
-    if (sub == "--help" || sub == "-h" || sub == "help") {
-      if (talk) std::fputs(main_help(subcommands).c_str(), stdout);
-      return kExitOk;
-    }
-    if (sub == "--version") {
-      if (talk) std::printf("granwave %s\n", GRANWAVE_VERSION);
-      return kExitOk;
-    }
-    for (const Subcommand& s : subcommands)
-      if (sub == s.name) return s.main(argc, argv, communicator);
-    throw UsageError{"unknown subcommand '" + sub + "'"};
+    status = dispatch(argc, argv, communicator, subcommands);
   } catch (const UsageError& e) {
-    // Usage and input are read alike on every rank, so every rank ends here.
-    if (talk)
-      std::fprintf(stderr, "granwave: usage error: %s\n\n%s", e.message.c_str(),
-                   main_help(subcommands).c_str());
-    return kExitBadInput;
+    status = kExitBadInput;
+    what = "usage error";
+    message = e.message;
   } catch (const InputError& e) {
-    if (talk) std::fprintf(stderr, "granwave: input error: %s\n", e.what());
-    return kExitBadInput;
+    status = kExitBadInput;
+    what = "input error";
+    message = e.what();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "granwave: runtime failure (rank %d): %s\n", communicator.rank(),
-                 e.what());
-    communicator.abort(kExitRuntimeFailure);
+    // The other ranks may be waiting in a collective for this one: end them all.
+    end_job(communicator, kExitRuntimeFailure, "runtime failure", e.what());
     return kExitRuntimeFailure;
   }
+  // Usage and input are read alike on every rank, so a bad one normally stops every rank
+  // here and rank 0 speaks for all. Some work (analyze) is rank 0's alone, so it may meet
+  // one that the others never see: each such rank speaks for itself. A rank that does not
+  // come (it waits in a collective for one that failed) would hang the job: abort it.
+  const bool failed = !what.empty();
+  const int count =
+      communicator.count_failed_ranks(failed, failed ? kFailureAgreementSeconds : -1.0);
+  if (count < 0) end_job(communicator, status, what.c_str(), message.c_str());
+  if (failed && count < communicator.size())
+    std::fprintf(stderr, "granwave: %s (rank %d): %s\n", what.c_str(), communicator.rank(),
+                 message.c_str());
+  else if (failed && talk)
+    std::fprintf(stderr, "granwave: %s: %s\n", what.c_str(), message.c_str());
+  if (failed && talk && what == "usage error")
+    std::fprintf(stderr, "\n%s", main_help(subcommands).c_str());
+  return status;
 }
 
 }  // namespace granwave

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "granwave/domain/debug_jitter.hpp"
+#include "granwave/run/debug_failure.hpp"
 #include "granwave/run/packing_state.hpp"
 #include "granwave/run/run_output.hpp"
 #include "granwave/run/sample_buffer.hpp"
@@ -217,8 +218,10 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  const DebugFailure injected(communicator_.rank());
   for (long s = first_step; s <= steps; ++s) {
     const bool record = s % per_sample == 0;
+    injected.at_step(s, input_);
     step(record);
     if (!record) continue;
     record_sample(s / per_sample);

@@ -37,6 +37,12 @@ class Communicator {
   // Ends every rank after a failure on one of them (the others may be waiting in a
   // collective); returns only on a single process.
   virtual void abort(int exit_status) = 0;
+  // Collective, once at the end of a job (the driver's), on a channel of its own so that
+  // it cannot meet a collective that other ranks are in: how many ranks came with
+  // `failed` (bad input or usage, which every rank normally meets alike). Returns -1 when
+  // some rank did not come within `wait_seconds` (it may wait in a collective for this
+  // one: the caller must abort); a negative wait_seconds waits for as long as it takes.
+  virtual int count_failed_ranks(bool failed, double wait_seconds) = 0;
 
   // Once, after every rank built the same whole packing: keep this rank's slab (and, when
   // given, the contact entries of the particles kept). `halo_width` is the interaction
@@ -96,6 +102,11 @@ class Communicator {
   virtual std::unique_ptr<Communicator> split(int color);
 };
 
+// Rank 0's `value` on every rank (collective). For a branch towards collectives decided by
+// what a rank sees, e.g. whether a file exists: ranks may see a shared file system
+// differently (caches, a file written meanwhile), and must still take the same branch.
+bool decided_by_root(Communicator& communicator, bool value);
+
 // Sums rows by layer in the given (id) order: the serial meaning of layer_sums.
 std::vector<double> sum_rows_by_layer(std::span<const double> rows, int width,
                                       std::span<const std::int32_t> layer, int n_layers);
@@ -110,6 +121,7 @@ class SerialCommunicator final : public Communicator {
   int rank() const override { return 0; }
   int size() const override { return 1; }
   void abort(int) override {}
+  int count_failed_ranks(bool failed, double) override { return failed ? 1 : 0; }
   void distribute(ParticleStore&, ContactList*, const Box&, const std::vector<double>&,
                   double) override {}
   void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) override;

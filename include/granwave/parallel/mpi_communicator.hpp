@@ -25,6 +25,7 @@ class MpiCommunicator final : public Communicator {
   int rank() const override { return rank_; }
   int size() const override { return size_; }
   void abort(int exit_status) override { MPI_Abort(comm_, exit_status); }
+  int count_failed_ranks(bool failed, double wait_seconds) override;
   void distribute(ParticleStore& particles, ContactList* contacts, const Box& box,
                   const std::vector<double>& layer_z, double halo_width) override;
   void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) override;
@@ -55,6 +56,9 @@ class MpiCommunicator final : public Communicator {
   void rebuild_halo(ParticleStore& particles);
 
   MPI_Comm comm_;
+  // A duplicate of comm_ for count_failed_ranks only, whose reduction must not meet a
+  // collective that other ranks started on comm_.
+  MPI_Comm failure_comm_ = MPI_COMM_NULL;
   bool owned_ = false;
   int rank_ = 0, size_ = 1;
   std::optional<SlabDecomposition> decomposition_;
