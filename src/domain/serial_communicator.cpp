@@ -9,6 +9,12 @@ std::unique_ptr<Communicator> Communicator::split(int) {
   return std::make_unique<SerialCommunicator>();
 }
 
+bool decided_by_root(Communicator& communicator, bool value) {
+  std::int64_t root_value = communicator.rank() == 0 && value ? 1 : 0;
+  communicator.sum_all(std::span<std::int64_t>(&root_value, 1));
+  return root_value != 0;
+}
+
 void sum_rows_by_layer(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
                        int n_layers, std::vector<double>& sums) {
   sums.assign(static_cast<std::size_t>(n_layers) * width, 0.0);

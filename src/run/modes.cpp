@@ -156,9 +156,13 @@ ModeRealizationRecord run_mode_realization(const ModesOptions& options,
   std::vector<std::string> packing_overrides;
   if (in.relax.enabled) {
     const std::string packing = packing_path(options.out, index);
-    bool have = std::filesystem::exists(packing);
-    if (have) have = read_packing_file(packing).input_toml == in.toml_text;
-    if (!have) {  // relaxed once per packing; a packing file left by a killed job is reused
+    // Relaxed once per packing; a packing file left by a killed job is reused. Whether it
+    // is there is what the group's rank 0 sees, so that the group relaxes (collectively)
+    // or not as one.
+    bool have = false;
+    if (group.rank() == 0 && std::filesystem::exists(packing))
+      have = read_packing_file(packing).input_toml == in.toml_text;
+    if (!decided_by_root(group, have)) {
       Simulation sim(in, group);
       sim.relax();
       const PackingFileRecord state = sim.packing_file_record();

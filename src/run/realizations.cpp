@@ -38,7 +38,9 @@ RealizationOutcome run_realizations(const RealizationWork& work, Communicator& w
   RealizationOutcome outcome;
   for (int r = color; r < work.count; r += groups) {
     const std::string path = realization_path(work.out, r);
-    if (std::filesystem::exists(path)) {
+    // Done (a resumed job) as the group's rank 0 sees it: the group then runs it or not
+    // as one.
+    if (decided_by_root(*group, std::filesystem::exists(path))) {
       work.check_done(r, path);
       ++outcome.skipped;
       continue;
