@@ -39,6 +39,8 @@ granwave_test_dir(physics LIBS granwave_run granwave_io granwave_analysis)
 add_subdirectory(crosscheck)
 
 # MPI tests: one executable, run by ctest at 1, 2, 3 and 4 ranks.
+# Every MPI test has a TIMEOUT of max(60 s, 3x its time on this 2-core machine), so that a
+# hang (ranks taking different branches towards a collective) fails within minutes.
 file(GLOB _mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
 add_executable(test_parallel ${_mpi_tests})
 target_link_libraries(test_parallel PRIVATE granwave_run granwave_parallel GTest::gtest)
@@ -48,7 +50,7 @@ foreach(ranks 1 2 3 4)
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
                    ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_parallel> ${MPIEXEC_POSTFLAGS})
   set_tests_properties(mpi_determinism_${ranks}_ranks PROPERTIES
-    LABELS mpi TIMEOUT 600 PROCESSORS ${ranks}
+    LABELS mpi TIMEOUT 60 PROCESSORS ${ranks}
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endforeach()
 
@@ -59,7 +61,7 @@ foreach(ranks 2 3 4)
                    ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml ${ranks}
                    ${CMAKE_CURRENT_BINARY_DIR}/run_file_ranks)
   set_tests_properties(run_file_bitwise_${ranks}_ranks PROPERTIES
-    LABELS mpi TIMEOUT 300 PROCESSORS ${ranks} RESOURCE_LOCK run_file_ranks
+    LABELS mpi TIMEOUT 60 PROCESSORS ${ranks} RESOURCE_LOCK run_file_ranks
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
 
@@ -73,11 +75,12 @@ foreach(pair "2;3" "4;1" "1;4" "3;2")
                    ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml ${first} ${second}
                    ${CMAKE_CURRENT_BINARY_DIR}/resume_ranks_${first}_${second})
   set_tests_properties(resume_bitwise_${first}_then_${second}_ranks PROPERTIES
-    LABELS mpi TIMEOUT 300 PROCESSORS 4
+    LABELS mpi TIMEOUT 60 PROCESSORS 4
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
 
 # Killed on 2 ranks past 40 %, resumed on 3: a readable incomplete file, then the same bits.
+# (About 100 s on a loaded 2-core machine: 15000 steps of 200 layers, three times.)
 add_test(NAME crash_resume_bitwise_2_then_3_ranks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/crash_resume_ranks.sh $<TARGET_FILE:granwave>
                  ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml
@@ -97,7 +100,7 @@ foreach(ranks 1 2 3 4)
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
                    ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_eigen_parallel> ${MPIEXEC_POSTFLAGS})
   set_tests_properties(eigen_ranks_${ranks} PROPERTIES
-    LABELS "mpi;eigen" TIMEOUT 300 PROCESSORS ${ranks}
+    LABELS "mpi;eigen" TIMEOUT 60 PROCESSORS ${ranks}
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 endforeach()
 # An ensemble's averages do not depend on how its ranks are grouped.
@@ -106,7 +109,7 @@ add_test(NAME ensemble_same_for_any_group_size
                  ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/ensemble_ranks)
 set_tests_properties(ensemble_same_for_any_group_size PROPERTIES
-  LABELS mpi TIMEOUT 300 PROCESSORS 2
+  LABELS mpi TIMEOUT 60 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # The standing-wave job likewise (granwave modes).
@@ -115,7 +118,7 @@ add_test(NAME modes_same_for_any_group_size
                  ${CMAKE_SOURCE_DIR}/inputs/standing_waves_poly.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/modes_ranks)
 set_tests_properties(modes_same_for_any_group_size PROPERTIES
-  LABELS mpi TIMEOUT 300 PROCESSORS 2
+  LABELS mpi TIMEOUT 60 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Packing files: relaxed and loaded the same on any number of ranks.
@@ -124,5 +127,8 @@ add_test(NAME packing_file_bitwise_2_ranks
                  ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2_kt02.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/packing_file_ranks)
 set_tests_properties(packing_file_bitwise_2_ranks PROPERTIES
-  LABELS mpi TIMEOUT 300 PROCESSORS 2
+  LABELS mpi TIMEOUT 60 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Rank-count matrix, random-sleep variants and failures on one rank (issue 14).
+include(${CMAKE_CURRENT_SOURCE_DIR}/parallel/rank_matrix.cmake)

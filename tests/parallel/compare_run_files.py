@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """Exits 0 when two granwave run files hold bitwise identical /signals and /packing (and
-/snapshots when either has them)."""
+/snapshots when either has them; with --checkpoint also the final /checkpoint state when
+either has one).
+Usage: compare_run_files.py [--checkpoint] A.h5 B.h5"""
 import sys
 
 import h5py
@@ -16,7 +18,7 @@ def datasets(group, prefix=""):
             yield path, item[()]
 
 
-def main(a_path, b_path):
+def main(a_path, b_path, checkpoint=False):
     with h5py.File(a_path, "r") as a, h5py.File(b_path, "r") as b:
         if int(a.attrs["complete"]) != 1 or int(b.attrs["complete"]) != 1:
             print("incomplete run file")
@@ -25,6 +27,8 @@ def main(a_path, b_path):
         groups = ["signals", "packing"]
         if "snapshots" in a or "snapshots" in b:
             groups.append("snapshots")
+        if checkpoint and ("checkpoint" in a or "checkpoint" in b):
+            groups.append("checkpoint")
         for group in groups:
             if group not in a or group not in b:
                 print(f"{group}: only in one file")
@@ -45,4 +49,7 @@ def main(a_path, b_path):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    args = sys.argv[1:]
+    with_checkpoint = "--checkpoint" in args
+    paths = [a for a in args if a != "--checkpoint"]
+    sys.exit(main(paths[0], paths[1], with_checkpoint))
