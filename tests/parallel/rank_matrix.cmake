@@ -19,14 +19,19 @@ set(_matrix_layers 47)
 set(_matrix_sets --set packing.layers=${_matrix_layers} --set run.duration=2e-4
     --set output.checkpoint_every=97 --set output.snapshot_every=13)
 
-# granwave_rank_matrix(NAME INPUT FILE RANKS N... [FULL] [JITTER US] [PACKING TOML]
-#                      [TIMEOUT S]): NAME_serial makes the reference, NAME_N_ranks compare.
+# granwave_rank_matrix(NAME INPUT FILE RANKS N... [FULL [BATCHES LAYERS]] [JITTER US]
+#                      [PACKING ON] [TIMEOUT S]): NAME_serial makes the reference,
+# NAME_N_ranks compare; FULL runs the input unchanged, with BATCHES in small batches too.
 function(granwave_rank_matrix name)
-  cmake_parse_arguments(M "FULL" "INPUT;JITTER;PACKING;TIMEOUT" "RANKS" ${ARGN})
+  cmake_parse_arguments(M "FULL" "INPUT;JITTER;PACKING;TIMEOUT;BATCHES" "RANKS" ${ARGN})
   set(work ${_matrix_work}/${name})
   set(config)
   set(labels mpi rank_matrix_quick)
   set(sets ${_matrix_sets})
+  set(layers ${_matrix_layers})
+  if(M_BATCHES)
+    set(layers ${M_BATCHES})
+  endif()
   if(M_FULL)
     set(config CONFIGURATIONS RankMatrix)
     set(labels mpi rank_matrix)
@@ -51,10 +56,10 @@ function(granwave_rank_matrix name)
                        FIXTURES_SETUP ${name} FIXTURES_REQUIRED "${setup}")
   foreach(ranks ${M_RANKS})
     set(env ${_matrix_env})
-    if(NOT M_FULL)
+    if(NOT M_FULL OR M_BATCHES)
       # About as many samples per batch as the largest slab (h layers) has layers:
       # h (h - 1) rows of 17 fields of 8 bytes give h - 1 samples there, h one layer down.
-      math(EXPR h "(${_matrix_layers} + ${ranks} - 1) / ${ranks}")
+      math(EXPR h "(${layers} + ${ranks} - 1) / ${ranks}")
       math(EXPR bytes "136 * ${h} * (${h} - 1)")
       list(APPEND env GRANWAVE_SAMPLE_BATCH_BYTES=${bytes})
     endif()
@@ -85,16 +90,26 @@ granwave_rank_matrix(rank_matrix_poly_jitter INPUT ${_inputs}/poly_p_wave_da2.to
                      PACKING ON JITTER 300 TIMEOUT 60)
 
 # The full matrix: the shipped inputs as they are (200 layers, 1500 samples in 4 MiB
-# batches), 1 to 7 ranks, with and without random sleeps.
+# batches), 1 to 7 ranks, with and without random sleeps of up to 2 ms. Timeouts: 3x the
+# slowest of each kind on a 2-core machine (5-16 s each, 20-45 s with sleeps), 60 s at least.
 set(_full_ranks 1 2 3 4 5 6 7)
 granwave_rank_matrix(rank_matrix_full_p INPUT ${_inputs}/fcc_p_wave.toml RANKS ${_full_ranks}
-                     FULL TIMEOUT 900)
+                     FULL TIMEOUT 60)
 granwave_rank_matrix(rank_matrix_full_s INPUT ${_inputs}/fcc_s_wave_kt02.toml
-                     RANKS ${_full_ranks} FULL TIMEOUT 900)
+                     RANKS ${_full_ranks} FULL TIMEOUT 60)
 granwave_rank_matrix(rank_matrix_full_poly INPUT ${_inputs}/poly_p_wave_da2.toml
-                     RANKS ${_full_ranks} FULL PACKING ON TIMEOUT 900)
+                     RANKS ${_full_ranks} FULL PACKING ON TIMEOUT 60)
+# On this machine rank 0's once-a-second write comes before a 4 MiB batch fills (about 200
+# samples a second against 460 per batch), which hid the hang of issue 14 here; batches of
+# about h samples fill first on any machine.
+granwave_rank_matrix(rank_matrix_full_p_batches INPUT ${_inputs}/fcc_p_wave.toml
+                     RANKS ${_full_ranks} FULL BATCHES 200 TIMEOUT 60)
 granwave_rank_matrix(rank_matrix_full_p_jitter INPUT ${_inputs}/fcc_p_wave.toml
-                     RANKS ${_full_ranks} FULL JITTER 1 TIMEOUT 900)
+                     RANKS ${_full_ranks} FULL JITTER 1 TIMEOUT 180)
+granwave_rank_matrix(rank_matrix_full_s_jitter INPUT ${_inputs}/fcc_s_wave_kt02.toml
+                     RANKS ${_full_ranks} FULL JITTER 1 TIMEOUT 180)
+granwave_rank_matrix(rank_matrix_full_poly_jitter INPUT ${_inputs}/poly_p_wave_da2.toml
+                     RANKS ${_full_ranks} FULL PACKING ON JITTER 1 TIMEOUT 180)
 
 # A failure on one rank only ends the whole job with its message and exit status.
 set(_fails ${CMAKE_CURRENT_SOURCE_DIR}/parallel/one_rank_fails.sh)

@@ -26,10 +26,10 @@ case "$mode" in
   ranks)
     ranks=$1 serial=$2 out=$3 && shift 3
     mkdir -p "$(dirname "$out")" && rm -f "$out"*
-    start=$(date +%s.%N)
+    start=$(date +%s%N)
     mpirun --oversubscribe -n "$ranks" "$granwave" run "$input" "${quiet[@]}" "$@" \
       --out "$out" > /dev/null
-    echo "mpirun -n $ranks: $(echo "$(date +%s.%N) - $start" | bc) s"
+    echo "mpirun -n $ranks: $((($(date +%s%N) - start) / 1000000)) ms"
     h5diff "$serial" "$out" /signals || { echo "/signals differ on $ranks ranks"; exit 1; }
     /usr/bin/python3 "$(dirname "$0")/compare_run_files.py" --checkpoint "$serial" "$out"
     ;;
