@@ -91,12 +91,12 @@ granwave_rank_matrix(rank_matrix_poly_jitter INPUT ${_inputs}/poly_p_wave_da2.to
 
 # The full matrix: the shipped inputs as they are (200 layers, 1500 samples in 4 MiB
 # batches), 1 to 7 ranks, with and without random sleeps of up to 2 ms. Timeouts: 3x the
-# slowest of each kind on a 2-core machine (5-16 s each, 20-45 s with sleeps), 60 s at least.
+# slowest of each kind on a 2-core machine (5-25 s each, 20-45 s with sleeps), 60 s at least.
 set(_full_ranks 1 2 3 4 5 6 7)
 granwave_rank_matrix(rank_matrix_full_p INPUT ${_inputs}/fcc_p_wave.toml RANKS ${_full_ranks}
                      FULL TIMEOUT 60)
 granwave_rank_matrix(rank_matrix_full_s INPUT ${_inputs}/fcc_s_wave_kt02.toml
-                     RANKS ${_full_ranks} FULL TIMEOUT 60)
+                     RANKS ${_full_ranks} FULL TIMEOUT 75)
 granwave_rank_matrix(rank_matrix_full_poly INPUT ${_inputs}/poly_p_wave_da2.toml
                      RANKS ${_full_ranks} FULL PACKING ON TIMEOUT 60)
 # On this machine rank 0's once-a-second write comes before a 4 MiB batch fills (about 200
