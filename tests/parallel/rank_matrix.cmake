@@ -91,7 +91,7 @@ granwave_rank_matrix(rank_matrix_poly_jitter INPUT ${_inputs}/poly_p_wave_da2.to
 
 # The full matrix: the shipped inputs as they are (200 layers, 1500 samples in 4 MiB
 # batches), 1 to 7 ranks, with and without random sleeps of up to 2 ms. Timeouts: 3x the
-# slowest of each kind on a 2-core machine (5-25 s each, 20-45 s with sleeps), 60 s at least.
+# slowest of each kind on a 2-core machine (5-25 s each, 20-41 s with sleeps), 60 s at least.
 set(_full_ranks 1 2 3 4 5 6 7)
 granwave_rank_matrix(rank_matrix_full_p INPUT ${_inputs}/fcc_p_wave.toml RANKS ${_full_ranks}
                      FULL TIMEOUT 60)
@@ -105,11 +105,11 @@ granwave_rank_matrix(rank_matrix_full_poly INPUT ${_inputs}/poly_p_wave_da2.toml
 granwave_rank_matrix(rank_matrix_full_p_batches INPUT ${_inputs}/fcc_p_wave.toml
                      RANKS ${_full_ranks} FULL BATCHES 200 TIMEOUT 60)
 granwave_rank_matrix(rank_matrix_full_p_jitter INPUT ${_inputs}/fcc_p_wave.toml
-                     RANKS ${_full_ranks} FULL JITTER 1 TIMEOUT 180)
+                     RANKS ${_full_ranks} FULL JITTER 1 TIMEOUT 120)
 granwave_rank_matrix(rank_matrix_full_s_jitter INPUT ${_inputs}/fcc_s_wave_kt02.toml
-                     RANKS ${_full_ranks} FULL JITTER 1 TIMEOUT 180)
+                     RANKS ${_full_ranks} FULL JITTER 1 TIMEOUT 120)
 granwave_rank_matrix(rank_matrix_full_poly_jitter INPUT ${_inputs}/poly_p_wave_da2.toml
-                     RANKS ${_full_ranks} FULL PACKING ON JITTER 1 TIMEOUT 180)
+                     RANKS ${_full_ranks} FULL PACKING ON JITTER 1 TIMEOUT 120)
 
 # A failure on one rank only ends the whole job with its message and exit status.
 set(_fails ${CMAKE_CURRENT_SOURCE_DIR}/parallel/one_rank_fails.sh)
