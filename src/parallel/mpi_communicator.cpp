@@ -1,9 +1,12 @@
 #include "granwave/parallel/mpi_communicator.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
+#include "granwave/domain/debug_jitter.hpp"
 #include "mpi_exchange.hpp"
 
 namespace granwave {
@@ -13,14 +16,35 @@ using mpi_detail::all_to_all;
 MpiCommunicator::MpiCommunicator(MPI_Comm comm, bool owned) : comm_(comm), owned_(owned) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
+  MPI_Comm_dup(comm_, &failure_comm_);
 }
 
 MpiCommunicator::~MpiCommunicator() {
+  MPI_Comm_free(&failure_comm_);
   if (owned_) MPI_Comm_free(&comm_);
+}
+
+int MpiCommunicator::count_failed_ranks(bool failed, double wait_seconds) {
+  // A reduction that may give up: the ranks that failed alike and those that finished all
+  // come here; a rank waiting in a collective on comm_ never does, and then only an abort
+  // ends the job.
+  int mine = failed ? 1 : 0, count = 0;
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Iallreduce(&mine, &count, 1, MPI_INT, MPI_SUM, failure_comm_, &request);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_seconds);
+  for (;;) {
+    int done = 0;
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return count;
+    if (wait_seconds >= 0.0 && std::chrono::steady_clock::now() >= deadline) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 std::unique_ptr<Communicator> MpiCommunicator::split(int color) {
   MPI_Comm group = MPI_COMM_NULL;
+  debug_jitter();
   MPI_Comm_split(comm_, color, rank_, &group);
   int size = 1;
   MPI_Comm_size(group, &size);
@@ -66,11 +90,13 @@ void MpiCommunicator::distribute(ParticleStore& particles, ContactList* contacts
 
 double MpiCommunicator::max_all(double value) {
   double out = value;
+  debug_jitter();
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
   return out;
 }
 
 void MpiCommunicator::sum_all(std::span<std::int64_t> values) {
+  debug_jitter();
   MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T, MPI_SUM,
                 comm_);
 }
@@ -79,12 +105,14 @@ template <class T>
 static std::vector<T> gather_impl(MPI_Comm comm, int rank, int size, std::span<const T> values) {
   int n = static_cast<int>(values.size());
   std::vector<int> counts(size), displs(size);
+  debug_jitter();
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
   std::vector<T> out;
   if (rank == 0) {
     std::exclusive_scan(counts.begin(), counts.end(), displs.begin(), 0);
     out.resize(displs.back() + counts.back());
   }
+  debug_jitter();
   MPI_Gatherv(values.data(), n, mpi_detail::datatype<T>(), out.data(), counts.data(), displs.data(),
               mpi_detail::datatype<T>(), 0, comm);
   return out;

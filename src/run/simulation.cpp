@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <optional>
 
+#include "granwave/domain/debug_jitter.hpp"
+#include "granwave/run/debug_failure.hpp"
 #include "granwave/run/packing_state.hpp"
 #include "granwave/run/run_output.hpp"
 #include "granwave/run/sample_buffer.hpp"
@@ -86,6 +88,7 @@ const Sample& Simulation::sample_on_root() {
 }
 
 void Simulation::step(bool record) {
+  debug_jitter();
   integrator_.step(packing_.particles, contacts_, record ? &record_ : nullptr);
 }
 
@@ -178,13 +181,13 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   }
   const int snapshot_every = input_.output.snapshot_every;
   const int checkpoint_every = input_.output.checkpoint_every;
-  // Samples reach the file in batches; rank 0's clock says when a batch is due (at least
-  // once a second, so that a crash loses little), through the sample's reduction, so that
-  // every rank writes at the same sample.
-  SampleBuffer buffer(
-      SampleBuffer::default_capacity(communicator_.home_layers(packing_.n_layers).count(),
-                                     int(layer_field_names().size())),
-      int(layer_field_names().size()), int(global_field_names().size()));
+  // Samples reach the file in batches, written collectively, so every rank must write at
+  // the same sample: the buffer holds the same number of samples on every rank, and rank
+  // 0's clock says when a batch is due earlier (at least once a second, so that a crash
+  // loses little) through the sample's reduction.
+  SampleBuffer buffer(SampleBuffer::shared_capacity(communicator_, packing_.n_layers,
+                                                    int(layer_field_names().size())),
+                      int(layer_field_names().size()), int(global_field_names().size()));
   auto last_flush = std::chrono::steady_clock::now();
   auto write_samples = [&](bool to_disk) {
     output.write_samples(buffer, to_disk);
@@ -215,8 +218,10 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  const DebugFailure injected(communicator_.rank());
   for (long s = first_step; s <= steps; ++s) {
     const bool record = s % per_sample == 0;
+    injected.at_step(s, input_);
     step(record);
     if (!record) continue;
     record_sample(s / per_sample);
