@@ -77,6 +77,16 @@ CASES = {
         "fields": ["v_z"],
         "tolerance": 3e-6,
     },
+    "background_rotation": {
+        "what": "frictionless P wave plus a w_z kick, gamma_b and gamma_br (fix langevin, T = 0)",
+        "input": "inputs/fcc_p_wave.toml",
+        # Frictionless: the kicked layer's spin decays only by gamma_br, w_z = w0
+        # exp(-gamma_br a^2 t/I) = w0 exp(-t/(0.3 * 1.68e-3 s)), compared at layer 1.
+        "sets": ["background.gamma_b=5.0e-3", "background.gamma_br=6.666666666666667e-3",
+                 "source.angular_velocity=[0.0, 0.0, 10.0]"],
+        "fields": ["v_z", "w_z:1"],
+        "tolerance": 3e-6,
+    },
     "poly_p_wave": {
         "what": "relaxed polydisperse packing (Da = 2 delta), frictionless P wave",
         "input": "inputs/poly_p_wave_da2.toml",

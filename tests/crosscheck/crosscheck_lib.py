@@ -130,8 +130,19 @@ def lammps_variables(run):
     omega = [float(v) for v in source.get("angular_velocity", [0.0, 0.0, 0.0])]
     background = cfg.get("background", {})
     gamma_b = float(background.get("gamma_b", 0.0))
-    if float(background.get("gamma_br", 0.0)) != 0.0:
-        raise SetupError("background.gamma_br: fix viscous in this LAMMPS damps forces only")
+    gamma_br = float(background.get("gamma_br", 0.0))
+    langevin_damp = 0.0
+    if gamma_br != 0.0:
+        # fix viscous damps forces only. fix langevin at T = 0 (its random part is then
+        # exactly 0) with `omega yes` damps both: F = -(m/damp) v and
+        # T = -(10/3) I/damp w = -(4/3) m a^2/damp w, i.e. granwave's gamma_b = m/damp and
+        # gamma_br = (4/3) m/damp. One damp serves both only if gamma_br = 4/3 gamma_b.
+        a = _monodisperse(run, "background damping with fix langevin")
+        if abs(gamma_br - 4.0 / 3.0 * gamma_b) > 1e-12 * gamma_br:
+            raise SetupError("background.gamma_br: LAMMPS (fix langevin, omega yes) can only "
+                             f"express gamma_br = 4/3 gamma_b, got {gamma_br} and {gamma_b}")
+        m = float(cfg["particles"]["density"]) * 4.0 / 3.0 * math.pi * a ** 3
+        langevin_damp, gamma_b = m / gamma_b, 0.0
 
     dt = float(cfg["run"]["dt"])
     interval = float(cfg["output"]["interval"])
@@ -158,6 +169,7 @@ def lammps_variables(run):
         "source_v": " ".join(repr(v) for v in vel),
         "source_w": " ".join(repr(v) for v in omega),
         "gamma_b": repr(gamma_b),
+        "langevin_damp": repr(langevin_damp),
         "fixed_types": " ".join(str(l + 1) for l in fixed_layers),
     }, n_layers, fixed_layers
 

@@ -98,11 +98,18 @@ def check_fixed(g, lmp, fixed_layers, n):
     return ok
 
 
+def field_layers(spec):
+    """'v_z' -> ('v_z', (10, 100)); 'w_z:1' -> ('w_z', (1,)) for a signal that stays put."""
+    name, _, layers = spec.partition(":")
+    return name, tuple(int(l) for l in layers.split("+")) if layers else COMPARED_LAYERS
+
+
 def compare(label, a, b, fields, tolerance, n):
     """Relative L2 of a against reference b at the compared layers; returns pass/fail."""
     ok = True
-    for field in fields:
-        for l in COMPARED_LAYERS:
+    for spec in fields:
+        field, layers = field_layers(spec)
+        for l in layers:
             rel = relative_l2(a[field][:n, l], b[field][:n, l])
             verdict = "" if tolerance is None else (
                 " (tolerance %.1e, %s)" % (tolerance, "ok" if rel < tolerance else "FAIL"))
@@ -144,8 +151,8 @@ def main():
         if args.study:
             shifted = os.path.join(workdir, "packing_shifted.data")
             write_data_file(shifted, g, n_layers, shift_z=0.5)
-            t_s, chunk_s = run_lammps(args.lammps, TEMPLATE, workdir, shifted, var, "shifted")
-            steps_s, lmp_s = read_ave_chunk(chunk_s, n_layers)
+            chunk_s = run_lammps(args.lammps, TEMPLATE, workdir, shifted, var, "shifted")[1]
+            lmp_s = read_ave_chunk(chunk_s, n_layers)[1]
     except SetupError as e:
         print(f"crosscheck setup error: {e}", file=sys.stderr)
         return 2
@@ -168,17 +175,18 @@ def main():
         ok = False
 
     # Information only: the worst mobile layer of the first field.
+    first = field_layers(fields[0])[0]
     mobile = [l for l in range(n_layers) if l not in fixed_layers]
-    rels = [relative_l2(g["signals"][fields[0]][:n, l], lmp[fields[0]][:n, l]) for l in mobile]
+    rels = [relative_l2(g["signals"][first][:n, l], lmp[first][:n, l]) for l in mobile]
     worst = int(np.argmax(rels))
-    print(f"all mobile layers, {fields[0]}: max relative L2 difference {rels[worst]:.3e} "
+    print(f"all mobile layers, {first}: max relative L2 difference {rels[worst]:.3e} "
           f"(layer {mobile[worst]})")
     if args.study:
         compare("round-off study: lammps shifted vs lammps", lmp_s, lmp, fields, None, n)
         compare("round-off study: granwave vs lammps shifted", g["signals"], lmp_s, fields,
                 None, n)
-        srels = [relative_l2(lmp_s[fields[0]][:n, l], lmp[fields[0]][:n, l]) for l in mobile]
-        print(f"round-off study, all mobile layers, {fields[0]}: max {max(srels):.3e}")
+        srels = [relative_l2(lmp_s[first][:n, l], lmp[first][:n, l]) for l in mobile]
+        print(f"round-off study, all mobile layers, {first}: max {max(srels):.3e}")
 
     print("crosscheck PASSED" if ok else "crosscheck FAILED")
     return 0 if ok else 1
