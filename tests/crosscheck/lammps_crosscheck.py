@@ -33,6 +33,22 @@ TEMPLATE = os.path.join(HERE, "lammps_granular.in")
 COMPARED_LAYERS = (10, 100)
 
 
+def lammps_parameters(run):
+    """The old frictionless P-wave reading of a run, kept for scripts/bench_vs_lammps.py
+    (benchmarks/lammps/p_wave_bench.in), which also imports read_run_file and
+    write_data_file from here."""
+    var, n_layers, _ = lammps_variables(run)
+    words = var["pair"].split()
+    if words[0] != "gran/hooke" or any(float(w) != 0.0 for w in words[2:6]):
+        raise SetupError("frictionless, undamped linear contacts only: " + var["pair"])
+    vel = [float(v) for v in var["source_v"].split()]
+    if vel[0] != 0.0 or vel[1] != 0.0 or var["source_w"].split() != ["0.0"] * 3:
+        raise SetupError("a pulse along z only")
+    return {"kn": words[1], "dt": var["dt"], "nsteps": var["nsteps"], "nevery": var["nevery"],
+            "source_type": var["source_type"], "source_vz": repr(vel[2]),
+            "fixed_types": var["fixed_types"], "n_layers": n_layers}
+
+
 def parse_args():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--case", choices=sorted(CASES), help="a case of crosscheck_cases.py")
