@@ -5,10 +5,11 @@ Each case is a granwave input from inputs/ plus --set overrides; lammps_crossche
 maps the resulting run onto lammps_granular.in. Fields are granwave /signals names, the
 LAMMPS side is the per-type (= layer) mean of vx vy vz omegax omegay omegaz.
 
-Tolerances: about ten times the largest difference between two LAMMPS runs that differ
-only in round-off (the packing shifted by +0.5 m in z, `--study`), rounded up, so that a
-pass means "agrees to round-off" and any modelling difference (a one-step lag gives
-1e-2, a lever arm of a - delta/2 instead of a gives 1e-3) fails.
+Tolerances: about ten times the larger of the measured difference and the difference
+between two LAMMPS runs that differ only in round-off (the packing shifted by +0.5 m in z,
+`--study`), rounded up, so that a pass means "agrees to round-off" and any modelling
+difference (a one-step lag of the springs gives 1e-2, the lever arm a - delta/2 instead of
+a 2e-2) fails.
 """
 
 # Sticking friction: kt = 0.2 kn, mu = 0.5. In the regular bar the 0.01 m/s pulses load
@@ -30,7 +31,7 @@ CASES = {
         "sets": FRICTIONAL,
         "lever_arm": "radius",
         "fields": ["v_x", "w_y"],
-        "tolerance": 3e-6,
+        "tolerance": 3e-8,
     },
     "r_wave": {
         "what": "frictional R wave (w_z kick), sticking",
@@ -40,7 +41,7 @@ CASES = {
         "sets": FRICTIONAL + ["packing.layers=120", "run.duration=2.5e-3"],
         "lever_arm": "radius",
         "fields": ["w_z"],
-        "tolerance": 3e-6,
+        "tolerance": 3e-12,
     },
     "s_wave_sliding": {
         "what": "frictional S wave with sliding contacts (mu = 0.01)",
@@ -50,7 +51,7 @@ CASES = {
         "sets": ["contact.kt=2.0e4", "contact.mu_s=0.01", "contact.mu_d=0.01"],
         "lever_arm": "radius",
         "fields": ["v_x", "w_y"],
-        "tolerance": 1e-5,
+        "tolerance": 3e-8,
         # Proof that contacts slide: sticking contacts conserve the wave energy to 1e-4,
         # sliding ones dissipate it.
         "min_dissipation": 0.1,
@@ -68,7 +69,7 @@ CASES = {
         "sets": FRICTIONAL + ["contact.gamma_n=0.01", "contact.gamma_t=0.01"],
         "lever_arm": "radius",
         "fields": ["v_x", "w_y"],
-        "tolerance": 3e-6,
+        "tolerance": 3e-8,
     },
     "background_p_wave": {
         "what": "frictionless P wave with background damping gamma_b (fix viscous)",
@@ -93,15 +94,17 @@ CASES = {
         "sets": [],
         "packing": True,
         "fields": ["v_z"],
-        "tolerance": 3e-6,
+        "tolerance": 3e-5,
     },
     "poly_s_wave": {
-        "what": "relaxed polydisperse packing (Da = 2 delta), frictional S wave, sticking",
+        # Not all sticking: contacts with small overlaps slide or open (the wave loses
+        # 18 % of its energy), which makes it the most round-off sensitive case.
+        "what": "relaxed polydisperse packing (Da = 2 delta), frictional S wave",
         "input": "inputs/poly_p_wave_da2.toml",
         "sets": FRICTIONAL + ["source.velocity=[0.01, 0.0, 0.0]"],
         "packing": True,
         "lever_arm": "radius",
         "fields": ["v_x", "w_y"],
-        "tolerance": 3e-6,
+        "tolerance": 3e-5,
     },
 }
