@@ -82,11 +82,13 @@ CASES = {
         "what": "frictionless P wave plus a w_z kick, gamma_b and gamma_br (fix langevin, T = 0)",
         "input": "inputs/fcc_p_wave.toml",
         # Frictionless: the kicked layer's spin decays only by gamma_br, w_z = w0
-        # exp(-gamma_br a^2 t/I) = w0 exp(-t/(0.3 * 1.68e-3 s)), compared at layer 1.
+        # exp(-gamma_br a^2 t/I) = w0 exp(-t/(0.3 * 1.68e-3 s)), compared at layer 1; v_z at
+        # layer 10 checks the translational part. A 20-layer bar is enough for that
+        # (background_p_wave covers the long bar), at a tenth of the cost.
         "sets": ["background.gamma_b=5.0e-3", "background.gamma_br=6.666666666666667e-3",
-                 "source.angular_velocity=[0.0, 0.0, 10.0]"],
-        "fields": ["v_z", "w_z:1"],
-        "tolerance": 3e-6,
+                 "source.angular_velocity=[0.0, 0.0, 10.0]", "packing.layers=20"],
+        "fields": ["v_z:10", "w_z:1"],
+        "tolerance": 2e-6,
     },
     "poly_p_wave": {
         "what": "relaxed polydisperse packing (Da = 2 delta), frictionless P wave",
