@@ -38,24 +38,26 @@ LinearFrictional sticking_law() { return {{kKn, 0.0}, {kKt, 0.0, 1e3, 1e3}}; }
 // The spring of the pair as seen from its first list entry.
 double spring_x(const ContactList& contacts) { return contacts.history[0]; }
 
-TEST(InitialSprings, TimeZeroLeavesNewSpringsAtZero) {
+// The pair, and an integrator that has evaluated its t = 0 forces.
+class InitialSprings : public ::testing::Test {
+ protected:
+  InitialSprings() { integrator.initialize(p, contacts, nullptr); }
+  Integrator new_integrator() { return {sticking_law(), {}, kDt, big_box(), 1e-4, comm}; }
+
   ParticleStore p = sliding_pair();
   SerialCommunicator comm;
-  Integrator integrator(sticking_law(), {}, kDt, big_box(), 1e-4, comm);
   ContactList contacts;
-  integrator.initialize(p, contacts, nullptr);
+  Integrator integrator = new_integrator();
+};
+
+TEST_F(InitialSprings, TimeZeroLeavesNewSpringsAtZero) {
   ASSERT_EQ(contacts.count_touching(), 2u);
   for (double h : contacts.history) EXPECT_EQ(h, 0.0);
   EXPECT_EQ(p.f[0][0], 0.0);  // no tangential force before anything moved
   EXPECT_EQ(p.f[0][1], 0.0);
 }
 
-TEST(InitialSprings, FirstStepAdvancesTheSpringOnce) {
-  ParticleStore p = sliding_pair();
-  SerialCommunicator comm;
-  Integrator integrator(sticking_law(), {}, kDt, big_box(), 1e-4, comm);
-  ContactList contacts;
-  integrator.initialize(p, contacts, nullptr);
+TEST_F(InitialSprings, FirstStepAdvancesTheSpringOnce) {
   integrator.step(p, contacts, nullptr);
   integrator.sync_history(contacts);
   // Nothing pushed the pair along x before the step, so |v_t| = kSpeed throughout it.
@@ -64,18 +66,13 @@ TEST(InitialSprings, FirstStepAdvancesTheSpringOnce) {
   EXPECT_NEAR(p.f[0][1], -kKt * kSpeed * kDt, 1e-6 * kKt * kSpeed * kDt);
 }
 
-TEST(InitialSprings, StoredSpringsAreKeptAtTimeZero) {
-  ParticleStore p = sliding_pair();
-  SerialCommunicator comm;
-  Integrator first(sticking_law(), {}, kDt, big_box(), 1e-4, comm);
-  ContactList contacts;
-  first.initialize(p, contacts, nullptr);
-  for (int s = 0; s < 5; ++s) first.step(p, contacts, nullptr);
-  first.sync_history(contacts);
+TEST_F(InitialSprings, StoredSpringsAreKeptAtTimeZero) {
+  for (int s = 0; s < 5; ++s) integrator.step(p, contacts, nullptr);
+  integrator.sync_history(contacts);
   const std::vector<double> stored = contacts.history;
   ASSERT_NE(spring_x(contacts), 0.0);
   // As a run from a packing file starts: a new integrator on the saved state.
-  Integrator second(sticking_law(), {}, kDt, big_box(), 1e-4, comm);
+  Integrator second = new_integrator();
   second.initialize(p, contacts, nullptr);
   EXPECT_EQ(contacts.history, stored);
   // The force at t = 0 is the stored spring's, -k_t xi on lo.
