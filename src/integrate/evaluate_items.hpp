@@ -76,6 +76,8 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
   // A copy the loop can keep in registers: through the reference, the parameters (and
   // what is computed from them alone, such as 1/k_t) were reloaded for every vector.
   const Law local_law = law;
+  // What the contact point's arm a - delta/2 lies below the torque's a - share * delta.
+  const double stress_arm_cut = 0.5 - local_law.lever_share;
   const auto input = [&](std::size_t w, std::size_t a, std::size_t b)
       __attribute__((always_inline)) {
     return PairInput{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
@@ -113,9 +115,11 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
       nx[w] = c.normal[0];
       ny[w] = c.normal[1];
       nz[w] = c.normal[2];
-      // The stress takes the arm to the contact point whatever the torque's lever arm.
-      lever_lo[w] = -(c.touching ? radius_lo[w] - 0.5 * c.overlap : 0.0);
-      lever_hi[w] = -(c.touching ? radius_hi[w] - 0.5 * c.overlap : 0.0);
+      // The stress takes the arm to the contact point, a - delta/2, whatever the torque's
+      // lever arm: from that arm, so that no radius column is read again (a contact-point
+      // law subtracts an exact zero; an open pair's zeros stay zeros).
+      lever_lo[w] = -(c.lever_self - stress_arm_cut * c.overlap);
+      lever_hi[w] = -(c.lever_other - stress_arm_cut * c.overlap);
     }
     return changed;
   };
