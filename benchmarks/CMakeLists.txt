@@ -13,12 +13,12 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_kernels bench_kernels.cpp)
-target_link_libraries(bench_kernels PRIVATE granwave_run benchmark::benchmark)
+target_link_libraries(bench_kernels PRIVATE granwave_simulation benchmark::benchmark)
 target_compile_definitions(bench_kernels PRIVATE GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(bench_mpi_phases bench_mpi_phases.cpp)
-target_link_libraries(bench_mpi_phases PRIVATE granwave_run granwave_parallel MPI::MPI_CXX)
+target_link_libraries(bench_mpi_phases PRIVATE granwave_simulation granwave_parallel MPI::MPI_CXX)
 
 # bench_eigen_dense: `granwave eigen`'s all-modes path vs LAPACK dsyevd on the same matrix.
 add_executable(bench_eigen_dense bench_eigen_dense.cpp)
-target_link_libraries(bench_eigen_dense PRIVATE granwave_run granwave_eigen)
+target_link_libraries(bench_eigen_dense PRIVATE granwave_simulation granwave_eigen)

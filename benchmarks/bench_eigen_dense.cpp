@@ -20,7 +20,7 @@
 #include "granwave/eigen/dense_baseline.hpp"
 #include "granwave/eigen/frozen_network.hpp"
 #include "granwave/eigen/spectrum.hpp"
-#include "granwave/run/setup.hpp"
+#include "granwave/simulation/setup.hpp"
 
 namespace {
 

@@ -48,7 +48,7 @@
 #include "granwave/neighbor/neighbor_list.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 #include "granwave/probes/layer_probe.hpp"
-#include "granwave/run/simulation.hpp"
+#include "granwave/simulation/simulation.hpp"
 
 #ifndef GRANWAVE_SOURCE_DIR
 #define GRANWAVE_SOURCE_DIR "."

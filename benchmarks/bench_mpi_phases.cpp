@@ -44,9 +44,9 @@
 #include "granwave/domain/communicator.hpp"
 #include "granwave/neighbor/neighbor_list.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
-#include "granwave/run/run_output.hpp"
-#include "granwave/run/sample_buffer.hpp"
-#include "granwave/run/simulation.hpp"
+#include "granwave/simulation/run_output.hpp"
+#include "granwave/simulation/sample_buffer.hpp"
+#include "granwave/simulation/simulation.hpp"
 
 namespace {
 

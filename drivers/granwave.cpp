@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <memory>
 
+#include "granwave/app/cli.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
-#include "granwave/run/cli.hpp"
 
 namespace {
 

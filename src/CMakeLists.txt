@@ -1,7 +1,8 @@
 # One static library per layer; dependencies point down only:
 # core -> contact -> domain -> neighbor -> integrate -> {sources, probes, packing, io,
-# analysis, config, lattice} -> eigen -> run -> drivers; parallel (the MPI communicator) and
-# parallel_io (parallel HDF5 file access) are the MPI users besides eigen and the drivers.
+# analysis, config, lattice} -> {simulation, reports, eigen} -> workflows -> app -> drivers;
+# parallel (the MPI communicator) and parallel_io (parallel HDF5 file access) are the MPI
+# users besides eigen and the drivers.
 function(granwave_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -34,6 +35,15 @@ granwave_layer(lattice DEPS granwave_core LAPACK::LAPACK)
 # The only PETSc/SLEPc user.
 granwave_layer(eigen DEPS granwave_packing granwave_neighbor granwave_contact granwave_config granwave_io
                PkgConfig::SLEPC PkgConfig::PETSC MPI::MPI_CXX LAPACK::LAPACK)
-granwave_layer(run DEPS granwave_parallel granwave_parallel_io granwave_integrate granwave_sources granwave_probes granwave_packing
-               granwave_config granwave_io granwave_analysis granwave_lattice granwave_eigen)
-target_compile_definitions(granwave_run PRIVATE GRANWAVE_VERSION="${PROJECT_VERSION}")
+# One simulation: setup, relaxation, the step loop, checkpoints, records and the run file.
+granwave_layer(simulation DEPS granwave_parallel_io granwave_integrate granwave_sources granwave_probes
+               granwave_packing granwave_config granwave_io)
+# The reports on run files and lattice models (analysis report, lattice file).
+granwave_layer(reports DEPS granwave_config granwave_contact granwave_io granwave_analysis granwave_lattice)
+# Many simulations: ensembles of realizations, standing-wave modes.
+granwave_layer(workflows DEPS granwave_simulation granwave_reports granwave_analysis)
+# The command line: one file per subcommand.
+granwave_layer(app DEPS granwave_workflows granwave_simulation granwave_reports granwave_eigen)
+foreach(layer simulation workflows app)
+  target_compile_definitions(granwave_${layer} PRIVATE GRANWAVE_VERSION="${PROJECT_VERSION}")
+endforeach()

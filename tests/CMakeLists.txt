@@ -32,9 +32,12 @@ granwave_test_dir(config LIBS granwave_config)
 granwave_test_dir(io LIBS granwave_io)
 granwave_test_dir(analysis LIBS granwave_analysis)
 granwave_test_dir(lattice LIBS granwave_lattice granwave_analysis)
-granwave_test_dir(run LIBS granwave_run)
+granwave_test_dir(simulation LIBS granwave_simulation)
+granwave_test_dir(reports LIBS granwave_reports)
+granwave_test_dir(workflows LIBS granwave_workflows)
+granwave_test_dir(app LIBS granwave_app)
 granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io)
-granwave_test_dir(physics LIBS granwave_run granwave_io granwave_analysis)
+granwave_test_dir(physics LIBS granwave_workflows granwave_io granwave_analysis)
 
 add_subdirectory(crosscheck)
 
@@ -43,7 +46,7 @@ add_subdirectory(crosscheck)
 # hang (ranks taking different branches towards a collective) fails within minutes.
 file(GLOB _mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
 add_executable(test_parallel ${_mpi_tests})
-target_link_libraries(test_parallel PRIVATE granwave_run granwave_parallel GTest::gtest)
+target_link_libraries(test_parallel PRIVATE granwave_simulation granwave_parallel GTest::gtest)
 target_compile_definitions(test_parallel PRIVATE GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 foreach(ranks 1 2 3 4)
   add_test(NAME mpi_determinism_${ranks}_ranks

@@ -91,3 +91,16 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
 }
 
 }  // namespace granwave::config_detail
+
+namespace granwave {
+
+std::string toml_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace granwave

@@ -278,7 +278,7 @@ TEST(CliInputErrors, StandingWaveNeedsModes) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Checks made when the run is set up (src/run/setup.cpp).
+// Checks made when the run is set up (src/simulation/setup.cpp).
 
 // The reference contact (kn = 1e5 N/m, a = 1 mm, rho = 2000 kg/m^3) lasts t_c = 2.03e-5 s,
 // so dt = 5e-6 s is above t_c/10. The interval is a multiple of dt so that only the time-step

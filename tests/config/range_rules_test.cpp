@@ -79,8 +79,8 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"[run]\ndt = inf\n", "run.dt", "must be a finite number"},
         RangeCase{"[eigen]\nmethod = \"lanczos\"\n", "eigen.method", "must be one of"},
         RangeCase{"[eigen]\nkpm_moments = 1\n", "eigen.kpm_moments", "must be >= 2"},
-        RangeCase{"[eigen]\nf_max = 10.0\nf_min = 20.0\nmethod = \"interval\"\n",
-                  "eigen.f_max", "must be > eigen.f_min"},
+        RangeCase{"[eigen]\nf_max = 10.0\nf_min = 20.0\nmethod = \"interval\"\n", "eigen.f_max",
+                  "must be > eigen.f_min"},
         RangeCase{"[eigen]\ndos_estimator = \"lanczos\"\n", "eigen.dos_estimator",
                   "must be one of"}));
 

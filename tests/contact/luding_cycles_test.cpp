@@ -22,15 +22,15 @@
 namespace granwave {
 namespace {
 
-constexpr double kA = 5e-4;       // reduced radius a_ij
-constexpr double kRel = 1e-12;    // relative tolerance on forces, overlaps, stiffnesses
-constexpr double kForce = 1.0;    // force scale (N) for forces that are zero by hand
+constexpr double kA = 5e-4;     // reduced radius a_ij
+constexpr double kRel = 1e-12;  // relative tolerance on forces, overlaps, stiffnesses
+constexpr double kForce = 1.0;  // force scale (N) for forces that are zero by hand
 
 struct Step {
-  double delta;     // overlap applied
-  double force;     // f_hys by hand
-  double delta_max; // history after the step
-  double k_star;    // un/reloading stiffness after the step
+  double delta;      // overlap applied
+  double force;      // f_hys by hand
+  double delta_max;  // history after the step
+  double k_star;     // un/reloading stiffness after the step
 };
 
 // One cycle history, each step worked out in the comment before it.
@@ -49,7 +49,8 @@ constexpr Step kCycle[] = {
     // k* = 1.75e5, delta_0 = (0.75/1.75) 1.5e-5 = 4.5e-5/7.
     {5e-6, -0.25, 1.5e-5, 1.75e5},
     // Further out: 1.75e5 (2.5e-6 - 4.5e-5/7) = -0.6875 <= -0.125: adhesive again, f = -0.125.
-    // c delta = 1.25e4: dm = (1.25e4 + sqrt(1.5625e8 + 7.5e9))/1e10 = (1.25e4 + 8.75e4)/1e10 = 1e-5;
+    // c delta = 1.25e4: dm = (1.25e4 + sqrt(1.5625e8 + 7.5e9))/1e10 = (1.25e4 + 8.75e4)/1e10 =
+    // 1e-5;
     // k* = 1.5e5, delta_0 = 1e-5/3.
     {2.5e-6, -0.125, 1e-5, 1.5e5},
     // Reloading on k* = 1.5e5: 1.5e5 (5e-6 - 1e-5/3) = 0.25 (k1 delta = 0.5): on the branch.

@@ -8,7 +8,7 @@
 
 #include "granwave/config/input.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
-#include "granwave/run/simulation.hpp"
+#include "granwave/simulation/simulation.hpp"
 
 namespace granwave {
 namespace {

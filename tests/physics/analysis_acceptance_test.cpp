@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "granwave/run/analysis_report.hpp"
-#include "granwave/run/simulation.hpp"
+#include "granwave/reports/analysis_report.hpp"
+#include "granwave/simulation/simulation.hpp"
 #include "wave_run.hpp"
 
 namespace granwave {

@@ -15,7 +15,7 @@
 
 #include "granwave/analysis/dispersion.hpp"
 #include "granwave/lattice/dispersion.hpp"
-#include "granwave/run/lattice_model.hpp"
+#include "granwave/reports/lattice_model.hpp"
 #include "wave_run.hpp"
 
 namespace granwave {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "granwave/lattice/dispersion.hpp"
-#include "granwave/run/lattice_model.hpp"
+#include "granwave/reports/lattice_model.hpp"
 #include "wave_run.hpp"
 
 namespace granwave {

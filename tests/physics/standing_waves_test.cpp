@@ -13,8 +13,8 @@
 #include <numeric>
 
 #include "granwave/lattice/dispersion.hpp"
-#include "granwave/run/lattice_model.hpp"
-#include "granwave/run/modes.hpp"
+#include "granwave/reports/lattice_model.hpp"
+#include "granwave/workflows/modes.hpp"
 #include "wave_run.hpp"
 
 namespace granwave {

@@ -7,7 +7,7 @@
 #include "granwave/analysis/stiffness_tensor.hpp"
 #include "granwave/analysis/time_of_flight.hpp"
 #include "granwave/config/input.hpp"
-#include "granwave/run/simulation.hpp"
+#include "granwave/simulation/simulation.hpp"
 
 namespace granwave::test {
 

@@ -184,6 +184,9 @@ struct Input {
 // unreadable file, syntax error, unknown key, wrong type, out-of-range value.
 Input load_input(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// TOML string literal of `s`, to pass a path as an override value.
+std::string toml_string(const std::string& s);
+
 // The [analysis] settings stored in a run file's input (its TOML text, `stored_toml`)
 // with `analysis.key=value` overrides applied and checked, for `granwave analyze`. Only
 // keys of [analysis] may be overridden; errors name `origin` (the run file). Other tables

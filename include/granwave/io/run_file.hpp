@@ -2,7 +2,7 @@
 // The HDF5 run file of ../shared/spec/interfaces.md ("Run file"), written by one process.
 // (Under MPI the /signals series are appended by all ranks together with
 // SignalSeriesWriter, granwave/io/signal_series.hpp, while this writer has the file closed;
-// see granwave/run/run_output.hpp.)
+// see granwave/simulation/run_output.hpp.)
 // Crash safety: the root attribute `complete` is 0 from creation and set to 1 only by
 // finish(), after everything is written; the file is flushed at least once a second while
 // samples are appended (set_flush_interval) so that a crash leaves a readable but

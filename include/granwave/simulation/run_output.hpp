@@ -1,0 +1,59 @@
+#pragma once
+// The run file of Simulation::run as a job writes it. One process: rank 0's RunFileWriter
+// (sec2 driver) holds the file throughout. Several ranks: the /signals series are written
+// collectively with parallel HDF5 (SignalSeriesWriter on collective_file_access), every
+// rank its own layers, so nothing on the per-sample path grows with the bar on one rank.
+// The root-only parts (packing, contacts, snapshots, checkpoint, perf, `complete`) are
+// written by rank 0's RunFileWriter between collective phases: the ranks close the shared
+// file, rank 0 reopens it alone (RunFileWriter::reopen with everything written so far
+// kept), writes, closes, and the ranks open it together again. Those are rare (once, and
+// every snapshot_every / checkpoint_every samples). Every call is collective.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "granwave/domain/communicator.hpp"
+#include "granwave/io/run_file.hpp"
+#include "granwave/io/signal_series.hpp"
+#include "granwave/simulation/sample_buffer.hpp"
+
+namespace granwave {
+
+class RunOutput {
+ public:
+  using RootWrite = std::function<void(RunFileWriter&)>;
+
+  RunOutput(std::string path, Communicator& communicator, int n_layers);
+  ~RunOutput();
+
+  // A new run file: rank 0 creates it, then `root_write` adds the root-only data.
+  void create(const RunFileHeader& header, const SignalLayout& layout, const RootWrite& root_write);
+  // Continues the run file of a checkpoint that recorded `samples` and `snapshots`.
+  void reopen(std::int64_t samples, std::int64_t snapshots, const RunFileHeader& header);
+
+  // Writes the buffered samples and empties the buffer; `to_disk` also flushes HDF5's
+  // buffers to the file (at least once a second, so that a crash loses little).
+  void write_samples(SampleBuffer& buffer, bool to_disk);
+  void write_snapshot(const SnapshotRecord& snapshot);  // complete on rank 0
+  // Root-only data: `write` runs on rank 0 with the run file's writer.
+  void on_root(const RootWrite& write);
+  // Sets complete = 1 after `last` (root-only, e.g. /perf) and closes the file.
+  void finish(const RootWrite& last);
+
+ private:
+  void open_series();
+  void close_series();
+  void open_root();
+  void close_root();
+
+  std::string path_;
+  Communicator& comm_;
+  int n_layers_;
+  std::unique_ptr<SharedFileAccess> shared_;  // null: one process
+  std::unique_ptr<RunFileWriter> root_;       // rank 0, while it holds the file
+  std::unique_ptr<SignalSeriesWriter> series_;
+  std::int64_t samples_ = 0, snapshots_ = 0;  // in the file
+};
+
+}  // namespace granwave

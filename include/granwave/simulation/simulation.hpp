@@ -1,0 +1,107 @@
+#pragma once
+// One wave run: build the packing, relax if asked, excite, integrate and record.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "granwave/config/input.hpp"
+#include "granwave/core/contact_list.hpp"
+#include "granwave/domain/communicator.hpp"
+#include "granwave/integrate/integrator.hpp"
+#include "granwave/io/checkpoint.hpp"
+#include "granwave/io/packing_file.hpp"
+#include "granwave/io/run_file.hpp"
+#include "granwave/packing/fcc_bar.hpp"
+#include "granwave/probes/layer_probe.hpp"
+#include "granwave/simulation/setup.hpp"
+
+namespace granwave {
+
+class Simulation {
+ public:
+  Simulation(const Input& input, Communicator& communicator);
+
+  const Input& input() const { return input_; }
+  const Packing& packing() const { return packing_; }
+  ParticleStore& particles() { return packing_.particles; }
+  const ContactList& contacts() const { return contacts_; }
+  const TimeStepChoice& time_step() const { return time_step_; }
+  // Owned particles over all ranks (collective).
+  std::int64_t particle_count();
+  // Interaction range 2 a_max + skin: the halo a slab needs from its neighbours.
+  double halo_width() const { return halo_width_; }
+  Integrator& integrator() { return integrator_; }
+  double time() const { return integrator_.steps() * integrator_.dt(); }
+
+  // Relaxation (if [relax] is enabled), then the source from rest, the reference state and
+  // the forces at t = 0. Returns how the packing came to rest (that of the packing file for
+  // packing.type = "file" without a new relaxation).
+  const RelaxRecord& prepare();
+  // Only the relaxation of prepare(), for saving the relaxed state (packing_file_record)
+  // before anything else happens; a no-op (method "none") unless [relax] is enabled.
+  const RelaxRecord& relax();
+  const RelaxRecord& relax_record() const { return relax_; }
+  // The current state as a packing file (collective; complete on rank 0 only).
+  PackingFileRecord packing_file_record();
+  // Signals at the current time (after prepare() or a recording step): this rank's home
+  // layers and the global fields (collective; valid until the next sample). `also_sum` is
+  // summed over ranks in the sample's reduction (LayerProbe::sample).
+  const Sample& sample(std::span<std::int64_t> also_sum = {});
+  // The same with every layer on rank 0 (none elsewhere), for drivers that keep whole
+  // signals in memory; the gather costs what the bar's size costs, so run() does not use it.
+  const Sample& sample_on_root();
+  // Advances one step; `record` makes the step's force pass keep probe quantities.
+  void step(bool record);
+
+  // Full run with output. `progress` (may be empty) is called after every sample. With
+  // `resume`, continues the run file at out_path from its checkpoint instead (same
+  // trajectory input required; run.duration may have grown) with bitwise the same
+  // results as an uninterrupted run.
+  using ProgressFn = std::function<void(long step, long steps, double wall_seconds)>;
+  void run(const std::string& out_path, const ProgressFn& progress, bool resume = false);
+
+  // The restart state after the current step, and its inverse.
+  // Collective; complete on rank 0 only.
+  CheckpointRecord checkpoint_record(std::int64_t samples_written, std::int64_t snapshots_written);
+  void restore(const CheckpointRecord& record);
+
+  double last_wall_seconds() const { return wall_seconds_; }
+  // Particle-steps per second of the last run() (steps integrated there, all ranks).
+  double last_speed() const { return speed_; }
+
+  // Collective; complete on rank 0 only (ordered by ids), empty elsewhere.
+  PackingRecord packing_record();
+  ContactNetworkRecord contact_network();
+  SnapshotRecord snapshot();
+  std::vector<double> measured_layer_z() const;   // mean z of each layer now
+  std::vector<double> reference_layer_z() const;  // ... in the reference state
+
+ private:
+  void excite();
+  void load_packing_file(const std::string& path);
+  void relax_damped(RelaxRecord& outcome);
+  void relax_fire(RelaxRecord& outcome);
+  // Takes a relaxation check sample into `outcome`; true once E_kin/E_pot is below the
+  // threshold.
+  bool check_relaxed(RelaxRecord& outcome);
+  std::vector<double> layer_mean_z(const ParticleStore::Column& z) const;
+  CheckpointRecord resume_checkpoint(const std::string& path) const;
+
+  Input input_;
+  Communicator& communicator_;
+  Packing packing_;
+  ContactList contacts_;
+  ContactRecord record_;
+  TimeStepChoice time_step_;
+  Integrator integrator_;
+  LayerProbe probe_;
+  std::vector<double> layer_z_;
+  double wall_seconds_ = 0.0;
+  double speed_ = 0.0;
+  double halo_width_ = 0.0;
+  RelaxRecord relax_;
+  bool relaxed_ = false;    // relax() ran (it runs once)
+  bool from_rest_ = false;  // drop residual velocities before the source
+};
+
+}  // namespace granwave

@@ -1,0 +1,252 @@
+// `granwave master-equation`: the linear master equation of energy transfer between
+// mode numbers (thesis 5.2.4, physics.md 11) with the linear-growth rates
+// b^i_j = c_hat kappa_i kappa_j, from energy inserted in one or more modes.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "granwave/analysis/master_equation.hpp"
+#include "granwave/app/cli.hpp"
+#include "granwave/config/input.hpp"
+#include "granwave/io/master_equation_file.hpp"
+
+namespace granwave {
+
+namespace {
+
+const char* kMasterEquationHelp =
+    "usage: granwave master-equation --modes K1[,K2...] [--bands B] [--c-hat C]\n"
+    "                                [--t-max T] [--samples S] [--method M]\n"
+    "                                [--out FILE.h5] [--json]\n"
+    "\n"
+    "Solves dq_i/dtau = -b^i q_i + sum_{j!=i} b^i_j q_j (thesis eq. 5.2) for the energy\n"
+    "fractions q of the bands kappa = 1..B, with b^i_j = c_hat kappa_i kappa_j (eq. 5.5),\n"
+    "b^i = sum_{j!=i} b^j_i (total energy conserved) and tau = t^2. At t = 0 the energy is\n"
+    "shared equally by the listed modes.\n"
+    "\n"
+    "  --modes K1,K2,...  inserted mode numbers, distinct, in 1..B (required)\n"
+    "  --bands B          number of bands, 1 to 2000 (default 100)\n"
+    "  --c-hat C          linear-growth coefficient in s^-2, >= 0 (default 3.4e4, thesis)\n"
+    "  --t-max T          last time in s, > 0 (default 5e-4)\n"
+    "  --samples S        times 0, T/(S-1), ..., T; 2 to 1000000 (default 500)\n"
+    "  --method M         automatic (default), symmetric_eigen or uniformization\n"
+    "  --out FILE.h5      write /master_equation/{time, tau, q} (docs/file-format.md)\n"
+    "  --json             print the run's summary as one JSON object\n"
+    "  --help             this text\n";
+
+constexpr const char* kMasterEquationValued[] = {"--modes", "--bands",   "--c-hat",
+                                                 "--t-max", "--samples", "--method"};
+
+// q is samples x bands doubles: keep it within a few GB.
+constexpr double kLargestTable = 2e8;
+
+std::int64_t parse_integer(const std::string& option, const std::string& text, std::int64_t lo,
+                           std::int64_t hi) {
+  std::size_t used = 0;
+  long long n = 0;
+  try {
+    n = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || n < lo || n > hi)
+    throw UsageError{option + " needs an integer from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ", got '" + text + "'"};
+  return n;
+}
+
+double parse_number(const std::string& option, const std::string& text, bool zero_allowed) {
+  std::size_t used = 0;
+  double v = std::numeric_limits<double>::quiet_NaN();
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v) || v < 0 || (!zero_allowed && v == 0))
+    throw UsageError{option + " needs a finite number " + (zero_allowed ? ">= 0" : "> 0") +
+                     ", got '" + text + "'"};
+  return v;
+}
+
+std::vector<std::int64_t> parse_modes(const std::string& text) {
+  std::vector<std::int64_t> modes;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    modes.push_back(parse_integer("--modes", item, 1, std::numeric_limits<int>::max()));
+    for (std::size_t k = 0; k + 1 < modes.size(); ++k)
+      if (modes[k] == modes.back())
+        throw UsageError{"--modes lists mode " + item + " twice in '" + text + "'"};
+    begin = comma + 1;
+  }
+  return modes;
+}
+
+struct Options {
+  std::vector<std::int64_t> modes;
+  std::int64_t bands = 100, samples = 500;
+  double c_hat = 3.4e4, t_max = 5e-4;
+  analysis::MasterEquationMethod method = analysis::MasterEquationMethod::automatic;
+};
+
+Options parse_options(const CommonArguments& args) {
+  if (!args.file.empty())
+    throw UsageError{"master-equation takes no input file, got '" + args.file + "'"};
+  if (!args.overrides.empty())
+    throw UsageError{"master-equation has no input keys for --set; use its own options"};
+  Options o;
+  bool have_modes = false;
+  for (const auto& [option, value] : args.valued) {
+    if (option == "--modes") {
+      o.modes = parse_modes(value);
+      have_modes = true;
+    } else if (option == "--bands") {
+      o.bands = parse_integer(option, value, 1, 2000);
+    } else if (option == "--samples") {
+      o.samples = parse_integer(option, value, 2, 1000000);
+    } else if (option == "--c-hat") {
+      o.c_hat = parse_number(option, value, true);
+    } else if (option == "--t-max") {
+      o.t_max = parse_number(option, value, false);
+    } else if (option == "--method") {
+      using M = analysis::MasterEquationMethod;
+      if (value == "automatic")
+        o.method = M::automatic;
+      else if (value == "symmetric_eigen")
+        o.method = M::symmetric_eigen;
+      else if (value == "uniformization")
+        o.method = M::uniformization;
+      else
+        throw UsageError{"--method is automatic, symmetric_eigen or uniformization, got '" + value +
+                         "'"};
+    }
+  }
+  if (!have_modes) throw UsageError{"master-equation needs --modes (e.g. --modes 8,10)"};
+  for (std::int64_t m : o.modes)
+    if (m > o.bands)
+      throw UsageError{"--modes: mode " + std::to_string(m) + " is above --bands " +
+                       std::to_string(o.bands)};
+  if (static_cast<double>(o.samples) * static_cast<double>(o.bands) > kLargestTable)
+    throw UsageError{"--samples x --bands = " + std::to_string(o.samples * o.bands) +
+                     " values of q is more than " + std::to_string(std::int64_t(kLargestTable))};
+  return o;
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+struct Summary {
+  std::vector<double> inserted_share;  // sum of q over the inserted modes, per sample
+  double half_time = std::numeric_limits<double>::quiet_NaN();  // share first <= 1/2
+  double energy_error = 0;                                      // max |sum q - 1|
+  double final_deviation = 0;                                   // max |q - 1/B| at t_max
+};
+
+Summary summarise(const MasterEquationRecord& r) {
+  Summary s;
+  const std::size_t bands = static_cast<std::size_t>(r.bands);
+  for (std::size_t n = 0; n < r.time.size(); ++n) {
+    double share = 0, total = 0;
+    for (std::int64_t m : r.modes) share += r.q[n * bands + static_cast<std::size_t>(m - 1)];
+    for (std::size_t i = 0; i < bands; ++i) total += r.q[n * bands + i];
+    s.inserted_share.push_back(share);
+    s.energy_error = std::max(s.energy_error, std::abs(total - 1.0));
+    if (std::isnan(s.half_time) && share <= 0.5) s.half_time = r.time[n];
+  }
+  const std::size_t last = r.time.size() - 1;
+  for (std::size_t i = 0; i < bands; ++i)
+    s.final_deviation =
+        std::max(s.final_deviation, std::abs(r.q[last * bands + i] - 1.0 / double(bands)));
+  return s;
+}
+
+std::string mode_list(const std::vector<std::int64_t>& modes, const char* separator) {
+  std::string out;
+  for (std::int64_t m : modes) out += (out.empty() ? "" : separator) + std::to_string(m);
+  return out;
+}
+
+void print_json(const MasterEquationRecord& r, const Summary& s, const std::string& out) {
+  std::string json = "{\"bands\": " + std::to_string(r.bands) + ", \"c_hat\": " + number(r.c_hat) +
+                     ", \"modes\": [" + mode_list(r.modes, ", ") +
+                     "], \"samples\": " + std::to_string(r.time.size()) +
+                     ", \"t_max\": " + number(r.time.back()) + ", \"method\": \"" + r.method +
+                     "\", \"out\": " + (out.empty() ? "null" : toml_string(out)) +
+                     ", \"energy_error\": " + number(s.energy_error) +
+                     ", \"final_max_deviation_from_uniform\": " + number(s.final_deviation) +
+                     ", \"half_time\": " + number(s.half_time) + ", \"time\": [";
+  for (std::size_t n = 0; n < r.time.size(); ++n) json += (n ? ", " : "") + number(r.time[n]);
+  json += "], \"inserted_share\": [";
+  for (std::size_t n = 0; n < r.time.size(); ++n)
+    json += (n ? ", " : "") + number(s.inserted_share[n]);
+  json += "]}\n";
+  std::fputs(json.c_str(), stdout);
+}
+
+void print_summary(const MasterEquationRecord& r, const Summary& s) {
+  std::printf("granwave master-equation: B = %lld bands, c_hat = %g s^-2, modes %s (%s)\n",
+              static_cast<long long>(r.bands), r.c_hat, mode_list(r.modes, ",").c_str(),
+              r.method.c_str());
+  std::printf("  t = 0 .. %g s in %zu samples (tau = t^2)\n", r.time.back(), r.time.size());
+  if (std::isnan(s.half_time))
+    std::printf("  the inserted modes keep more than half the energy up to t = %g s\n",
+                r.time.back());
+  else
+    std::printf("  the inserted modes hold half the energy or less from t = %g s\n", s.half_time);
+  std::printf("  at t = %g s: max |q - 1/B| = %.3g; max |sum q - 1| over all t = %.3g\n",
+              r.time.back(), s.final_deviation, s.energy_error);
+}
+
+}  // namespace
+
+int master_equation_subcommand(int argc, char** argv, Communicator& communicator) {
+  const CommonArguments args = parse_common_arguments(argc, argv, {}, kMasterEquationValued);
+  const bool talk = communicator.rank() == 0;
+  if (args.help) {
+    if (talk) std::fputs(kMasterEquationHelp, stdout);
+    return kExitOk;
+  }
+  const Options o = parse_options(args);
+  if (!talk) return kExitOk;  // small and serial: rank 0 does it all
+
+  const std::size_t bands = static_cast<std::size_t>(o.bands);
+  const analysis::MasterEquationRates rates = analysis::linear_growth_rates(bands, o.c_hat);
+  std::vector<double> q0(bands, 0.0);
+  for (std::int64_t m : o.modes) q0[static_cast<std::size_t>(m - 1)] = 1.0;
+
+  MasterEquationRecord r;
+  r.granwave_version = GRANWAVE_VERSION;
+  r.bands = o.bands;
+  r.c_hat = o.c_hat;
+  r.modes = o.modes;
+  // linear_growth_rates is exactly symmetric, so automatic means the eigen method.
+  r.method = o.method == analysis::MasterEquationMethod::uniformization ? "uniformization"
+                                                                        : "symmetric_eigen";
+  for (std::int64_t n = 0; n < o.samples; ++n) {
+    // The last time is t_max exactly, not (S-1) increments that may round past it.
+    const double t = n + 1 == o.samples ? o.t_max : o.t_max * double(n) / double(o.samples - 1);
+    r.time.push_back(t);
+    r.tau.push_back(t * t);
+  }
+  r.q = analysis::solve_master_equation(rates, q0, r.tau, o.method);
+  const Summary s = summarise(r);
+  if (!args.out.empty()) write_master_equation_file(args.out, r);
+  if (args.json) {
+    print_json(r, s, args.out);
+  } else {
+    print_summary(r, s);
+    if (!args.out.empty()) std::printf("granwave: wrote %s\n", args.out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace granwave

@@ -1,0 +1,241 @@
+// The analysis report as /analysis in the run file, as the --json object and as text.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "granwave/io/hdf5_io.hpp"
+#include "granwave/reports/analysis_report.hpp"
+
+namespace granwave {
+namespace {
+
+constexpr const char* kGroup = "analysis";
+constexpr const char* kStaging = "analysis_new";
+
+void put(hid_t group, const std::string& name, const std::vector<double>& values, const char* units,
+         std::vector<hsize_t> dims = {}) {
+  if (dims.empty()) dims = {values.size()};
+  h5::Dataset d = h5::write_dataset<double>(group, name, values, dims);
+  if (units != nullptr) h5::write_string_attribute(d.get(), "units", units);
+}
+
+void put_attribute(hid_t group, const std::string& name, double value) {
+  h5::write_double_attribute(group, name, value);
+}
+
+std::vector<double> member(const std::vector<Arrival>& a, double Arrival::*field) {
+  std::vector<double> out;
+  for (const Arrival& x : a) out.push_back(x.*field);
+  return out;
+}
+
+void write_tof(hid_t parent, const AnalysisReport& r) {
+  h5::Group g = h5::open_or_create_group(parent, "tof");
+  const TimeOfFlightReport& t = r.tof;
+  const std::vector<std::int32_t> layer(t.layer.begin(), t.layer.end());
+  h5::write_dataset<std::int32_t>(g.get(), "layer", layer, {layer.size()});
+  put(g.get(), "distance", t.z, "m");
+  put(g.get(), "peak_time", member(t.arrival, &Arrival::peak_time), "s");
+  put(g.get(), "peak_value", member(t.arrival, &Arrival::peak_value), nullptr);
+  put(g.get(), "time_5", member(t.arrival, &Arrival::time_5), "s");
+  put(g.get(), "time_10", member(t.arrival, &Arrival::time_10), "s");
+  put(g.get(), "zero_time", member(t.arrival, &Arrival::zero_time), "s");
+  put(g.get(), "max_amplitude", t.max_amplitude, nullptr);
+  put(g.get(), "local_speed", t.local_speed, "m/s");
+  put(g.get(), "wavelength", t.wavelength, "m");
+  put_attribute(g.get(), "speed_peak", t.speed.peak);
+  put_attribute(g.get(), "speed_5", t.speed.at_5);
+  put_attribute(g.get(), "speed_10", t.speed.at_10);
+  put_attribute(g.get(), "speed_zero", t.speed.zero);
+  h5::write_int_attribute(g.get(), "fit_first_layer", r.fit_layers[0]);
+  h5::write_int_attribute(g.get(), "fit_last_layer", r.fit_layers[1]);
+}
+
+void write_dispersion(hid_t parent, const AnalysisReport& r) {
+  h5::Group g = h5::open_or_create_group(parent, "dispersion");
+  const DispersionReport& d = r.dispersion;
+  put(g.get(), "frequency", d.image.frequency, "Hz");
+  put(g.get(), "wavenumber", d.image.wavenumber, "1/m");
+  std::vector<double> angular = d.image.wavenumber;
+  for (double& k : angular) k *= 2.0 * M_PI;
+  put(g.get(), "angular_wavenumber", angular, "rad/m");
+  put(g.get(), "amplitude", d.image.amplitude, nullptr,
+      {d.image.frequency.size(), d.image.wavenumber.size()});
+  put(g.get(), "ridge_omega", d.ridge_omega, "rad/s");
+  put(g.get(), "mean_frequency", d.mean.frequency, "Hz");
+  put(g.get(), "mean_wavenumber", d.mean.wavenumber, "1/m");
+  std::vector<double> gaps;
+  for (const auto& [lo, hi] : d.gaps) gaps.insert(gaps.end(), {lo, hi});
+  put(g.get(), "band_gaps", gaps, "Hz", {d.gaps.size(), 2});
+  put_attribute(g.get(), "omega0", d.omega0);
+  put_attribute(g.get(), "omega0_negative", d.omega0_negative);
+  put_attribute(g.get(), "omega0_theory", d.omega0_theory);
+  put_attribute(g.get(), "speed_k0", d.speed_k0);
+  put_attribute(g.get(), "cutoff", d.mean.cutoff);
+  put_attribute(g.get(), "phi", r.settings.phi);
+  h5::write_int_attribute(g.get(), "first_layer", d.first_layer);
+  h5::write_int_attribute(g.get(), "last_layer", d.last_layer);
+}
+
+void write_frequency_space(hid_t parent, const AnalysisReport& r) {
+  h5::Group g = h5::open_or_create_group(parent, "frequency_space");
+  put(g.get(), "frequency", r.frequency_space.frequency, "Hz");
+  put(g.get(), "power", r.frequency_space.power, nullptr,
+      {r.frequency_space.frequency.size(), static_cast<hsize_t>(r.layers)});
+}
+
+void write_srt(hid_t parent, const AnalysisReport& r) {
+  h5::Group g = h5::open_or_create_group(parent, "srt");
+  const SpectralRatio& s = r.srt;
+  put(g.get(), "frequency", s.frequency, "Hz");
+  put(g.get(), "amplitude_1", s.amplitude_1, nullptr);
+  put(g.get(), "amplitude_2", s.amplitude_2, nullptr);
+  put(g.get(), "re_k", s.re_k, "rad/m");
+  put(g.get(), "im_k", s.im_k, "rad/m");
+  put(g.get(), "phase_velocity", s.phase_velocity, "m/s");
+  put(g.get(), "group_velocity", s.group_velocity, "m/s");
+  put(g.get(), "inv_q", s.inv_q, "1");
+  h5::write_int_attribute(g.get(), "layer_1", r.srt_layers[0]);
+  h5::write_int_attribute(g.get(), "layer_2", r.srt_layers[1]);
+  h5::write_int64_attribute(g.get(), "samples", static_cast<std::int64_t>(r.srt_samples));
+  put_attribute(g.get(), "vp_low", r.srt_vp_low);
+  put_attribute(g.get(), "inv_q_mean", r.srt_inv_q_mean);
+  put_attribute(g.get(), "vp_constant_q", s.constant_q_velocity);
+  put_attribute(g.get(), "inv_q_constant_q", s.constant_q_inv_q);
+}
+
+void write_stiffness(hid_t parent, const AnalysisReport& r) {
+  h5::Group g = h5::open_or_create_group(parent, "stiffness");
+  const StiffnessReport& s = r.stiffness;
+  put(g.get(), "C", std::vector<double>(s.c.c.begin(), s.c.c.end()), "Pa", {3, 3, 3, 3});
+  put_attribute(g.get(), "vp_z", s.speed.vp_z);
+  put_attribute(g.get(), "vs_z", s.speed.vs_z);
+  put_attribute(g.get(), "vp_x", s.speed.vp_x);
+  put_attribute(g.get(), "vs_x", s.speed.vs_x);
+  put_attribute(g.get(), "bulk_density", s.bulk_density);
+  put_attribute(g.get(), "volume", s.volume);
+}
+
+// JSON numbers; NaN and infinities (no such value) become null.
+std::string number(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
+  return buffer;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+void write_analysis(const std::string& path, const AnalysisReport& r) {
+  h5::ScopedErrorSilence silence;
+  h5::File file = h5::open_file(path, H5F_ACC_RDWR);
+  const hid_t root = file.get();
+  if (h5::has_link(root, kStaging))
+    h5::check_status(H5Ldelete(root, kStaging, H5P_DEFAULT), root, "delete /analysis_new");
+  {
+    h5::Group g = h5::open_or_create_group(root, kStaging);
+    h5::write_string_attribute(g.get(), "field", r.field);
+    h5::write_int64_attribute(g.get(), "window_samples",
+                              static_cast<std::int64_t>(r.window_samples));
+    put_attribute(g.get(), "window_end",
+                  static_cast<double>(r.window_samples - 1) * r.sample_interval);
+    h5::write_int_attribute(g.get(), "source_layer", r.source_layer);
+    h5::write_int_attribute(g.get(), "damping_receiver", r.damping_receiver);
+    put_attribute(g.get(), "damping_ratio", r.damping_ratio);
+    h5::write_int_attribute(g.get(), "run_complete", r.run_complete ? 1 : 0);
+    put_attribute(g.get(), "layer_spacing", r.layer_spacing);
+    put_attribute(g.get(), "sample_interval", r.sample_interval);
+    write_tof(g.get(), r);
+    write_dispersion(g.get(), r);
+    write_frequency_space(g.get(), r);
+    write_srt(g.get(), r);
+    write_stiffness(g.get(), r);
+  }
+  h5::check_status(H5Fflush(root, H5F_SCOPE_GLOBAL), root, "flush");
+  if (h5::has_link(root, kGroup))
+    h5::check_status(H5Ldelete(root, kGroup, H5P_DEFAULT), root, "delete /analysis");
+  h5::check_status(H5Lmove(root, kStaging, root, kGroup, H5P_DEFAULT, H5P_DEFAULT), root,
+                   "rename /analysis_new to /analysis");
+  h5::check_status(H5Fflush(root, H5F_SCOPE_GLOBAL), root, "flush");
+}
+
+std::string analysis_json(const AnalysisReport& r) {
+  std::ostringstream o;
+  const StiffnessReport& s = r.stiffness;
+  o << "{\"file\": " << quoted(r.file) << ", \"field\": " << quoted(r.field)
+    << ", \"run_complete\": " << (r.run_complete ? "true" : "false")
+    << ", \"window_end\": " << number(static_cast<double>(r.window_samples - 1) * r.sample_interval)
+    << ",\n \"tof\": {\"speed_peak\": " << number(r.tof.speed.peak)
+    << ", \"speed_5\": " << number(r.tof.speed.at_5)
+    << ", \"speed_10\": " << number(r.tof.speed.at_10)
+    << ", \"speed_zero\": " << number(r.tof.speed.zero) << ", \"fit_layers\": [" << r.fit_layers[0]
+    << ", " << r.fit_layers[1]
+    << "]},\n \"dispersion\": {\"omega0\": " << number(r.dispersion.omega0)
+    << ", \"speed_k0\": " << number(r.dispersion.speed_k0)
+    << ", \"omega0_negative\": " << number(r.dispersion.omega0_negative)
+    << ", \"omega0_theory\": " << number(r.dispersion.omega0_theory) << ", \"band_gaps\": [";
+  for (std::size_t i = 0; i < r.dispersion.gaps.size(); ++i)
+    o << (i ? ", [" : "[") << number(r.dispersion.gaps[i].first) << ", "
+      << number(r.dispersion.gaps[i].second) << "]";
+  const bool band = !r.srt.frequency.empty();
+  o << "]},\n \"srt\": {\"layers\": [" << r.srt_layers[0] << ", " << r.srt_layers[1]
+    << "], \"band\": [" << number(band ? r.srt.frequency.front() : NAN) << ", "
+    << number(band ? r.srt.frequency.back() : NAN) << "], \"vp_low\": " << number(r.srt_vp_low)
+    << ", \"inv_q_mean\": " << number(r.srt_inv_q_mean)
+    << ", \"vp_constant_q\": " << number(r.srt.constant_q_velocity)
+    << ", \"inv_q_constant_q\": " << number(r.srt.constant_q_inv_q)
+    << "},\n \"stiffness\": {\"vp_z\": " << number(s.speed.vp_z)
+    << ", \"vs_z\": " << number(s.speed.vs_z) << ", \"vp_x\": " << number(s.speed.vp_x)
+    << ", \"vs_x\": " << number(s.speed.vs_x) << ", \"bulk_density\": " << number(s.bulk_density)
+    << ",\n  \"C\": [";
+  for (int a = 0; a < 3; ++a) {
+    o << (a ? ", [" : "[");
+    for (int b = 0; b < 3; ++b) {
+      o << (b ? ", [" : "[");
+      for (int c = 0; c < 3; ++c) {
+        o << (c ? ", [" : "[");
+        for (int d = 0; d < 3; ++d) o << (d ? ", " : "") << number(s.c(a, b, c, d));
+        o << "]";
+      }
+      o << "]";
+    }
+    o << "]";
+  }
+  o << "]},\n \"damping_ratio\": " << number(r.damping_ratio) << ", \"damping_layers\": ["
+    << r.source_layer << ", " << r.damping_receiver << "]}\n";
+  return o.str();
+}
+
+std::string analysis_summary(const AnalysisReport& r) {
+  char b[2048];
+  const StiffnessReport& s = r.stiffness;
+  std::snprintf(
+      b, sizeof b,
+      "granwave analyze: %s, field %s, window %zu samples (to %.4g s)%s\n"
+      "  time of flight, layers %d..%d: v_m %.2f, v_5 %.2f, v_10 %.2f, v_0 %.2f m/s\n"
+      "  dispersion: omega0 %.6g rad/s, v(k->0) %.2f m/s (theory 2V/l0 %.6g rad/s), %zu band gaps\n"
+      "  spectral ratio, layers %d/%d: band %.4g..%.4g Hz, v_p(low) %.2f m/s, mean 1/Q %.3g\n"
+      "  stiffness tensor: V_pz %.2f, V_sz %.2f, V_px %.2f, V_sx %.2f m/s, rho_bulk %.2f kg/m^3\n"
+      "  damping ratio (layer %d / layer %d): %.4g\n",
+      r.file.c_str(), r.field.c_str(), r.window_samples,
+      static_cast<double>(r.window_samples - 1) * r.sample_interval,
+      r.run_complete ? "" : " [run file incomplete]", r.fit_layers[0], r.fit_layers[1],
+      r.tof.speed.peak, r.tof.speed.at_5, r.tof.speed.at_10, r.tof.speed.zero, r.dispersion.omega0,
+      r.dispersion.speed_k0, r.dispersion.omega0_theory, r.dispersion.gaps.size(), r.srt_layers[0],
+      r.srt_layers[1], r.srt.frequency.empty() ? NAN : r.srt.frequency.front(),
+      r.srt.frequency.empty() ? NAN : r.srt.frequency.back(), r.srt_vp_low, r.srt_inv_q_mean,
+      s.speed.vp_z, s.speed.vs_z, s.speed.vp_x, s.speed.vs_x, s.bulk_density, r.source_layer,
+      r.damping_receiver, r.damping_ratio);
+  return b;
+}
+
+}  // namespace granwave

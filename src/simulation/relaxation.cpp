@@ -1,0 +1,115 @@
+// Relaxation of a Simulation's packing to a static state (physics.md section 5): damped
+// dynamics, as in the thesis, or the FIRE minimiser, until E_kin / E_pot falls below
+// relax.ekin_epot_ratio. The outcome is kept (relax_record) and goes to the run file.
+#include <chrono>
+#include <cmath>
+
+#include "granwave/integrate/fire.hpp"
+#include "granwave/simulation/simulation.hpp"
+
+#ifndef GRANWAVE_VERSION
+#define GRANWAVE_VERSION "dev"
+#endif
+
+namespace granwave {
+
+namespace {
+// E_kin / E_pot needs a recording force pass; checking every step would cost a probe pass
+// per step for nothing.
+constexpr long kCheckEvery = 50;
+}  // namespace
+
+const RelaxRecord& Simulation::relax() {
+  if (relaxed_ || !input_.relax.enabled) return relax_;
+  relaxed_ = true;
+  const auto start = std::chrono::steady_clock::now();
+  RelaxRecord outcome;
+  outcome.method = input_.relax.method;
+  outcome.converged = false;
+  if (input_.relax.method == "fire")
+    relax_fire(outcome);
+  else
+    relax_damped(outcome);
+  outcome.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  relax_ = outcome;
+  from_rest_ = true;
+  return relax_;
+}
+
+bool Simulation::check_relaxed(RelaxRecord& outcome) {
+  const Sample& now = sample();
+  outcome.ekin = now.global(kGlobalEkin);
+  outcome.epot = now.global(kGlobalEpot);
+  outcome.ratio = outcome.epot > 0.0 ? outcome.ekin / outcome.epot : 0.0;
+  outcome.coordination_number = now.global(kCoordination);
+  outcome.n_contacts = static_cast<std::int64_t>(now.global(kContacts));
+  return outcome.ratio < input_.relax.ekin_epot_ratio;
+}
+
+void Simulation::relax_damped(RelaxRecord& outcome) {
+  ParticleStore& p = packing_.particles;
+  const BackgroundDamping wave_damping = integrator_.damping();
+  integrator_.set_damping(
+      {input_.relax.gamma_b, input_.relax.gamma_br.value_or(wave_damping.gamma_br)});
+  integrator_.initialize(p, contacts_, &record_);
+  const long max_steps = std::lround(input_.relax.max_time / integrator_.dt());
+  for (long s = 1; s <= max_steps; ++s) {
+    const bool check = s % kCheckEvery == 0 || s == max_steps;
+    step(check);
+    outcome.steps = s;
+    outcome.time = s * integrator_.dt();
+    if (check && check_relaxed(outcome)) {
+      outcome.converged = true;
+      break;
+    }
+  }
+  integrator_.set_damping(wave_damping);
+}
+
+void Simulation::relax_fire(RelaxRecord& outcome) {
+  ParticleStore& p = packing_.particles;
+  const double dt = integrator_.dt();
+  FireMinimizer fire(dt);
+  integrator_.initialize(p, contacts_, &record_);
+  double elapsed = 0.0;
+  for (long s = 1;; ++s) {
+    const bool last = elapsed + integrator_.dt() >= input_.relax.max_time;
+    // A check right after FIRE stopped the particles would see E_kin = 0 whatever the
+    // forces: judge only states that have moved freely for a while.
+    const bool judge = s % kCheckEvery == 0 && fire.steps_since_stop() >= kCheckEvery;
+    elapsed += integrator_.dt();
+    step(judge || last);
+    outcome.steps = s;
+    outcome.time = elapsed;
+    if (judge || last) {
+      const bool below = check_relaxed(outcome);
+      if (below && judge) {
+        outcome.converged = true;
+        break;
+      }
+    }
+    if (last) break;
+    integrator_.set_dt(fire.update(p, communicator_, packing_.n_layers));
+  }
+  integrator_.set_dt(dt);
+}
+
+PackingFileRecord Simulation::packing_file_record() {
+  PackingFileRecord out;
+  out.granwave_version = GRANWAVE_VERSION;
+  out.input_toml = input_.toml_text;
+  out.n_layers = packing_.n_layers;
+  out.layer_spacing = packing_.layer_spacing;
+  for (int d = 0; d < 3; ++d) {
+    out.box_lo[d] = packing_.box.lo[d];
+    out.box_hi[d] = packing_.box.hi[d];
+  }
+  out.periodic = packing_.box.periodic;
+  out.layer_z = packing_.layer_z;
+  out.relax = relax_;
+  out.state = checkpoint_record(0, 0);
+  return out;
+}
+
+}  // namespace granwave

@@ -1,0 +1,146 @@
+#include "granwave/simulation/setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "granwave/simulation/packing_state.hpp"
+
+namespace granwave {
+
+AnyContactLaw make_contact_law(const ContactInput& c) {
+  const CoulombSpring spring{c.kt, c.gamma_t, c.mu_s, c.mu_d};
+  const bool frictional = c.kt > 0.0;
+  const double lever = lever_overlap_share(lever_arm_named(c.lever_arm));
+  if (c.normal == "hertz") {
+    const HertzNormal normal{c.kh, c.gamma_n};
+    if (frictional) return HertzFrictional{normal, spring, lever};
+    return HertzFrictionless{normal, {}, lever};
+  }
+  if (c.normal == "luding") {
+    const LudingNormal normal{c.k1, c.k2, c.kc, c.phi_f, c.gamma_n};
+    if (frictional) return LudingFrictional{normal, spring, lever};
+    return LudingFrictionless{normal, {}, lever};
+  }
+  const LinearNormal normal{c.kn, c.gamma_n};
+  if (frictional) return LinearFrictional{normal, spring, lever};
+  return LinearFrictionless{normal, {}, lever};
+}
+
+double stiffest_normal_stiffness(const ContactInput& c, double typical_overlap) {
+  if (c.normal == "hertz") return 1.5 * c.kh * std::sqrt(std::max(typical_overlap, 0.0));
+  if (c.normal == "luding") return c.k2;
+  return c.kn;
+}
+
+double contact_duration(double k, double gamma_n, double reduced_mass) {
+  const double eta0 = gamma_n / (2.0 * reduced_mass);
+  const double omega2 = k / reduced_mass - eta0 * eta0;
+  // An overdamped contact does not bounce, but its spring still limits the time step:
+  // fall back to the undamped duration.
+  return std::numbers::pi / std::sqrt(omega2 > 0.0 ? omega2 : k / reduced_mass);
+}
+
+TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
+  // A Hertz contact with no overlap has no stiffness; use a thousandth of the radius.
+  const double overlap =
+      input.packing.overlap > 0.0 ? input.packing.overlap : 1.0e-3 * input.packing.radius;
+  const double k = stiffest_normal_stiffness(input.contact, overlap);
+  TimeStepChoice out;
+  out.contact_duration = contact_duration(k, input.contact.gamma_n, 0.5 * smallest_mass);
+  const double interval = input.output.interval;
+  if (input.run.dt) {
+    out.dt = *input.run.dt;
+    if (out.dt > out.contact_duration / 10.0 && !input.run.allow_large_dt) {
+      std::ostringstream msg;
+      msg << "dt = " << out.dt << " s exceeds t_c/10 = " << out.contact_duration / 10.0
+          << " s (t_c = contact duration); set run.allow_large_dt = true to force it";
+      throw input.error("run.dt", msg.str());
+    }
+    const double ratio = interval / out.dt;
+    out.steps_per_sample = std::lround(ratio);
+    if (out.steps_per_sample < 1 || std::abs(ratio - out.steps_per_sample) > 1e-6 * ratio) {
+      std::ostringstream msg;
+      msg << "output.interval = " << interval
+          << " s is not a whole number of steps of dt = " << out.dt << " s";
+      throw input.error("output.interval", msg.str());
+    }
+  } else {
+    out.steps_per_sample =
+        static_cast<long>(std::ceil(interval / (out.contact_duration / 50.0) - 1e-9));
+    out.steps_per_sample = std::max(1L, out.steps_per_sample);
+    out.dt = interval / out.steps_per_sample;
+  }
+  out.steps = std::lround(input.run.duration / out.dt);
+  if (out.steps < 1) {
+    std::ostringstream msg;
+    msg << "run.duration = " << input.run.duration << " s is less than half a time step (" << out.dt
+        << " s): the run would take no step";
+    throw input.error("run.duration", msg.str());
+  }
+  return out;
+}
+
+void check_available(const Input& input) {
+  if (input.packing.type != "fcc" && input.packing.type != "file")
+    throw input.error("packing.type",
+                      "packing type '" + input.packing.type + "' is not available in this version");
+  const std::string& source = input.source.type;
+  if (source != "velocity_pulse" && source != "layer_shift" && source != "standing_wave")
+    throw input.error("source.type",
+                      "source type '" + source + "' is not available in this version");
+  if (source == "standing_wave" && !input.packing.periodic[2])
+    throw input.error(
+        "packing.periodic",
+        "a standing wave needs a bar periodic along z: add \"z\" to packing.periodic");
+}
+
+Packing build_packing(const Input& input) {
+  check_available(input);
+  const PackingInput& p = input.packing;
+  if (p.type == "file") {
+    try {
+      return packing_from_file(read_packing_file(p.path));
+    } catch (const std::runtime_error& e) {
+      throw input.error("packing.path", e.what());
+    }
+  }
+  FccBarSpec spec;
+  spec.nx = p.nx;
+  spec.ny = p.ny;
+  spec.layers = p.layers;
+  spec.radius = p.radius;
+  spec.overlap = p.overlap;
+  spec.density = input.particles.density;
+  spec.periodic = p.periodic;
+  spec.fixed_layers = p.fixed_layers;
+  if (p.polydispersity.enabled) {
+    spec.radius_half_width = p.polydispersity.half_width;
+    spec.seed = p.polydispersity.seed;
+  }
+  Packing packing;
+  try {
+    packing = build_fcc_bar(spec);
+  } catch (const std::invalid_argument& e) {
+    throw input.error("packing.layers", e.what());
+  }
+  // Nearest-image pairs need a periodic length of at least twice the interaction range.
+  const double skin = input.neighbor.skin.value_or(0.1 * p.radius);
+  const double range = 2.0 * (p.radius + spec.radius_half_width) + skin;
+  const char* count_key[3] = {"packing.nx", "packing.ny", "packing.layers"};
+  for (int d = 0; d < 3; ++d)
+    if (packing.box.periodic[d] && packing.box.length(d) < 2.0 * range) {
+      std::ostringstream msg;
+      msg << "the periodic box along "
+          << "xyz"[d] << " (" << packing.box.length(d)
+          << " m) is shorter than twice the interaction range (" << 2.0 * range
+          << " m); use more particles along "
+          << "xyz"[d];
+      throw input.error(count_key[d], msg.str());
+    }
+  return packing;
+}
+
+}  // namespace granwave

@@ -1,0 +1,269 @@
+#include "granwave/simulation/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <optional>
+
+#include "granwave/domain/debug_jitter.hpp"
+#include "granwave/simulation/debug_failure.hpp"
+#include "granwave/simulation/packing_state.hpp"
+#include "granwave/simulation/run_output.hpp"
+#include "granwave/simulation/sample_buffer.hpp"
+#include "granwave/sources/sources.hpp"
+
+#ifndef GRANWAVE_VERSION
+#define GRANWAVE_VERSION "dev"
+#endif
+
+namespace granwave {
+
+namespace {
+
+double smallest_mass(const ParticleStore& p) {
+  return p.size() ? *std::min_element(p.mass.begin(), p.mass.end()) : 1.0;
+}
+
+Integrator make_integrator(const Input& input, const Packing& packing, double dt,
+                           Communicator& comm) {
+  const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
+  return Integrator(make_contact_law(input.contact),
+                    {input.background.gamma_b, input.background.gamma_br}, dt, packing.box, skin,
+                    comm);
+}
+
+double layer_volume(const Packing& packing) {
+  return packing.box.length(0) * packing.box.length(1) * packing.layer_spacing;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Input& input, Communicator& communicator)
+    : input_(input),
+      communicator_(communicator),
+      packing_(build_packing(input)),
+      time_step_(choose_time_step(input, smallest_mass(packing_.particles))),
+      integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
+      probe_(packing_.n_layers, layer_volume(packing_)) {
+  const ParticleStore& p = packing_.particles;
+  const double max_radius = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
+  halo_width_ = 2.0 * max_radius + input_.neighbor.skin.value_or(0.1 * input_.packing.radius);
+  if (communicator_.size() > packing_.n_layers)
+    throw input_.error("packing.layers", "cannot split " + std::to_string(packing_.n_layers) +
+                                             " layers over " +
+                                             std::to_string(communicator_.size()) + " ranks");
+  if (input_.packing.type == "file") {
+    load_packing_file(input_.packing.path);
+    return;
+  }
+  // Every rank built the same whole bar; keep this rank's slab.
+  communicator_.distribute(packing_.particles, nullptr, packing_.box, packing_.layer_z,
+                           halo_width_);
+}
+
+void Simulation::load_packing_file(const std::string& path) {
+  // Every rank read the same whole file (build_packing); the contact history comes along.
+  const PackingFileRecord file = read_packing_file(path);
+  contacts_ = contacts_from_state(file.state);
+  communicator_.distribute(packing_.particles, &contacts_, packing_.box, packing_.layer_z,
+                           halo_width_);
+  relax_ = file.relax;
+  from_rest_ = true;
+}
+
+std::int64_t Simulation::particle_count() {
+  std::int64_t n = static_cast<std::int64_t>(packing_.particles.n_local());
+  communicator_.sum_all(std::span<std::int64_t>(&n, 1));
+  return n;
+}
+
+const Sample& Simulation::sample(std::span<std::int64_t> also_sum) {
+  return probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(),
+                       communicator_, also_sum);
+}
+
+const Sample& Simulation::sample_on_root() {
+  sample();
+  return probe_.gather_to_root(communicator_);
+}
+
+void Simulation::step(bool record) {
+  debug_jitter();
+  integrator_.step(packing_.particles, contacts_, record ? &record_ : nullptr);
+}
+
+const RelaxRecord& Simulation::prepare() {
+  relax();
+  if (from_rest_) {
+    // The wave starts from rest: the relaxed packing's residual motion is dropped.
+    ParticleStore& p = packing_.particles;
+    for (int d = 0; d < 3; ++d)
+      for (std::size_t i = 0; i < p.n_local(); ++i) p.v[d][i] = p.w[d][i] = 0.0;
+  }
+  excite();
+  return relax_;
+}
+
+std::vector<double> Simulation::measured_layer_z() const {
+  return layer_mean_z(packing_.particles.r[2]);
+}
+
+std::vector<double> Simulation::reference_layer_z() const {
+  return layer_mean_z(packing_.particles.r0[2]);
+}
+
+std::vector<double> Simulation::layer_mean_z(const ParticleStore::Column& z_of) const {
+  const ParticleStore& p = packing_.particles;
+  const std::size_t n = p.n_local();
+  std::vector<double> rows(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    rows[2 * i] = z_of[i];
+    rows[2 * i + 1] = 1.0;
+  }
+  const std::vector<double> sums = communicator_.layer_sums(
+      rows, 2, std::span(p.layer.data(), n), std::span(p.id.data(), n), packing_.n_layers);
+  std::vector<double> z(packing_.n_layers);
+  for (int l = 0; l < packing_.n_layers; ++l)
+    z[l] = sums[2 * l + 1] > 0.0 ? sums[2 * l] / sums[2 * l + 1] : packing_.layer_z[l];
+  return z;
+}
+
+void Simulation::excite() {
+  ParticleStore& p = packing_.particles;
+  p.set_reference_state();
+  layer_z_ = reference_layer_z();
+  const SourceInput& s = input_.source;
+  const auto vec = [](const std::array<double, 3>& a) { return Vec3{a[0], a[1], a[2]}; };
+  if (s.type == "velocity_pulse") {
+    apply_velocity_pulse(p, s.layer.value_or(1), vec(s.velocity), vec(s.angular_velocity));
+  } else if (s.type == "layer_shift") {
+    apply_layer_shift(p, s.layer.value_or(0), vec(s.displacement));
+  } else if (s.type == "standing_wave") {
+    // The lattice heights make the profile an exact mode over the layer index; the mean z
+    // (the default) follows a relaxed packing's layers.
+    const std::vector<double>& z = s.standing_wave_z == "lattice" ? packing_.layer_z : layer_z_;
+    apply_standing_wave(p, z, packing_.box.lo.z, packing_.box.length(2), s.modes, s.amplitude);
+  } else {
+    throw input_.error("source.type",
+                       "source type '" + s.type + "' is not available in this version");
+  }
+  integrator_.restart_clock();
+  integrator_.initialize(p, contacts_, &record_);
+}
+
+void Simulation::run(const std::string& out_path, const ProgressFn& progress, bool resume) {
+  const bool writes = communicator_.rank() == 0;
+  RunOutput output(out_path, communicator_, packing_.n_layers);
+  long first_step = 1;
+  std::int64_t samples = 0, snapshots = 0;
+  const RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
+  if (resume) {
+    const CheckpointRecord saved = resume_checkpoint(out_path);
+    restore(saved);
+    first_step = static_cast<long>(saved.step) + 1;
+    samples = saved.samples_written;
+    snapshots = saved.snapshots_written;
+    output.reopen(samples, snapshots, header);
+  } else {
+    prepare();
+    const PackingRecord packing = packing_record();
+    const ContactNetworkRecord network = contact_network();
+    if (writes) {
+      const auto parent = std::filesystem::path(out_path).parent_path();
+      if (!parent.empty()) std::filesystem::create_directories(parent);
+    }
+    output.create(header, SignalLayout{layer_field_names(), global_field_names(), layer_z_},
+                  [&](RunFileWriter& writer) {
+                    writer.write_packing(packing);
+                    writer.write_contacts(network);
+                    write_relax_record(writer, relax_);
+                  });
+  }
+  const int snapshot_every = input_.output.snapshot_every;
+  const int checkpoint_every = input_.output.checkpoint_every;
+  // Samples reach the file in batches, written collectively, so every rank must write at
+  // the same sample: the buffer holds the same number of samples on every rank, and rank
+  // 0's clock says when a batch is due earlier (at least once a second, so that a crash
+  // loses little) through the sample's reduction.
+  SampleBuffer buffer(SampleBuffer::shared_capacity(communicator_, packing_.n_layers,
+                                                    int(layer_field_names().size())),
+                      int(layer_field_names().size()), int(global_field_names().size()));
+  auto last_flush = std::chrono::steady_clock::now();
+  auto write_samples = [&](bool to_disk) {
+    output.write_samples(buffer, to_disk);
+    if (to_disk) last_flush = std::chrono::steady_clock::now();
+  };
+  auto record_sample = [&](long sample_index) {
+    std::int64_t due =
+        writes && std::chrono::steady_clock::now() - last_flush >= std::chrono::seconds(1);
+    const Sample& s = sample(std::span<std::int64_t>(&due, 1));
+    buffer.add(time(), s);
+    ++samples;
+    const bool checkpoint = checkpoint_every > 0 && sample_index % checkpoint_every == 0;
+    if (due > 0 || buffer.full() || checkpoint) write_samples(due > 0 || checkpoint);
+    if (snapshot_every > 0 && sample_index % snapshot_every == 0) {
+      const SnapshotRecord snap = snapshot();
+      output.write_snapshot(snap);
+      ++snapshots;
+    }
+    if (checkpoint) {
+      const CheckpointRecord state = checkpoint_record(samples, snapshots);
+      output.on_root([&](RunFileWriter& writer) { write_checkpoint(writer, state); });
+    }
+  };
+  if (!resume) record_sample(0);
+
+  const long steps = time_step_.steps, per_sample = time_step_.steps_per_sample;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const DebugFailure injected(communicator_.rank());
+  for (long s = first_step; s <= steps; ++s) {
+    const bool record = s % per_sample == 0;
+    injected.at_step(s, input_);
+    step(record);
+    if (!record) continue;
+    record_sample(s / per_sample);
+    // Counted from the start of this segment, so that rate and ETA hold after a resume.
+    if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
+  }
+  write_samples(true);
+  wall_seconds_ = elapsed();
+  const long steps_run = std::max(0L, steps - first_step + 1);
+  const std::int64_t particles = particle_count();
+  speed_ = wall_seconds_ > 0.0 ? double(particles) * double(steps_run) / wall_seconds_ : 0.0;
+  std::optional<CheckpointRecord> final_state;
+  if (checkpoint_every > 0) final_state = checkpoint_record(samples, snapshots);
+  PerfRecord perf;
+  perf.steps = steps_run;
+  perf.particles = particles;
+  perf.wall_seconds = wall_seconds_;
+  perf.particle_steps_per_second = speed_;
+  output.finish([&](RunFileWriter& writer) {
+    if (final_state) write_checkpoint(writer, *final_state);
+    writer.write_perf(perf);
+  });
+}
+
+CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
+  if (!std::filesystem::exists(path))
+    throw input_.error("output.file", "--resume: there is no run file '" + path + "' to continue");
+  if (!has_checkpoint(path))
+    throw input_.error("output.file",
+                       "--resume: '" + path + "' has no checkpoint (set output.checkpoint_every)");
+  const RunFileContents stored = read_run_file(path);
+  if (trajectory_toml(stored.input_toml) != trajectory_toml(input_.toml_text))
+    throw input_.error(
+        "output.file",
+        "--resume: '" + path +
+            "' was made from a different input; only run.duration and [output] other than "
+            "output.interval "
+            "may change");
+  CheckpointRecord saved = read_checkpoint(path);
+  if (saved.step > time_step_.steps)
+    throw input_.error("run.duration", "--resume: the checkpoint is already past run.duration");
+  return saved;
+}
+
+}  // namespace granwave
