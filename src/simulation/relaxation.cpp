@@ -54,16 +54,13 @@ void Simulation::relax_damped(RelaxRecord& outcome) {
       {input_.relax.gamma_b, input_.relax.gamma_br.value_or(wave_damping.gamma_br)});
   integrator_.initialize(p, contacts_, &record_);
   const long max_steps = std::lround(input_.relax.max_time / integrator_.dt());
-  for (long s = 1; s <= max_steps; ++s) {
-    const bool check = s % kCheckEvery == 0 || s == max_steps;
-    step(check);
-    outcome.steps = s;
-    outcome.time = s * integrator_.dt();
-    if (check && check_relaxed(outcome)) {
-      outcome.converged = true;
-      break;
-    }
-  }
+  outcome.steps = advance(1, max_steps,
+                          {[&](long s) { return s % kCheckEvery == 0 || s == max_steps; },
+                           [&](long, bool checked) {
+                             outcome.converged = checked && check_relaxed(outcome);
+                             return !outcome.converged;
+                           }});
+  outcome.time = outcome.steps * integrator_.dt();
   integrator_.set_damping(wave_damping);
 }
 
@@ -73,25 +70,24 @@ void Simulation::relax_fire(RelaxRecord& outcome) {
   FireMinimizer fire(dt);
   integrator_.initialize(p, contacts_, &record_);
   double elapsed = 0.0;
-  for (long s = 1;; ++s) {
-    const bool last = elapsed + integrator_.dt() >= input_.relax.max_time;
-    // A check right after FIRE stopped the particles would see E_kin = 0 whatever the
-    // forces: judge only states that have moved freely for a while.
-    const bool judge = s % kCheckEvery == 0 && fire.steps_since_stop() >= kCheckEvery;
-    elapsed += integrator_.dt();
-    step(judge || last);
-    outcome.steps = s;
-    outcome.time = elapsed;
-    if (judge || last) {
-      const bool below = check_relaxed(outcome);
-      if (below && judge) {
-        outcome.converged = true;
-        break;
-      }
-    }
-    if (last) break;
-    integrator_.set_dt(fire.update(p, communicator_, packing_.n_layers));
-  }
+  bool last = false, judge = false;
+  outcome.steps = advance(1, -1,
+                          {[&](long s) {
+                             last = elapsed + integrator_.dt() >= input_.relax.max_time;
+                             // A check right after FIRE stopped the particles would see E_kin = 0
+                             // whatever the forces: judge only states that have moved freely for a
+                             // while.
+                             judge = s % kCheckEvery == 0 && fire.steps_since_stop() >= kCheckEvery;
+                             elapsed += integrator_.dt();
+                             return judge || last;
+                           },
+                           [&](long, bool checked) {
+                             outcome.converged = checked && check_relaxed(outcome) && judge;
+                             if (outcome.converged || last) return false;
+                             integrator_.set_dt(fire.update(p, communicator_, packing_.n_layers));
+                             return true;
+                           }});
+  outcome.time = elapsed;
   integrator_.set_dt(dt);
 }
 

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <optional>
 
-#include "granwave/domain/debug_jitter.hpp"
 #include "granwave/simulation/debug_failure.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/simulation/run_output.hpp"
@@ -85,11 +84,6 @@ const Sample& Simulation::sample(std::span<std::int64_t> also_sum) {
 const Sample& Simulation::sample_on_root() {
   sample();
   return probe_.gather_to_root(communicator_);
-}
-
-void Simulation::step(bool record) {
-  debug_jitter();
-  integrator_.step(packing_.particles, contacts_, record ? &record_ : nullptr);
 }
 
 const RelaxRecord& Simulation::prepare() {
@@ -219,15 +213,19 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   const DebugFailure injected(communicator_.rank());
-  for (long s = first_step; s <= steps; ++s) {
-    const bool record = s % per_sample == 0;
-    injected.at_step(s, input_);
-    step(record);
-    if (!record) continue;
-    record_sample(s / per_sample);
-    // Counted from the start of this segment, so that rate and ETA hold after a resume.
-    if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
-  }
+  advance(first_step, steps,
+          {[&](long s) {
+             injected.at_step(s, input_);
+             return s % per_sample == 0;
+           },
+           [&](long s, bool recorded) {
+             if (!recorded) return true;
+             record_sample(s / per_sample);
+             // Counted from the start of this segment, so that rate and ETA hold after a
+             // resume.
+             if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
+             return true;
+           }});
   write_samples(true);
   wall_seconds_ = elapsed();
   const long steps_run = std::max(0L, steps - first_step + 1);

@@ -1,9 +1,7 @@
 #include "granwave/workflows/ensemble.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 
 #include "granwave/analysis/ensemble_statistics.hpp"
@@ -66,12 +64,7 @@ RealizationRecord run_realization(const Input& in, const std::string& field, int
     r.clapping.push_back(s.global(kClapping));
   };
   keep();
-  const TimeStepChoice& ts = sim.time_step();
-  for (long s = 1; s <= ts.steps; ++s) {
-    const bool record = s % ts.steps_per_sample == 0;
-    sim.step(record);
-    if (record) keep();
-  }
+  sim.advance_sampled(keep);
   r.samples = static_cast<int>(r.time.size());
   r.summary.clapping = r.clapping.back();
   if (group.rank() == 0) {
@@ -142,19 +135,13 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
   };
   work.run = [&](int r, const std::string& part, Communicator& group) {
     const Input in = load_input(options.input_file, seeded_overrides(options.overrides, base, r));
-    const auto start = std::chrono::steady_clock::now();
     const RealizationRecord record = run_realization(in, options.field, r, group);
-    if (group.rank() != 0) return;
-    write_realization_file(part, record);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf(
-        "granwave: realization %d of %d (seed %lld) done in %.3g s: C = %.4f, speed %.5g m/s\n",
-        r + 1, options.realizations, static_cast<long long>(record.summary.seed), wall,
-        record.summary.relax.coordination_number, record.summary.speed);
-    std::fflush(stdout);
-    if (options.after_realization) options.after_realization(r);
+    if (group.rank() == 0) write_realization_file(part, record);
+    char detail[64];
+    std::snprintf(detail, sizeof detail, "speed %.5g m/s", record.summary.speed);
+    return RealizationDone{record.summary, detail};
   };
+  work.after_realization = options.after_realization;
   const EnsembleOutcome outcome = run_realizations(work, world);
   if (world.rank() == 0) {
     std::vector<RealizationRecord> all;
@@ -165,8 +152,7 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
     e.input_toml = base.toml_text;
     e.mpi_ranks = world.size();
     e.ranks_per_realization = options.ranks_per_realization;
-    const auto parent = std::filesystem::path(options.out).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
+    create_parent_directories(options.out);
     write_ensemble_file(options.out, e);
   }
   return outcome;

@@ -3,7 +3,6 @@
 #include "granwave/workflows/modes.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <span>
@@ -94,21 +93,24 @@ SetSignals record_set(const Input& in, const std::vector<int>& fields, Communica
   out.early_time.push_back(sim.time());
   out.time.push_back(sim.time());
   out.clapping.push_back(first.global(kClapping));
-  for (long step = 1; step <= ts.steps; ++step) {
-    const bool early = step <= in.modes.early_steps, late = step % ts.steps_per_sample == 0;
-    sim.step(early || late);
-    if (!early && !late) continue;
-    const Sample& s = sim.sample_on_root();
-    if (early) {
-      keep(s, out.early);
-      out.early_time.push_back(sim.time());
-    }
-    if (late) {
-      keep(s, out.late);
-      out.time.push_back(sim.time());
-      out.clapping.push_back(s.global(kClapping));
-    }
-  }
+  const auto is_early = [&](long step) { return step <= in.modes.early_steps; };
+  const auto is_late = [&](long step) { return step % ts.steps_per_sample == 0; };
+  sim.advance(1, ts.steps,
+              {[&](long step) { return is_early(step) || is_late(step); },
+               [&](long step, bool recorded) {
+                 if (!recorded) return true;
+                 const Sample& s = sim.sample_on_root();
+                 if (is_early(step)) {
+                   keep(s, out.early);
+                   out.early_time.push_back(sim.time());
+                 }
+                 if (is_late(step)) {
+                   keep(s, out.late);
+                   out.time.push_back(sim.time());
+                   out.clapping.push_back(s.global(kClapping));
+                 }
+                 return true;
+               }});
   return out;
 }
 
@@ -236,18 +238,11 @@ ModesOutcome run_modes(const ModesOptions& options, Communicator& world) {
                                   ".parts to start afresh");
   };
   work.run = [&](int r, const std::string& part, Communicator& group) {
-    const auto start = std::chrono::steady_clock::now();
     const ModeRealizationRecord record = run_mode_realization(options, overrides_of(r), r, group);
-    if (group.rank() != 0) return;
-    write_mode_realization_file(part, record);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("granwave: realization %d of %d (seed %lld) done in %.3g s: C = %.4f, %zu sets\n",
-                r + 1, options.realizations, static_cast<long long>(record.summary.seed), wall,
-                record.summary.relax.coordination_number, record.sets.size());
-    std::fflush(stdout);
-    if (options.after_realization) options.after_realization(r);
+    if (group.rank() == 0) write_mode_realization_file(part, record);
+    return RealizationDone{record.summary, std::to_string(record.sets.size()) + " sets"};
   };
+  work.after_realization = options.after_realization;
   ModesOutcome outcome;
   outcome.realizations = run_realizations(work, world);
   if (world.rank() != 0) return outcome;
@@ -261,8 +256,7 @@ ModesOutcome run_modes(const ModesOptions& options, Communicator& world) {
   m.input_toml = base.toml_text;
   m.mpi_ranks = world.size();
   m.ranks_per_realization = options.ranks_per_realization;
-  const auto parent = std::filesystem::path(options.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  create_parent_directories(options.out);
   write_mode_ensemble_file(options.out, m);
   return outcome;
 }

@@ -1,5 +1,6 @@
 #include "granwave/workflows/realizations.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -20,6 +21,11 @@ std::vector<std::string> seeded_overrides(const std::vector<std::string>& overri
   seeded.push_back("packing.polydispersity.seed=" +
                    std::to_string(base.packing.polydispersity.seed + index));
   return seeded;
+}
+
+void create_parent_directories(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
 }
 
 RealizationOutcome run_realizations(const RealizationWork& work, Communicator& world) {
@@ -45,8 +51,17 @@ RealizationOutcome run_realizations(const RealizationWork& work, Communicator& w
       ++outcome.skipped;
       continue;
     }
-    work.run(r, path, *group);
+    const auto start = std::chrono::steady_clock::now();
+    const RealizationDone done = work.run(r, path, *group);
     ++outcome.ran;
+    if (group->rank() != 0) continue;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("granwave: realization %d of %d (seed %lld) done in %.3g s: C = %.4f, %s\n", r + 1,
+                work.count, static_cast<long long>(done.summary.seed), wall,
+                done.summary.relax.coordination_number, done.detail.c_str());
+    std::fflush(stdout);
+    if (work.after_realization) work.after_realization(r);
   }
   std::int64_t barrier = 0;  // every realization file is written before anyone reads them
   world.sum_all(std::span<std::int64_t>(&barrier, 1));

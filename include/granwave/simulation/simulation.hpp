@@ -52,6 +52,19 @@ class Simulation {
   const Sample& sample_on_root();
   // Advances one step; `record` makes the step's force pass keep probe quantities.
   void step(bool record);
+  // The step loop of run, relax, ensemble and modes (src/simulation/step_loop.cpp).
+  struct StepHooks {
+    // Before step s: whether its force pass keeps the probe quantities (a sample follows).
+    std::function<bool(long s)> records;
+    // After step s: false ends the loop. May be empty.
+    std::function<bool(long s, bool recorded)> after;
+  };
+  // Steps first, first + 1, ... up to `last` (no limit if last < 0: then `after` ends the
+  // loop). Returns the last step taken (first - 1 if none).
+  long advance(long first, long last, const StepHooks& hooks);
+  // advance() over the whole run (steps 1 .. run.duration / dt), recording every
+  // output.interval and calling `on_sample` after each recording step.
+  void advance_sampled(const std::function<void()>& on_sample);
 
   // Full run with output. `progress` (may be empty) is called after every sample. With
   // `resume`, continues the run file at out_path from its checkpoint instead (same

@@ -10,12 +10,20 @@
 
 #include "granwave/config/input.hpp"
 #include "granwave/domain/communicator.hpp"
+#include "granwave/io/ensemble_file.hpp"
 
 namespace granwave {
 
 struct RealizationOutcome {
   int ran = 0;      // realizations this rank's group ran
   int skipped = 0;  // ... found finished and skipped
+};
+
+// The progress line of a finished realization, printed by its group's rank 0:
+// "granwave: realization R of N (seed S) done in W s: C = c, DETAIL".
+struct RealizationDone {
+  RealizationSummary summary;
+  std::string detail;
 };
 
 struct RealizationWork {
@@ -26,13 +34,20 @@ struct RealizationWork {
   // file was made from other settings (an InputError naming what to remove).
   std::function<void(int r, const std::string& path)> check_done;
   // Runs realization r collectively on `group`; the group's rank 0 writes `path` (whole
-  // or not at all, e.g. with a staged file).
-  std::function<void(int r, const std::string& path, Communicator& group)> run;
+  // or not at all, e.g. with a staged file). Returns what the job's progress line says
+  // about it (valid on the group's rank 0).
+  std::function<RealizationDone(int r, const std::string& path, Communicator& group)> run;
+  // Called on the group's rank 0 after realization r's file is written (tests kill the
+  // job here). May be empty.
+  std::function<void(int r)> after_realization;
 };
 
 // Collective over `world`; returns once every realization file exists. Throws
 // std::invalid_argument if g does not divide world.size() or count < 1.
 RealizationOutcome run_realizations(const RealizationWork& work, Communicator& world);
+
+// Creates the folders `path` is to be written in (rank 0 of the job, before the result).
+void create_parent_directories(const std::string& path);
 
 // OUT.h5.parts/realization_NNNNN.h5
 std::string realization_path(const std::string& out, int index);
