@@ -161,10 +161,10 @@ void BM_AppendSample(benchmark::State& state) {
   {
     granwave::RunFileWriter writer(path, {"bench", "", 1},
                                    granwave::SignalLayout{fields, globals, layer_z});
-    if (flush_each) writer.set_flush_interval(0.0);
     double t = 0.0;
     for (auto _ : state) {
       writer.append_sample(t, layers, global);
+      if (flush_each) writer.flush();
       t += 1.0e-6;
     }
     writer.finish();

@@ -135,3 +135,20 @@ set_tests_properties(packing_file_bitwise_2_ranks PROPERTIES
 
 # Rank-count matrix, random-sleep variants and failures on one rank (issue 14).
 include(${CMAKE_CURRENT_SOURCE_DIR}/parallel/rank_matrix.cmake)
+
+# House style (docs/architecture.md "House rules, checked"): every C++ file clang-formatted,
+# and the size rules on src/ (files <= 300 lines, functions <= 80 lines but the named hot
+# loops). scripts/install-deps.sh installs clang-format.
+find_program(GRANWAVE_CLANG_FORMAT NAMES clang-format clang-format-14)
+find_package(Python3 COMPONENTS Interpreter)
+if(GRANWAVE_CLANG_FORMAT)
+  add_test(NAME style_clang_format
+           COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format.sh ${CMAKE_SOURCE_DIR} ${GRANWAVE_CLANG_FORMAT})
+else()
+  add_test(NAME style_clang_format COMMAND ${CMAKE_COMMAND} -E echo
+           "clang-format not found: bash scripts/install-deps.sh installs it")
+  set_tests_properties(style_clang_format PROPERTIES WILL_FAIL TRUE)
+endif()
+add_test(NAME style_size_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layout.py
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(style_clang_format style_size_rules PROPERTIES LABELS style TIMEOUT 120)

@@ -184,8 +184,58 @@ ModeRealizationRecord read_mode_realization_file(const std::string& path) {
   return r;
 }
 
-void write_mode_ensemble_file(const std::string& path, const ModeEnsembleRecord& m) {
+namespace {
+
+// One mode set's averages: /modes/set_NNN with a group per field and its rates.
+void write_set_average(hid_t modes, std::size_t index, const ModeEnsembleRecord& m) {
   const hsize_t e = m.early_time.size(), t = m.time.size(), b = m.bands, f = m.frequency.size();
+  const ModeSetAverage& a = m.sets[index];
+  const h5::Group set = h5::open_or_create_group(modes, set_name(index));
+  put_ints(set.get(), "inserted", a.inserted);
+  h5::write_string_attribute(set.get(), "label", label(a.inserted));
+  put(set.get(), "clapping_mean", a.clapping_mean, {t});
+  put(set.get(), "clapping_stderr", a.clapping_stderr, {t});
+  const hsize_t n = a.inserted.size();
+  for (std::size_t k = 0; k < m.fields.size(); ++k) {
+    const ModeFieldAverage& x = a.fields.at(k);
+    const h5::Group field = h5::open_or_create_group(set.get(), m.fields[k]);
+    const hid_t fg = field.get();
+    put(fg, "early_amplitude_mean", x.early_amplitude_mean, {e, b});
+    put(fg, "early_amplitude_stderr", x.early_amplitude_stderr, {e, b});
+    put(fg, "early_scaled", x.early_scaled, {e, b});
+    put(fg, "amplitude_mean", x.amplitude_mean, {t, b});
+    put(fg, "amplitude_stderr", x.amplitude_stderr, {t, b});
+    put(fg, "scaled", x.scaled, {t, b});
+    put(fg, "image_mean", x.image_mean, {f, b});
+    put(fg, "image_stderr", x.image_stderr, {f, b});
+    put(fg, "inserted_amplitude_mean", x.inserted_amplitude_mean, {t, n});
+    put(fg, "inserted_amplitude_stderr", x.inserted_amplitude_stderr, {t, n});
+    put(fg, "inserted_frequency_mean", x.inserted_frequency_mean, {n});
+    put(fg, "inserted_frequency_stderr", x.inserted_frequency_stderr, {n});
+  }
+  if (!a.has_rates) return;
+  const h5::Group rates = h5::open_or_create_group(set.get(), "rates");
+  write_rates(rates.get(), a.rates, b);
+  const h5::Group per = h5::open_or_create_group(rates.get(), "per_realization");
+  write_rate_columns(per.get(), a.rates_per_realization, b);
+}
+
+void write_linear_growth(hid_t modes, const LinearGrowthRecord& lg) {
+  const h5::Group growth = h5::open_or_create_group(modes, "linear_growth");
+  const hid_t g = growth.get();
+  put_ints(g, "inserted", lg.inserted);
+  put(g, "c_i", lg.c_i);
+  put(g, "c_i_stderr", lg.c_i_stderr);
+  h5::write_double_attribute(g, "c_hat", lg.c_hat);
+  h5::write_double_attribute(g, "c_hat_stderr", lg.c_hat_stderr);
+  put(g, "c_hat_per_realization", lg.c_hat_per_realization);
+  put(g, "c_hat_stderr_per_realization", lg.c_hat_stderr_per_realization);
+}
+
+}  // namespace
+
+void write_mode_ensemble_file(const std::string& path, const ModeEnsembleRecord& m) {
+  const hsize_t b = m.bands, f = m.frequency.size();
   write_staged_file(path, [&](hid_t root) {
     h5::write_string_attribute(root, "kind", kEnsembleKind);
     h5::write_string_attribute(root, "granwave_version", m.granwave_version);
@@ -218,54 +268,13 @@ void write_mode_ensemble_file(const std::string& path, const ModeEnsembleRecord&
     put(g, "wavelength", wavelength);
     put(g, "lattice_frequency", m.lattice_frequency, {b});
     write_realization_summaries(g, m.realizations, false);
-    for (std::size_t s = 0; s < m.sets.size(); ++s) {
-      const ModeSetAverage& a = m.sets[s];
-      const h5::Group set = h5::open_or_create_group(g, set_name(s));
-      put_ints(set.get(), "inserted", a.inserted);
-      h5::write_string_attribute(set.get(), "label", label(a.inserted));
-      put(set.get(), "clapping_mean", a.clapping_mean, {t});
-      put(set.get(), "clapping_stderr", a.clapping_stderr, {t});
-      const hsize_t n = a.inserted.size();
-      for (std::size_t k = 0; k < m.fields.size(); ++k) {
-        const ModeFieldAverage& x = a.fields.at(k);
-        const h5::Group field = h5::open_or_create_group(set.get(), m.fields[k]);
-        const hid_t fg = field.get();
-        put(fg, "early_amplitude_mean", x.early_amplitude_mean, {e, b});
-        put(fg, "early_amplitude_stderr", x.early_amplitude_stderr, {e, b});
-        put(fg, "early_scaled", x.early_scaled, {e, b});
-        put(fg, "amplitude_mean", x.amplitude_mean, {t, b});
-        put(fg, "amplitude_stderr", x.amplitude_stderr, {t, b});
-        put(fg, "scaled", x.scaled, {t, b});
-        put(fg, "image_mean", x.image_mean, {f, b});
-        put(fg, "image_stderr", x.image_stderr, {f, b});
-        put(fg, "inserted_amplitude_mean", x.inserted_amplitude_mean, {t, n});
-        put(fg, "inserted_amplitude_stderr", x.inserted_amplitude_stderr, {t, n});
-        put(fg, "inserted_frequency_mean", x.inserted_frequency_mean, {n});
-        put(fg, "inserted_frequency_stderr", x.inserted_frequency_stderr, {n});
-      }
-      if (!a.has_rates) continue;
-      const h5::Group rates = h5::open_or_create_group(set.get(), "rates");
-      write_rates(rates.get(), a.rates, b);
-      const h5::Group per = h5::open_or_create_group(rates.get(), "per_realization");
-      write_rate_columns(per.get(), a.rates_per_realization, b);
-    }
+    for (std::size_t s = 0; s < m.sets.size(); ++s) write_set_average(g, s, m);
     const h5::Group sup = h5::open_or_create_group(g, "superposition");
     for (std::size_t k = 0; k < m.superposition.size(); ++k) {
       const h5::Group field = h5::open_or_create_group(sup.get(), m.fields.at(k));
       put(field.get(), "image", m.superposition[k], {f, b});
     }
-    if (m.has_linear_growth) {
-      const LinearGrowthRecord& lg = m.linear_growth;
-      const h5::Group growth = h5::open_or_create_group(g, "linear_growth");
-      const hid_t lgg = growth.get();
-      put_ints(lgg, "inserted", lg.inserted);
-      put(lgg, "c_i", lg.c_i);
-      put(lgg, "c_i_stderr", lg.c_i_stderr);
-      h5::write_double_attribute(lgg, "c_hat", lg.c_hat);
-      h5::write_double_attribute(lgg, "c_hat_stderr", lg.c_hat_stderr);
-      put(lgg, "c_hat_per_realization", lg.c_hat_per_realization);
-      put(lgg, "c_hat_stderr_per_realization", lg.c_hat_stderr_per_realization);
-    }
+    if (m.has_linear_growth) write_linear_growth(g, m.linear_growth);
     h5::write_int_attribute(root, "complete", 1);
   });
 }

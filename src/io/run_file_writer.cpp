@@ -166,13 +166,6 @@ void RunFileWriter::append_samples(std::span<const double> times,
   for (std::size_t g = 0; g < globals; ++g)
     h5::append_rows(impl.global_fields[g].get(), row, samples, global_values.subspan(g), globals);
   impl.samples = row + samples;
-  // A flush costs about half a millisecond (as much as ~3e3 particle-steps); once a second
-  // keeps a crashed run's file readable with all but its last second of samples.
-  const auto now = std::chrono::steady_clock::now();
-  if (now - impl.last_flush >= impl.flush_interval) {
-    impl.flush();
-    impl.last_flush = now;
-  }
 }
 
 void RunFileWriter::write_packing(const PackingRecord& packing) {
@@ -253,8 +246,9 @@ void RunFileWriter::write_snapshot(const SnapshotRecord& snapshot) {
   io_detail::write_xdmf_sidecar(impl.path, impl.snapshots);
 }
 
-void RunFileWriter::set_flush_interval(double seconds) {
-  impl_->flush_interval = std::chrono::duration<double>(seconds);
+void RunFileWriter::flush() {
+  impl_->require_open();
+  impl_->flush();
 }
 
 void RunFileWriter::update_header(const RunFileHeader& header) {

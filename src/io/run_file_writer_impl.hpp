@@ -2,7 +2,6 @@
 // RunFileWriter's state, shared by run_file_writer.cpp (new files) and run_file_reopen.cpp
 // (continuing an existing file), which must leave it exactly as an uninterrupted writer
 // would have. Private to the io layer.
-#include <chrono>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -28,8 +27,6 @@ struct RunFileWriter::Impl {
   std::string connectivity_path;
   std::int64_t connectivity_particles = -1;
   bool finished = false;
-  std::chrono::steady_clock::time_point last_flush = std::chrono::steady_clock::now();
-  std::chrono::duration<double> flush_interval{1.0};
 
   void require_open() const {
     if (finished) throw std::logic_error(path + ": the run file was already finished");

@@ -90,9 +90,9 @@ void RunOutput::write_samples(SampleBuffer& buffer, bool to_disk) {
     if (to_disk) series_->flush();
     buffer.clear();
   } else {
-    // One process: the buffer's layers are all layers; RunFileWriter appends them and
-    // flushes the file once a second itself.
+    // One process: the buffer's layers are all layers.
     buffer.flush(comm_, root_.get());
+    if (to_disk && root_) root_->flush();
   }
   samples_ += count;
 }

@@ -1,19 +1,10 @@
 #include "granwave/simulation/simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
-#include <optional>
 
-#include "granwave/simulation/debug_failure.hpp"
 #include "granwave/simulation/packing_state.hpp"
-#include "granwave/simulation/run_output.hpp"
-#include "granwave/simulation/sample_buffer.hpp"
 #include "granwave/sources/sources.hpp"
-
-#ifndef GRANWAVE_VERSION
-#define GRANWAVE_VERSION "dev"
-#endif
 
 namespace granwave {
 
@@ -143,105 +134,6 @@ void Simulation::excite() {
   }
   integrator_.restart_clock();
   integrator_.initialize(p, contacts_, &record_);
-}
-
-void Simulation::run(const std::string& out_path, const ProgressFn& progress, bool resume) {
-  const bool writes = communicator_.rank() == 0;
-  RunOutput output(out_path, communicator_, packing_.n_layers);
-  long first_step = 1;
-  std::int64_t samples = 0, snapshots = 0;
-  const RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
-  if (resume) {
-    const CheckpointRecord saved = resume_checkpoint(out_path);
-    restore(saved);
-    first_step = static_cast<long>(saved.step) + 1;
-    samples = saved.samples_written;
-    snapshots = saved.snapshots_written;
-    output.reopen(samples, snapshots, header);
-  } else {
-    prepare();
-    const PackingRecord packing = packing_record();
-    const ContactNetworkRecord network = contact_network();
-    if (writes) {
-      const auto parent = std::filesystem::path(out_path).parent_path();
-      if (!parent.empty()) std::filesystem::create_directories(parent);
-    }
-    output.create(header, SignalLayout{layer_field_names(), global_field_names(), layer_z_},
-                  [&](RunFileWriter& writer) {
-                    writer.write_packing(packing);
-                    writer.write_contacts(network);
-                    write_relax_record(writer, relax_);
-                  });
-  }
-  const int snapshot_every = input_.output.snapshot_every;
-  const int checkpoint_every = input_.output.checkpoint_every;
-  // Samples reach the file in batches, written collectively, so every rank must write at
-  // the same sample: the buffer holds the same number of samples on every rank, and rank
-  // 0's clock says when a batch is due earlier (at least once a second, so that a crash
-  // loses little) through the sample's reduction.
-  SampleBuffer buffer(SampleBuffer::shared_capacity(communicator_, packing_.n_layers,
-                                                    int(layer_field_names().size())),
-                      int(layer_field_names().size()), int(global_field_names().size()));
-  auto last_flush = std::chrono::steady_clock::now();
-  auto write_samples = [&](bool to_disk) {
-    output.write_samples(buffer, to_disk);
-    if (to_disk) last_flush = std::chrono::steady_clock::now();
-  };
-  auto record_sample = [&](long sample_index) {
-    std::int64_t due =
-        writes && std::chrono::steady_clock::now() - last_flush >= std::chrono::seconds(1);
-    const Sample& s = sample(std::span<std::int64_t>(&due, 1));
-    buffer.add(time(), s);
-    ++samples;
-    const bool checkpoint = checkpoint_every > 0 && sample_index % checkpoint_every == 0;
-    if (due > 0 || buffer.full() || checkpoint) write_samples(due > 0 || checkpoint);
-    if (snapshot_every > 0 && sample_index % snapshot_every == 0) {
-      const SnapshotRecord snap = snapshot();
-      output.write_snapshot(snap);
-      ++snapshots;
-    }
-    if (checkpoint) {
-      const CheckpointRecord state = checkpoint_record(samples, snapshots);
-      output.on_root([&](RunFileWriter& writer) { write_checkpoint(writer, state); });
-    }
-  };
-  if (!resume) record_sample(0);
-
-  const long steps = time_step_.steps, per_sample = time_step_.steps_per_sample;
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  const DebugFailure injected(communicator_.rank());
-  advance(first_step, steps,
-          {[&](long s) {
-             injected.at_step(s, input_);
-             return s % per_sample == 0;
-           },
-           [&](long s, bool recorded) {
-             if (!recorded) return true;
-             record_sample(s / per_sample);
-             // Counted from the start of this segment, so that rate and ETA hold after a
-             // resume.
-             if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
-             return true;
-           }});
-  write_samples(true);
-  wall_seconds_ = elapsed();
-  const long steps_run = std::max(0L, steps - first_step + 1);
-  const std::int64_t particles = particle_count();
-  speed_ = wall_seconds_ > 0.0 ? double(particles) * double(steps_run) / wall_seconds_ : 0.0;
-  std::optional<CheckpointRecord> final_state;
-  if (checkpoint_every > 0) final_state = checkpoint_record(samples, snapshots);
-  PerfRecord perf;
-  perf.steps = steps_run;
-  perf.particles = particles;
-  perf.wall_seconds = wall_seconds_;
-  perf.particle_steps_per_second = speed_;
-  output.finish([&](RunFileWriter& writer) {
-    if (final_state) write_checkpoint(writer, *final_state);
-    writer.write_perf(perf);
-  });
 }
 
 CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {

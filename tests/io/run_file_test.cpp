@@ -180,8 +180,8 @@ TEST_F(RunFileTest, ProcessKilledMidRunLeavesReadableSamples) {
     // The child never closes the file: _exit skips destructors and HDF5's atexit hook,
     // which is what a crash or a SIGKILL does.
     RunFileWriter writer(path, io_test::test_header(), layout);
-    writer.set_flush_interval(0.0);
     append_samples(writer, layout, 0, 9);
+    writer.flush();
     ::_exit(0);
   }
   int status = 0;

@@ -1,12 +1,12 @@
 #pragma once
-// The HDF5 run file of ../shared/spec/interfaces.md ("Run file"), written by one process.
+// The HDF5 run file (docs/file-format.md, "Run file"), written by one process.
 // (Under MPI the /signals series are appended by all ranks together with
 // SignalSeriesWriter, granwave/io/signal_series.hpp, while this writer has the file closed;
 // see granwave/simulation/run_output.hpp.)
 // Crash safety: the root attribute `complete` is 0 from creation and set to 1 only by
-// finish(), after everything is written; the file is flushed at least once a second while
-// samples are appended (set_flush_interval) so that a crash leaves a readable but
-// obviously incomplete file.
+// finish(), after everything is written; the caller flushes while samples are appended
+// (granwave/simulation/run_output.hpp: at least once a second) so that a crash leaves a
+// readable but obviously incomplete file.
 
 #include <cstdint>
 #include <memory>
@@ -89,9 +89,9 @@ class RunFileWriter {
 
   void write_packing(const PackingRecord& packing);
   void write_contacts(const ContactNetworkRecord& contacts);
-  // Samples are flushed to disk at most this often (default 1 s; 0 = after every sample).
-  // A crash loses at most the samples of the last interval; the file stays readable.
-  void set_flush_interval(double seconds);
+  // Pushes everything written so far to disk: a crash after it loses nothing before it,
+  // and the file stays readable. About half a millisecond, so not after every sample.
+  void flush();
   // layer_values: [n_layer_fields * L], field-major (field f, layer l at f*L + l);
   // global_values: [n_global_fields].
   void append_sample(double time, std::span<const double> layer_values,

@@ -17,6 +17,8 @@
 
 namespace granwave {
 
+class RunOutput;
+
 class Simulation {
  public:
   Simulation(const Input& input, Communicator& communicator);
@@ -99,6 +101,10 @@ class Simulation {
   bool check_relaxed(RelaxRecord& outcome);
   std::vector<double> layer_mean_z(const ParticleStore::Column& z) const;
   CheckpointRecord resume_checkpoint(const std::string& path) const;
+  // run()'s file: created after prepare(), and marked complete with /perf at the end.
+  void create_run_file(RunOutput& output, const std::string& out_path, const RunFileHeader& header);
+  void finish_run_file(RunOutput& output, long steps_run, std::int64_t samples,
+                       std::int64_t snapshots);
 
   Input input_;
   Communicator& communicator_;

@@ -1,0 +1,155 @@
+// Simulation::run: a whole wave run with its run file, from the first sample (or the
+// checkpoint of a resumed run) to the file marked complete.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <optional>
+
+#include "granwave/simulation/debug_failure.hpp"
+#include "granwave/simulation/run_output.hpp"
+#include "granwave/simulation/sample_buffer.hpp"
+#include "granwave/simulation/simulation.hpp"
+
+#ifndef GRANWAVE_VERSION
+#define GRANWAVE_VERSION "dev"
+#endif
+
+namespace granwave {
+namespace {
+
+// Samples on their way to the run file, with the snapshots and checkpoints due at them.
+// Samples reach the file in batches, written collectively, so every rank must write at
+// the same sample: the buffer holds the same number of samples on every rank, and rank
+// 0's clock says when a batch is due earlier (at least once a second, so that a crash
+// loses little) through the sample's reduction.
+class SampleRecorder {
+ public:
+  SampleRecorder(Simulation& sim, RunOutput& output, Communicator& comm, int n_layers,
+                 std::int64_t samples, std::int64_t snapshots)
+      : sim_(sim),
+        output_(output),
+        writes_(comm.rank() == 0),
+        buffer_(SampleBuffer::shared_capacity(comm, n_layers, int(layer_field_names().size())),
+                int(layer_field_names().size()), int(global_field_names().size())),
+        samples_(samples),
+        snapshots_(snapshots) {}
+
+  void record(long sample_index) {
+    const Input& input = sim_.input();
+    std::int64_t due = writes_ && std::chrono::steady_clock::now() - last_flush_ >= kFlushEvery;
+    const Sample& s = sim_.sample(std::span<std::int64_t>(&due, 1));
+    buffer_.add(sim_.time(), s);
+    ++samples_;
+    const int checkpoint_every = input.output.checkpoint_every;
+    const int snapshot_every = input.output.snapshot_every;
+    const bool checkpoint = checkpoint_every > 0 && sample_index % checkpoint_every == 0;
+    if (due > 0 || buffer_.full() || checkpoint) write(due > 0 || checkpoint);
+    if (snapshot_every > 0 && sample_index % snapshot_every == 0) {
+      const SnapshotRecord snap = sim_.snapshot();
+      output_.write_snapshot(snap);
+      ++snapshots_;
+    }
+    if (checkpoint) {
+      const CheckpointRecord state = sim_.checkpoint_record(samples_, snapshots_);
+      output_.on_root([&](RunFileWriter& writer) { write_checkpoint(writer, state); });
+    }
+  }
+
+  void write(bool to_disk) {
+    output_.write_samples(buffer_, to_disk);
+    if (to_disk) last_flush_ = std::chrono::steady_clock::now();
+  }
+
+  std::int64_t samples() const { return samples_; }
+  std::int64_t snapshots() const { return snapshots_; }
+
+ private:
+  static constexpr std::chrono::seconds kFlushEvery{1};
+  Simulation& sim_;
+  RunOutput& output_;
+  bool writes_;
+  SampleBuffer buffer_;
+  std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
+  std::int64_t samples_, snapshots_;
+};
+
+}  // namespace
+
+void Simulation::create_run_file(RunOutput& output, const std::string& out_path,
+                                 const RunFileHeader& header) {
+  prepare();
+  const PackingRecord packing = packing_record();
+  const ContactNetworkRecord network = contact_network();
+  if (communicator_.rank() == 0) {
+    const auto parent = std::filesystem::path(out_path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+  }
+  output.create(header, SignalLayout{layer_field_names(), global_field_names(), layer_z_},
+                [&](RunFileWriter& writer) {
+                  writer.write_packing(packing);
+                  writer.write_contacts(network);
+                  write_relax_record(writer, relax_);
+                });
+}
+
+void Simulation::run(const std::string& out_path, const ProgressFn& progress, bool resume) {
+  RunOutput output(out_path, communicator_, packing_.n_layers);
+  long first_step = 1;
+  std::int64_t samples = 0, snapshots = 0;
+  const RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
+  if (resume) {
+    const CheckpointRecord saved = resume_checkpoint(out_path);
+    restore(saved);
+    first_step = static_cast<long>(saved.step) + 1;
+    samples = saved.samples_written;
+    snapshots = saved.snapshots_written;
+    output.reopen(samples, snapshots, header);
+  } else {
+    create_run_file(output, out_path, header);
+  }
+  SampleRecorder recorder(*this, output, communicator_, packing_.n_layers, samples, snapshots);
+  if (!resume) recorder.record(0);
+
+  const long steps = time_step_.steps, per_sample = time_step_.steps_per_sample;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const DebugFailure injected(communicator_.rank());
+  advance(first_step, steps,
+          {[&](long s) {
+             injected.at_step(s, input_);
+             return s % per_sample == 0;
+           },
+           [&](long s, bool recorded) {
+             if (!recorded) return true;
+             recorder.record(s / per_sample);
+             // Counted from the start of this segment, so that rate and ETA hold after a
+             // resume.
+             if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
+             return true;
+           }});
+  recorder.write(true);
+  wall_seconds_ = elapsed();
+  finish_run_file(output, std::max(0L, steps - first_step + 1), recorder.samples(),
+                  recorder.snapshots());
+}
+
+void Simulation::finish_run_file(RunOutput& output, long steps_run, std::int64_t samples,
+                                 std::int64_t snapshots) {
+  const std::int64_t particles = particle_count();
+  speed_ = wall_seconds_ > 0.0 ? double(particles) * double(steps_run) / wall_seconds_ : 0.0;
+  std::optional<CheckpointRecord> final_state;
+  if (input_.output.checkpoint_every > 0) final_state = checkpoint_record(samples, snapshots);
+  PerfRecord perf;
+  perf.steps = steps_run;
+  perf.particles = particles;
+  perf.wall_seconds = wall_seconds_;
+  perf.particle_steps_per_second = speed_;
+  output.finish([&](RunFileWriter& writer) {
+    if (final_state) write_checkpoint(writer, *final_state);
+    writer.write_perf(perf);
+  });
+}
+
+}  // namespace granwave
