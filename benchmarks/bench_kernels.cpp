@@ -213,52 +213,62 @@ BENCHMARK(BM_ProbeSample)
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(0.2);
 
-// One rank's view of a bar of many layers: it owns (and sums) the first `slab` of them,
-// with nothing to exchange, as an MpiCommunicator rank without strays.
+// One rank's view of a bar of many layers: it owns (and sums) the first `slab` of them
+// (slabs of `slab` layers each), with nothing to exchange, as an MpiCommunicator rank
+// without strays.
 class OneSlabCommunicator final : public granwave::Communicator {
  public:
-  explicit OneSlabCommunicator(int slab) : slab_(slab) {}
+  OneSlabCommunicator(int slab, int layers)
+      : slabs_(std::vector<std::int64_t>(layers, 1), layer_heights(layers), 0.0, layers,
+               layers / slab) {}
   int rank() const override { return 0; }
   int size() const override { return 1; }
   void abort(int) override {}
   int count_failed_ranks(bool failed, double) override { return failed ? 1 : 0; }
   void distribute(granwave::ParticleStore&, granwave::ContactList*, const granwave::Box&,
                   const std::vector<double>&, double) override {}
+  const granwave::SlabDecomposition* decomposition() const override { return &slabs_; }
   void migrate_and_rebuild_halo(granwave::ParticleStore&, granwave::ContactList&) override {}
   void update_halo(granwave::ParticleStore&) override {}
   const granwave::HaloBinning& binning() const override { return binning_; }
   double max_all(double v) override { return v; }
   void sum_all(std::span<std::int64_t>) override {}
-  granwave::LayerRange home_layers(int) const override { return {0, slab_}; }
-  void home_layer_sums(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
-                       std::span<const granwave::GlobalId>, int, std::span<std::int64_t>,
-                       std::vector<double>& home_sums) override {
-    granwave::sum_rows_by_layer(rows, width, layer, slab_, home_sums);
-  }
-  std::vector<double> layer_sums(std::span<const double>, int, std::span<const std::int32_t>,
-                                 std::span<const granwave::GlobalId>, int) override {
-    return {};
-  }
-  void gather_layers_to_root(std::span<const double> block, int, int,
-                             std::vector<double>& all) override {
-    all.assign(block.begin(), block.end());
-  }
   std::vector<double> gather_to_root(std::span<const double> v) override {
     return {v.begin(), v.end()};
   }
   std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> v) override {
     return {v.begin(), v.end()};
   }
+  void gather_to_root(std::span<const double> v, std::span<const int>,
+                      std::vector<double>& all) override {
+    all.assign(v.begin(), v.end());
+  }
+  void all_gather(std::span<const double> v, std::span<const int>,
+                  std::vector<double>& all) override {
+    all.assign(v.begin(), v.end());
+  }
+  std::vector<double> all_to_all(const std::vector<std::vector<double>>&) override { return {}; }
+  void exchange_with_neighbours(std::span<const double>, std::span<const double>,
+                                std::vector<double>& from_down,
+                                std::vector<double>& from_up) override {
+    from_down.clear();
+    from_up.clear();
+  }
 
  private:
-  int slab_;
+  static std::vector<double> layer_heights(int layers) {
+    std::vector<double> z(layers);
+    for (int l = 0; l < layers; ++l) z[l] = l + 0.5;
+    return z;
+  }
+  granwave::SlabDecomposition slabs_;
   granwave::HaloBinning binning_;
 };
 
 // ProbeSample's slab with home-rank layer sums: the local part of a sample for one rank of
 // an L-layer bar now that each rank sums and averages only its own 100 layers.
 void BM_ProbeSampleHomeLayers(benchmark::State& state) {
-  OneSlabCommunicator comm(100);  // the slab's own 100 layers
+  OneSlabCommunicator comm(100, static_cast<int>(state.range(0)));  // the slab's own 100 layers
   time_probe_sample(state, comm);
 }
 BENCHMARK(BM_ProbeSampleHomeLayers)

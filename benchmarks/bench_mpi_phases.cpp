@@ -11,7 +11,7 @@
 // call is preceded by a timed MPI_Barrier, which separates load-imbalance waiting
 // ("wait") from the call itself (the barriers add their own cost to the wall time).
 // Part 2 (isolated loops, ranks in lock-step after a barrier): K calls of update_halo,
-// max_all, sample() (home_layer_sums with the sample's one reduction inside it), sample()
+// max_all, sample() (the layer reducer's exchanges with the sample's one reduction), sample()
 // with the SampleBuffer and its Gatherv to rank 0 (run()'s per-sample path without the
 // file, per sample), with --out FILE the same written to a run file as run() does
 // (RunOutput: parallel HDF5 on several ranks), migrate_and_rebuild_halo on a copy
@@ -43,6 +43,7 @@
 #include "granwave/config/input.hpp"
 #include "granwave/domain/communicator.hpp"
 #include "granwave/neighbor/neighbor_list.hpp"
+#include "granwave/parallel/message_tags.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
 #include "granwave/simulation/run_output.hpp"
 #include "granwave/simulation/sample_buffer.hpp"
@@ -89,23 +90,25 @@ class TimingCommunicator final : public Communicator {
   void sum_all(std::span<std::int64_t> v) override {
     timed(kSumAll, [&] { inner_.sum_all(v); });
   }
-  LayerRange home_layers(int n_layers) const override { return inner_.home_layers(n_layers); }
-  void home_layer_sums(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
-                       std::span<const GlobalId> id, int n_layers, std::span<std::int64_t> also_sum,
-                       std::vector<double>& home_sums) override {
-    timed(kLayerSums,
-          [&] { inner_.home_layer_sums(rows, width, layer, id, n_layers, also_sum, home_sums); });
+  const SlabDecomposition* decomposition() const override { return inner_.decomposition(); }
+  // The layer reducer's exchanges (its sorting and summing is compute).
+  void exchange_with_neighbours(std::span<const double> to_up, std::span<const double> to_down,
+                                std::vector<double>& from_down,
+                                std::vector<double>& from_up) override {
+    timed(kLayerSums, [&] { inner_.exchange_with_neighbours(to_up, to_down, from_down, from_up); });
   }
-  void gather_layers_to_root(std::span<const double> block, int rows, int n_layers,
-                             std::vector<double>& all) override {
-    timed(kGather, [&] { inner_.gather_layers_to_root(block, rows, n_layers, all); });
-  }
-  std::vector<double> layer_sums(std::span<const double> rows, int width,
-                                 std::span<const std::int32_t> layer, std::span<const GlobalId> id,
-                                 int n_layers) override {
+  std::vector<double> all_to_all(const std::vector<std::vector<double>>& blocks) override {
     std::vector<double> out;
-    timed(kLayerSums, [&] { out = inner_.layer_sums(rows, width, layer, id, n_layers); });
+    timed(kLayerSums, [&] { out = inner_.all_to_all(blocks); });
     return out;
+  }
+  void all_gather(std::span<const double> v, std::span<const int> counts,
+                  std::vector<double>& all) override {
+    timed(kLayerSums, [&] { inner_.all_gather(v, counts, all); });
+  }
+  void gather_to_root(std::span<const double> v, std::span<const int> counts,
+                      std::vector<double>& all) override {
+    timed(kGather, [&] { inner_.gather_to_root(v, counts, all); });
   }
   std::vector<double> gather_to_root(std::span<const double> v) override {
     std::vector<double> out;
@@ -261,10 +264,10 @@ void collectives(const Args& a, int rank, int ranks) {
     for (int side = 0; side < 2; ++side) {
       const int q = rank + (side ? 1 : -1);
       if (q < 0 || q >= ranks) continue;
-      MPI_Irecv(recv.data() + side * kHaloDoubles, kHaloDoubles, MPI_DOUBLE, q, 17, MPI_COMM_WORLD,
-                &req[n++]);
-      MPI_Isend(send.data() + side * kHaloDoubles, kHaloDoubles, MPI_DOUBLE, q, 17, MPI_COMM_WORLD,
-                &req[n++]);
+      MPI_Irecv(recv.data() + side * kHaloDoubles, kHaloDoubles, MPI_DOUBLE, q,
+                tag(MessageTag::halo_update), MPI_COMM_WORLD, &req[n++]);
+      MPI_Isend(send.data() + side * kHaloDoubles, kHaloDoubles, MPI_DOUBLE, q,
+                tag(MessageTag::halo_update), MPI_COMM_WORLD, &req[n++]);
     }
     MPI_Waitall(n, req, MPI_STATUSES_IGNORE);
   });
@@ -379,7 +382,11 @@ int main(int argc, char** argv) {
     const double t_sample = per_call(a, [&] { (void)sim.sample(); });
     comm.enabled = false;
     const double calls_sample = static_cast<double>(a.loops) * a.repeat;
-    const double t_sample_layer_sums = max_over_ranks(comm.seconds[kLayerSums]) / calls_sample;
+    // The layer reducer's exchanges and the sample's one reduction (its only sum_all): what
+    // home_layer_sums spends between ranks. Its sorting and summing of rows is not in it
+    // (before issue 16 it was, when the sums were one call of the communicator).
+    const double t_sample_layer_sums =
+        max_over_ranks(comm.seconds[kLayerSums] + comm.seconds[kSumAll]) / calls_sample;
     const double t_sample_sum_all = max_over_ranks(comm.seconds[kSumAll]) / calls_sample;
     // The whole per-sample path of run() without the file: sample, keep it in the buffer,
     // and move a full buffer to rank 0 (Gatherv), per sample.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "granwave/domain/layer_reducer.hpp"
+
 namespace granwave {
 
 FireMinimizer::FireMinimizer(double dt, FireParameters parameters)
@@ -29,7 +31,7 @@ double FireMinimizer::update(ParticleStore& p, Communicator& comm, int n_layers)
     rows[3 * i + 2] = ff;
   }
   const std::vector<double> by_layer =
-      comm.layer_sums(rows, 3, std::span(p.layer.data(), n), std::span(p.id.data(), n), n_layers);
+      layer_sums(comm, rows, 3, std::span(p.layer.data(), n), std::span(p.id.data(), n), n_layers);
   double power = 0.0, vv = 0.0, ff = 0.0;
   for (int l = 0; l < n_layers; ++l) {
     power += by_layer[3 * l];

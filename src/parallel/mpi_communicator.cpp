@@ -2,16 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <stdexcept>
 #include <thread>
 
 #include "granwave/domain/debug_jitter.hpp"
-#include "mpi_exchange.hpp"
 
 namespace granwave {
-
-using mpi_detail::all_to_all;
 
 MpiCommunicator::MpiCommunicator(MPI_Comm comm, bool owned) : comm_(comm), owned_(owned) {
   MPI_Comm_rank(comm_, &rank_);
@@ -99,31 +95,6 @@ void MpiCommunicator::sum_all(std::span<std::int64_t> values) {
   debug_jitter();
   MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T, MPI_SUM,
                 comm_);
-}
-
-template <class T>
-static std::vector<T> gather_impl(MPI_Comm comm, int rank, int size, std::span<const T> values) {
-  int n = static_cast<int>(values.size());
-  std::vector<int> counts(size), displs(size);
-  debug_jitter();
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-  std::vector<T> out;
-  if (rank == 0) {
-    std::exclusive_scan(counts.begin(), counts.end(), displs.begin(), 0);
-    out.resize(displs.back() + counts.back());
-  }
-  debug_jitter();
-  MPI_Gatherv(values.data(), n, mpi_detail::datatype<T>(), out.data(), counts.data(), displs.data(),
-              mpi_detail::datatype<T>(), 0, comm);
-  return out;
-}
-
-std::vector<double> MpiCommunicator::gather_to_root(std::span<const double> values) {
-  return gather_impl(comm_, rank_, size_, values);
-}
-
-std::vector<std::int64_t> MpiCommunicator::gather_to_root(std::span<const std::int64_t> values) {
-  return gather_impl(comm_, rank_, size_, values);
 }
 
 }  // namespace granwave

@@ -3,12 +3,11 @@
 #include <unordered_map>
 
 #include "granwave/domain/debug_jitter.hpp"
+#include "granwave/parallel/message_tags.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
 #include "mpi_exchange.hpp"
 
 namespace granwave {
-
-using mpi_detail::all_to_all;
 
 namespace {
 
@@ -70,10 +69,10 @@ void MpiCommunicator::migrate(ParticleStore& p, ContactList& contacts) {
                              contacts.history.begin() + (k + 1) * h);
     }
   }
-  const std::vector<double> in_doubles = all_to_all(comm_, doubles);
-  const std::vector<std::int64_t> in_ints = all_to_all(comm_, ints);
-  const std::vector<double> in_values = all_to_all(comm_, entry_values);
-  const std::vector<std::int64_t> in_keys = all_to_all(comm_, entry_keys);
+  const std::vector<double> in_doubles = mpi_detail::all_to_all(comm_, doubles);
+  const std::vector<std::int64_t> in_ints = mpi_detail::all_to_all(comm_, ints);
+  const std::vector<double> in_values = mpi_detail::all_to_all(comm_, entry_values);
+  const std::vector<std::int64_t> in_keys = mpi_detail::all_to_all(comm_, entry_keys);
 
   // The contact entries that travel on: those of the particles that stay, then those of
   // the arrivals. Owner order is free, the next neighbour build matches by ids.
@@ -126,9 +125,9 @@ void MpiCommunicator::rebuild_halo(ParticleStore& p) {
         shifts[q].push_back(range.image_shift);
       }
     }
-  const std::vector<double> in_doubles = all_to_all(comm_, doubles);
-  const std::vector<std::int64_t> in_ints = all_to_all(comm_, ints);
-  const std::vector<double> in_shifts = all_to_all(comm_, shifts, &halo_receive_);
+  const std::vector<double> in_doubles = mpi_detail::all_to_all(comm_, doubles);
+  const std::vector<std::int64_t> in_ints = mpi_detail::all_to_all(comm_, ints);
+  const std::vector<double> in_shifts = mpi_detail::all_to_all(comm_, shifts, &halo_receive_);
   binning_.ghost_z_shift = in_shifts;
   for (std::size_t k = 0; k < in_shifts.size(); ++k)
     unpack_particle(p, in_doubles, in_ints, k, false);
@@ -149,16 +148,16 @@ void MpiCommunicator::update_halo(ParticleStore& p) {
       for (const auto* group : {&p.r, &p.v, &p.w})
         for (int d = 0; d < 3; ++d) buffer.push_back((*group)[d][i]);
     requests.emplace_back();
-    MPI_Isend(buffer.data(), static_cast<int>(buffer.size()), MPI_DOUBLE, q, 17, comm_,
-              &requests.back());
+    MPI_Isend(buffer.data(), static_cast<int>(buffer.size()), MPI_DOUBLE, q,
+              tag(MessageTag::halo_update), comm_, &requests.back());
   }
   std::vector<double> incoming(p.n_ghost() * kValues);
   std::size_t offset = 0;
   for (int q = 0; q < size_; ++q) {
     if (halo_receive_[q] == 0) continue;
     requests.emplace_back();
-    MPI_Irecv(incoming.data() + offset * kValues, halo_receive_[q] * kValues, MPI_DOUBLE, q, 17,
-              comm_, &requests.back());
+    MPI_Irecv(incoming.data() + offset * kValues, halo_receive_[q] * kValues, MPI_DOUBLE, q,
+              tag(MessageTag::halo_update), comm_, &requests.back());
     offset += halo_receive_[q];
   }
   debug_jitter();

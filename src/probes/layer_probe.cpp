@@ -61,13 +61,13 @@ const Sample& LayerProbe::sample(const ParticleStore& p, const ContactRecord& re
   std::copy(ekin.words().begin(), ekin.words().end(), reduction_.begin() + kEkinWords);
   std::copy(epot.words().begin(), epot.words().end(), reduction_.begin() + kEpotWords);
   std::copy(also_sum.begin(), also_sum.end(), reduction_.begin() + kReduced);
-  comm.home_layer_sums(rows, kRowWidth, std::span(p.layer.data(), n), std::span(p.id.data(), n),
-                       n_layers_, reduction_, sums_);
+  reducer_.home_layer_sums(comm, rows, kRowWidth, std::span(p.layer.data(), n),
+                           std::span(p.id.data(), n), n_layers_, reduction_, sums_);
   std::copy(reduction_.begin() + kReduced, reduction_.end(), also_sum.begin());
 
   Sample& s = sample_;
   s.n_layers = n_layers_;
-  s.held = comm.home_layers(n_layers_);
+  s.held = home_layers(comm, n_layers_);
   const int count = s.held.count();
   s.layers.resize(static_cast<std::size_t>(kLayerFields) * count);
   for (int k = 0; k < count; ++k) {
@@ -94,7 +94,7 @@ const Sample& LayerProbe::gather_to_root(Communicator& comm) {
   Sample& all = gathered_;
   all.n_layers = sample_.n_layers;
   all.globals = sample_.globals;
-  comm.gather_layers_to_root(sample_.layers, kLayerFields, n_layers_, all.layers);
+  reducer_.gather_layers_to_root(comm, sample_.layers, kLayerFields, n_layers_, all.layers);
   all.held = all.layers.empty() ? LayerRange{} : LayerRange{0, n_layers_};
   return all;
 }

@@ -3,6 +3,7 @@
 #include <span>
 
 #include "granwave/domain/debug_jitter.hpp"
+#include "granwave/domain/layer_reducer.hpp"
 #include "granwave/parallel_io/collective_file_access.hpp"
 
 namespace granwave {
@@ -56,7 +57,7 @@ void RunOutput::reopen(std::int64_t samples, std::int64_t snapshots, const RunFi
 
 void RunOutput::open_series() {
   barrier(comm_);
-  const LayerRange home = comm_.home_layers(n_layers_);
+  const LayerRange home = home_layers(comm_, n_layers_);
   debug_jitter();  // opening the shared file is collective
   series_ = std::make_unique<SignalSeriesWriter>(path_, samples_, home.first, home.count(),
                                                  shared_.get());

@@ -17,9 +17,8 @@ long SampleBuffer::batch_bytes() {
 }
 
 int SampleBuffer::shared_capacity(Communicator& communicator, int n_layers, int layer_fields) {
-  const int home_layers = communicator.home_layers(n_layers).count();
-  const long per_sample =
-      static_cast<long>(std::max(home_layers, 1)) * std::max(layer_fields, 1) * 8;
+  const int held = home_layers(communicator, n_layers).count();
+  const long per_sample = static_cast<long>(std::max(held, 1)) * std::max(layer_fields, 1) * 8;
   const int own = static_cast<int>(std::clamp<long>(batch_bytes() / per_sample, 1, 1024));
   // The smallest over ranks, so that the environment too may differ between ranks.
   return static_cast<int>(-communicator.max_all(-static_cast<double>(own)));
@@ -47,7 +46,7 @@ void SampleBuffer::flush(Communicator& comm, RunFileWriter* writer) {
   if (samples == 0) return;
   // Rows of the gather are (sample, field) pairs, so rank 0 receives each sample's fields
   // over all layers, field-major, as append_sample takes them.
-  comm.gather_layers_to_root(layers_, samples * layer_fields_, n_layers_, gathered_);
+  reducer_.gather_layers_to_root(comm, layers_, samples * layer_fields_, n_layers_, gathered_);
   if (writer) writer->append_samples(time_, gathered_, globals_);
   clear();
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "granwave/domain/layer_reducer.hpp"
 #include "granwave/simulation/debug_failure.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/simulation/run_output.hpp"
@@ -114,8 +115,8 @@ std::vector<double> Simulation::layer_mean_z(const ParticleStore::Column& z_of) 
     rows[2 * i] = z_of[i];
     rows[2 * i + 1] = 1.0;
   }
-  const std::vector<double> sums = communicator_.layer_sums(
-      rows, 2, std::span(p.layer.data(), n), std::span(p.id.data(), n), packing_.n_layers);
+  const std::vector<double> sums = layer_sums(communicator_, rows, 2, std::span(p.layer.data(), n),
+                                              std::span(p.id.data(), n), packing_.n_layers);
   std::vector<double> z(packing_.n_layers);
   for (int l = 0; l < packing_.n_layers; ++l)
     z[l] = sums[2 * l + 1] > 0.0 ? sums[2 * l] / sums[2 * l + 1] : packing_.layer_z[l];

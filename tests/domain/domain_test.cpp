@@ -105,12 +105,14 @@ TEST(SerialCommunicator, IsTheIdentity) {
   std::vector<std::int64_t> v{1, 2};
   comm.sum_all(v);
   EXPECT_EQ(v[1], 2);
-  // Rows (width 2) of particles in layers 1, 0, 1 summed per layer.
-  const std::vector<double> rows{1.0, 10.0, 2.0, 20.0, 4.0, 40.0};
-  const std::vector<std::int32_t> layer{1, 0, 1};
-  const std::vector<GlobalId> id{0, 1, 2};
-  EXPECT_EQ(comm.layer_sums(rows, 2, layer, id, 3),
-            (std::vector<double>{2.0, 20.0, 5.0, 50.0, 0.0, 0.0}));
+  EXPECT_EQ(comm.decomposition(), nullptr);
+  // The one rank is its own neighbour both ways.
+  const std::vector<double> up{1.0, 2.0}, down{3.0};
+  std::vector<double> from_down, from_up;
+  comm.exchange_with_neighbours(up, down, from_down, from_up);
+  EXPECT_EQ(from_down, up);
+  EXPECT_EQ(from_up, down);
+  EXPECT_EQ(comm.all_to_all({{4.0, 5.0}}), (std::vector<double>{4.0, 5.0}));
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-// Home-rank layer sums and gathers of MpiCommunicator against the serial sums, bit for bit,
-// with rows that travel to a neighbouring slab and rows that must travel further (the
-// exchange among all ranks). Run by ctest at 1, 2, 3 and 4 ranks.
+// Home-rank layer sums and gathers of the LayerReducer on an MpiCommunicator against the serial
+// sums, bit for bit, with rows that travel to a neighbouring slab and rows that must travel further
+// (the exchange among all ranks). Run by ctest at 1, 2, 3 and 4 ranks.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 
+#include "granwave/domain/layer_reducer.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
 
@@ -26,6 +27,7 @@ double value(GlobalId id, int k) {
 struct Slab {
   Packing packing;
   MpiCommunicator comm{MPI_COMM_WORLD};
+  LayerReducer reducer;
   Slab() {
     FccBarSpec spec;
     spec.nx = spec.ny = 2;
@@ -50,8 +52,8 @@ void check_home_sums(const std::function<int(GlobalId, int)>& layer_of) {
   }
   std::int64_t counters[2] = {static_cast<std::int64_t>(n), 1};
   std::vector<double> home;
-  slab.comm.home_layer_sums(rows, kWidth, layer, std::span(p.id.data(), n), kLayers, counters,
-                            home);
+  slab.reducer.home_layer_sums(slab.comm, rows, kWidth, layer, std::span(p.id.data(), n), kLayers,
+                               counters, home);
   const std::int64_t total = counters[0];
   EXPECT_EQ(counters[1], slab.comm.size());
 
@@ -64,7 +66,7 @@ void check_home_sums(const std::function<int(GlobalId, int)>& layer_of) {
     for (int k = 0; k < kWidth; ++k) all_rows[id * kWidth + k] = value(id, k);
   }
   const std::vector<double> serial = sum_rows_by_layer(all_rows, kWidth, all_layers, kLayers);
-  const LayerRange range = slab.comm.home_layers(kLayers);
+  const LayerRange range = home_layers(slab.comm, kLayers);
   // Counted rather than asserted, so that a rank that fails still takes part in the
   // collective below.
   int differing = home.size() == static_cast<std::size_t>(range.count()) * kWidth ? 0 : -1;
@@ -73,7 +75,9 @@ void check_home_sums(const std::function<int(GlobalId, int)>& layer_of) {
       differing += home[(l - range.first) * kWidth + k] != serial[l * kWidth + k];
   EXPECT_EQ(differing, 0) << "home sums on rank " << slab.comm.rank();
   // And the all-layer sums every rank gets are the same bits.
-  EXPECT_EQ(slab.comm.layer_sums(rows, kWidth, layer, std::span(p.id.data(), n), kLayers), serial);
+  EXPECT_EQ(
+      slab.reducer.layer_sums(slab.comm, rows, kWidth, layer, std::span(p.id.data(), n), kLayers),
+      serial);
 }
 
 TEST(LayerSums, HomeRanksSumTheirLayersAsSerially) {
@@ -102,14 +106,14 @@ TEST(LayerSums, OnlyOneRowFarAway) {
 
 TEST(LayerSums, GatherToRootInterleavesTheHomeBlocks) {
   Slab slab;
-  const LayerRange range = slab.comm.home_layers(kLayers);
+  const LayerRange range = home_layers(slab.comm, kLayers);
   constexpr int kRows = 3;
   std::vector<double> block(kRows * range.count());
   for (int r = 0; r < kRows; ++r)
     for (int l = range.first; l < range.end; ++l)
       block[r * range.count() + (l - range.first)] = 1000.0 * r + l;
   std::vector<double> all{1.0};
-  slab.comm.gather_layers_to_root(block, kRows, kLayers, all);
+  slab.reducer.gather_layers_to_root(slab.comm, block, kRows, kLayers, all);
   if (slab.comm.rank() != 0) {
     EXPECT_TRUE(all.empty());
     return;

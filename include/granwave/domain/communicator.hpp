@@ -1,8 +1,10 @@
 #pragma once
-// What the integrator, neighbour search and probes may ask of the parallel machinery.
-// One call per step or per rebuild (never per particle), so a virtual interface costs
-// nothing measurable. SerialCommunicator is the one-process implementation; the MPI one
-// is granwave/parallel/mpi_communicator.hpp.
+// What the integrator, neighbour search and probes may ask of the parallel machinery:
+// moving particles and plain numbers between ranks, nothing that knows what the numbers
+// mean (the per-layer sums built on it are granwave/domain/layer_reducer.hpp). One call
+// per step or per rebuild (never per particle), so a virtual interface costs nothing
+// measurable. SerialCommunicator is the one-process implementation; the MPI one is
+// granwave/parallel/mpi_communicator.hpp.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -11,19 +13,13 @@
 #include "granwave/core/contact_list.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/domain/box.hpp"
+#include "granwave/domain/slab_decomposition.hpp"
 
 namespace granwave {
 
 // How the neighbour search must bin particles along z. A rank that holds the whole
 // periodic length wraps its cell grid; a slab does not, and places each ghost at the
 // periodic image next to the slab (z + ghost_z_shift) for binning only.
-// A contiguous range of layers [first, end).
-struct LayerRange {
-  int first = 0;
-  int end = 0;
-  int count() const { return end - first; }
-};
-
 struct HaloBinning {
   bool wrap_z = true;
   std::vector<double> ghost_z_shift;  // [ghosts]
@@ -49,6 +45,9 @@ class Communicator {
   // range 2 a_max + skin; layer_z the nominal z of each layer (increasing).
   virtual void distribute(ParticleStore& particles, ContactList* contacts, const Box& box,
                           const std::vector<double>& layer_z, double halo_width) = 0;
+  // The slabs of distribute(), one per rank in rank order; null while this process holds
+  // the whole bar (one process, or before distribute()).
+  virtual const SlabDecomposition* decomposition() const = 0;
 
   // At neighbour-list rebuilds: hand particles that left this rank's slab (with their
   // contact entries) to their new owner, order the owned particles by id, and rebuild
@@ -63,38 +62,26 @@ class Communicator {
   virtual double max_all(double value) = 0;
   virtual void sum_all(std::span<std::int64_t> values) = 0;
 
-  // The layers this rank sums (its slab's; all of them on one process). Valid after
-  // distribute().
-  virtual LayerRange home_layers(int n_layers) const = 0;
-
-  // Per-layer sums of per-particle rows (`width` numbers per owned particle, owned
-  // particles ordered by id) of this rank's home layers only, each layer summed in
-  // increasing global id whatever the decomposition, so the sums are bitwise the same on
-  // any number of ranks: [home_layers().count() * width] into `home_sums` (its capacity is
-  // reused, so a caller that keeps it allocates nothing). Rows of particles that left their
-  // layer's home slab go home point-to-point to the two z neighbours; only when a row
-  // somewhere must go further (agreed in the reduction below) do all ranks exchange.
-  // `also_sum` is summed over all ranks in place within that same integer reduction, so a
-  // caller's own counters cost no extra collective.
-  virtual void home_layer_sums(std::span<const double> rows, int width,
-                               std::span<const std::int32_t> layer, std::span<const GlobalId> id,
-                               int n_layers, std::span<std::int64_t> also_sum,
-                               std::vector<double>& home_sums) = 0;
-  // The same sums of every layer, [n_layers * width] on every rank: home_layer_sums and a
-  // copy of every home block to every rank. For code that needs all layers everywhere
-  // (relaxation checks, layer heights), not for the per-sample path.
-  virtual std::vector<double> layer_sums(std::span<const double> rows, int width,
-                                         std::span<const std::int32_t> layer,
-                                         std::span<const GlobalId> id, int n_layers) = 0;
-  // Blocks of home-layer values gathered on rank 0: `block` is [rows * home count] (row r,
-  // home layer k at r * count + k) on every rank; rank 0 gets `all` = [rows * n_layers]
-  // (row r, layer l at r * n_layers + l); the other ranks get `all` empty. Collective.
-  virtual void gather_layers_to_root(std::span<const double> block, int rows, int n_layers,
-                                     std::vector<double>& all) = 0;
-
   // Concatenation over ranks in rank order, on rank 0 (empty elsewhere).
   virtual std::vector<double> gather_to_root(std::span<const double> values) = 0;
   virtual std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> values) = 0;
+  // The same when every rank knows what each sends (counts[q] from rank q), into `all`
+  // (its capacity reused) without a collective for the counts.
+  virtual void gather_to_root(std::span<const double> values, std::span<const int> counts,
+                              std::vector<double>& all) = 0;
+  // The concatenation on every rank, counts known as above.
+  virtual void all_gather(std::span<const double> values, std::span<const int> counts,
+                          std::vector<double>& all) = 0;
+  // blocks[q] to rank q (blocks.size() == size()); returns what every rank sent here,
+  // concatenated in rank order. Collective.
+  virtual std::vector<double> all_to_all(const std::vector<std::vector<double>>& blocks) = 0;
+  // Point to point with the ring neighbours: `to_up` to rank + 1, `to_down` to rank - 1
+  // (modulo size()); `from_down` and `from_up` get what those two sent here (resized).
+  // Every rank must call it; a rank that sends nothing costs its neighbours one count.
+  virtual void exchange_with_neighbours(std::span<const double> to_up,
+                                        std::span<const double> to_down,
+                                        std::vector<double>& from_down,
+                                        std::vector<double>& from_up) = 0;
 
   // Collective: the ranks with the same `color` become one new communicator, ranked in
   // this one's order (for ensembles of independent runs). A one-rank group is a
@@ -107,15 +94,8 @@ class Communicator {
 // differently (caches, a file written meanwhile), and must still take the same branch.
 bool decided_by_root(Communicator& communicator, bool value);
 
-// Sums rows by layer in the given (id) order: the serial meaning of layer_sums.
-std::vector<double> sum_rows_by_layer(std::span<const double> rows, int width,
-                                      std::span<const std::int32_t> layer, int n_layers);
-// The same into `sums` ([n_layers * width], capacity reused).
-void sum_rows_by_layer(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
-                       int n_layers, std::vector<double>& sums);
-
 // One process: periodic images are resolved per pair (Box::minimum_image_shift), so
-// there are no ghosts and nothing to exchange.
+// there are no ghosts and nothing to exchange; the one rank is its own neighbour.
 class SerialCommunicator final : public Communicator {
  public:
   int rank() const override { return 0; }
@@ -124,29 +104,34 @@ class SerialCommunicator final : public Communicator {
   int count_failed_ranks(bool failed, double) override { return failed ? 1 : 0; }
   void distribute(ParticleStore&, ContactList*, const Box&, const std::vector<double>&,
                   double) override {}
+  const SlabDecomposition* decomposition() const override { return nullptr; }
   void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) override;
   void update_halo(ParticleStore&) override {}
   const HaloBinning& binning() const override { return binning_; }
   double max_all(double value) override { return value; }
   void sum_all(std::span<std::int64_t>) override {}
-  LayerRange home_layers(int n_layers) const override { return {0, n_layers}; }
-  void home_layer_sums(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
-                       std::span<const GlobalId> id, int n_layers, std::span<std::int64_t> also_sum,
-                       std::vector<double>& home_sums) override;
-  void gather_layers_to_root(std::span<const double> block, int, int,
-                             std::vector<double>& all) override {
-    all.assign(block.begin(), block.end());
-  }
-  std::vector<double> layer_sums(std::span<const double> rows, int width,
-                                 std::span<const std::int32_t> layer, std::span<const GlobalId>,
-                                 int n_layers) override {
-    return sum_rows_by_layer(rows, width, layer, n_layers);
-  }
   std::vector<double> gather_to_root(std::span<const double> v) override {
     return {v.begin(), v.end()};
   }
   std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> v) override {
     return {v.begin(), v.end()};
+  }
+  void gather_to_root(std::span<const double> v, std::span<const int>,
+                      std::vector<double>& all) override {
+    all.assign(v.begin(), v.end());
+  }
+  void all_gather(std::span<const double> v, std::span<const int>,
+                  std::vector<double>& all) override {
+    all.assign(v.begin(), v.end());
+  }
+  std::vector<double> all_to_all(const std::vector<std::vector<double>>& blocks) override {
+    return blocks.at(0);
+  }
+  void exchange_with_neighbours(std::span<const double> to_up, std::span<const double> to_down,
+                                std::vector<double>& from_down,
+                                std::vector<double>& from_up) override {
+    from_down.assign(to_up.begin(), to_up.end());
+    from_up.assign(to_down.begin(), to_down.end());
   }
 
  private:

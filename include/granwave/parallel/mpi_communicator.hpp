@@ -1,7 +1,7 @@
 #pragma once
 // The bar split along z over MPI ranks: contiguous slabs of whole layers (balanced by
 // particle count), ghosts for the boundary layers, migration with contact history, and
-// the decomposition-independent reductions the Communicator interface promises.
+// the plain exchanges the Communicator interface promises.
 #include <mpi.h>
 
 #include <memory>
@@ -33,20 +33,21 @@ class MpiCommunicator final : public Communicator {
   const HaloBinning& binning() const override { return binning_; }
   double max_all(double value) override;
   void sum_all(std::span<std::int64_t> values) override;
-  LayerRange home_layers(int n_layers) const override;
-  void home_layer_sums(std::span<const double> rows, int width, std::span<const std::int32_t> layer,
-                       std::span<const GlobalId> id, int n_layers, std::span<std::int64_t> also_sum,
-                       std::vector<double>& home_sums) override;
-  std::vector<double> layer_sums(std::span<const double> rows, int width,
-                                 std::span<const std::int32_t> layer, std::span<const GlobalId> id,
-                                 int n_layers) override;
-  void gather_layers_to_root(std::span<const double> block, int rows, int n_layers,
-                             std::vector<double>& all) override;
   std::vector<double> gather_to_root(std::span<const double> values) override;
   std::vector<std::int64_t> gather_to_root(std::span<const std::int64_t> values) override;
+  void gather_to_root(std::span<const double> values, std::span<const int> counts,
+                      std::vector<double>& all) override;
+  void all_gather(std::span<const double> values, std::span<const int> counts,
+                  std::vector<double>& all) override;
+  std::vector<double> all_to_all(const std::vector<std::vector<double>>& blocks) override;
+  void exchange_with_neighbours(std::span<const double> to_up, std::span<const double> to_down,
+                                std::vector<double>& from_down,
+                                std::vector<double>& from_up) override;
   std::unique_ptr<Communicator> split(int color) override;
 
-  const SlabDecomposition& decomposition() const { return *decomposition_; }
+  const SlabDecomposition* decomposition() const override {
+    return decomposition_ ? &*decomposition_ : nullptr;
+  }
   // For the parallel-I/O layer, which opens files on this communicator's ranks.
   MPI_Comm native() const { return comm_; }
 
@@ -70,27 +71,7 @@ class MpiCommunicator final : public Communicator {
   std::vector<std::vector<std::uint32_t>> halo_send_;
   std::vector<int> halo_receive_;
 
-  // Layer sums (mpi_layer_sums.cpp), with their buffers kept between calls.
-  struct StrayEntry {
-    GlobalId id;
-    int layer;
-    const double* row;
-  };
-  struct LayerSumBuffers {
-    std::vector<std::size_t> home_rows;  // indices of rows summed here
-    std::vector<std::size_t> far_rows;   // of rows whose home is not a z neighbour
-    // Records of rows for the upper and lower neighbour, and received from them: the row,
-    // then its id and layer (as doubles holding the integers' bits).
-    std::vector<double> to_up, to_down, from_up, from_down;
-    std::vector<std::int64_t> reduction;
-    std::vector<StrayEntry> entries;
-    std::vector<double> gathered;
-    std::vector<int> counts, displs;
-  };
-  void exchange_with_neighbours();
-  void exchange_with_all(std::span<const double> rows, int width,
-                         std::span<const std::int32_t> layer, std::span<const GlobalId> id);
-  LayerSumBuffers sums_;
+  std::vector<int> displs_;  // of the gathers with known counts
 };
 
 }  // namespace granwave

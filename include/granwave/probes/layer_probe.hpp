@@ -8,6 +8,7 @@
 
 #include "granwave/core/particles.hpp"
 #include "granwave/domain/communicator.hpp"
+#include "granwave/domain/layer_reducer.hpp"
 #include "granwave/integrate/force_pass.hpp"
 
 namespace granwave {
@@ -25,7 +26,7 @@ inline const std::vector<std::string>& global_field_names() {
   return names;
 }
 
-// One sample. A rank holds the layers it sums (Communicator::home_layers) unless the
+// One sample. A rank holds the layers it sums (home_layers of layer_reducer.hpp) unless the
 // sample was gathered (LayerProbe::gather_to_root); the global fields are everywhere.
 struct Sample {
   int n_layers = 0;             // L, the layers of the bar
@@ -67,6 +68,7 @@ class LayerProbe {
   std::vector<double> rows_;  // per particle
   std::vector<double> sums_;  // per home layer
   std::vector<std::int64_t> reduction_;
+  LayerReducer reducer_;
   Sample sample_, gathered_;
 };
 

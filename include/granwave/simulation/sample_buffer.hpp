@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "granwave/domain/communicator.hpp"
+#include "granwave/domain/layer_reducer.hpp"
 #include "granwave/io/run_file.hpp"
 #include "granwave/probes/layer_probe.hpp"
 
@@ -54,6 +55,7 @@ class SampleBuffer {
   std::vector<double> layers_;   // [samples][fields][home layers]
   std::vector<double> globals_;  // [samples][global fields]
   std::vector<double> gathered_;
+  LayerReducer reducer_;
 };
 
 }  // namespace granwave
