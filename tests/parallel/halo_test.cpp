@@ -127,8 +127,12 @@ void check_halo(const HaloCase& c) {
     ghosts.push_back({p.id[p.n_local() + g], shift[g]});
   std::sort(ghosts.begin(), ghosts.end());
   EXPECT_EQ(ghosts, e.ghosts) << "ghosts (id, image shift) on rank " << comm.rank();
-  if (comm.size() > 1 || c.periodic) EXPECT_GT(e.ghosts.size(), 0u);  // the test has teeth
-  if (comm.size() > 1) EXPECT_NE(first_owner, e.owner);               // some particles migrate
+  if (comm.size() > 1 || c.periodic) {
+    EXPECT_GT(e.ghosts.size(), 0u);  // the test has teeth
+  }
+  if (comm.size() > 1) {
+    EXPECT_NE(first_owner, e.owner);  // some particles migrate
+  }
   // The tags of the rebuild are those of the rank that held the particle before migrating.
   EXPECT_EQ(wrong_ghost_tags(p, first_owner, z, 0.0), 0) << "rebuild, rank " << comm.rank();
   // Layers and radii travel with the particles.
