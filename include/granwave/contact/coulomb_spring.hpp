@@ -10,10 +10,26 @@ namespace granwave {
 struct CoulombSpring {
   static constexpr int history_size = 4;
   static constexpr bool is_active = true;
+  static constexpr std::string_view name = "coulomb_spring";
+  static constexpr std::array keys{
+      LawKey{"kt", 0.0, "N/m", KeyRule::at_least(0.0), KeyChecked::always,
+             "tangential spring k_t; 0 = frictionless"},
+      LawKey{"gamma_t", 0.0, "kg/s", KeyRule::at_least(0.0), KeyChecked::always,
+             "tangential dashpot"},
+      LawKey{"mu_s", 0.5, "", KeyRule::at_least_key("mu_d"), KeyChecked::always,
+             "static friction coefficient"},
+      LawKey{"mu_d", 0.5, "", KeyRule::at_least(0.0), KeyChecked::always,
+             "dynamic friction coefficient"}};
   double kt = 0.0;
   double gamma_t = 0.0;
   double mu_s = 0.5;
   double mu_d = 0.5;
+
+  static bool chosen_by(const LawParameters& p) { return p["kt"] > 0.0; }
+  static CoulombSpring from(const LawParameters& p) {
+    return {p["kt"], p["gamma_t"], p["mu_s"], p["mu_d"]};
+  }
+  double tangent_stiffness() const { return kt; }
 
   TangentialResult force(const double* n, const double* vt, double f_coulomb, double dt,
                          History history) const {

@@ -12,11 +12,30 @@ namespace granwave {
 
 struct LudingNormal {
   static constexpr int history_size = 1;
+  static constexpr std::string_view name = "luding";
+  // Their defaults are no valid law: an input choosing "luding" must give them.
+  static constexpr std::array keys{
+      LawKey{"k1", 0.0, "N/m", KeyRule::greater(0.0), KeyChecked::when_chosen,
+             "first (plastic) loading stiffness"},
+      LawKey{"k2", 0.0, "N/m", KeyRule::greater_than_key("k1"), KeyChecked::when_chosen,
+             "maximal un/reloading stiffness"},
+      LawKey{"kc", 0.0, "N/m", KeyRule::at_least(0.0), KeyChecked::when_chosen,
+             "adhesion stiffness"},
+      LawKey{"phi_f", 0.0, "", KeyRule::inside(0.0, 1.0), KeyChecked::when_chosen,
+             "plastic overlap fraction"}};
+  // Hysteretic: its stiffness depends on the contact's past, not on the overlap alone.
+  static constexpr Linearisation linearisation = Linearisation::none;
   double k1 = 0.0;     // first (plastic) loading
   double k2 = 0.0;     // maximal un/reloading stiffness
   double kc = 0.0;     // adhesion
   double phi_f = 0.0;  // plastic overlap fraction
   double gamma_n = 0.0;
+
+  static LudingNormal from(const LawParameters& p) {
+    return {p["k1"], p["k2"], p["kc"], p["phi_f"], p["gamma_n"]};
+  }
+  // The stiffest branch, un/reloading at k2, sets the time step.
+  double time_step_stiffness(double) const { return k2; }
 
   double plastic_limit(double reduced_radius) const {
     return k2 / (k2 - k1) * phi_f * 2.0 * reduced_radius;

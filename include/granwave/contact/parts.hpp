@@ -3,9 +3,13 @@
 // (and later, say, a rolling part), composed at compile time by ContactLaw. Each part
 // owns `history_size` doubles of per-contact history, which the contact list stores and
 // zeroes when the contact opens.
+#include <array>
 #include <concepts>
 #include <cstddef>
+#include <span>
 #include <string_view>
+
+#include "granwave/contact/law_keys.hpp"
 
 namespace granwave {
 
@@ -66,6 +70,45 @@ constexpr double lever_overlap_share(LeverArm arm) { return arm == LeverArm::rad
 constexpr LeverArm lever_arm_named(std::string_view name) {
   return name == "radius" ? LeverArm::radius : LeverArm::contact_point;
 }
+
+// How a normal part may be linearised about a static overlap. The lattice (Bloch) model
+// needs an elastic, history-free law; the eigen solver's frozen network also needs one
+// stiffness for every contact, whatever its overlap.
+enum class Linearisation { none, elastic, constant };
+
+// The normal dashpot gamma_n, read by every normal part (and by the time-step estimate).
+inline constexpr LawKey kNormalDashpotKey{"gamma_n",
+                                          0.0,
+                                          "kg/s",
+                                          KeyRule::at_least(0.0),
+                                          KeyChecked::always,
+                                          "normal dashpot: f += gamma_n d(delta)/dt"};
+
+// What the registry (laws.hpp) needs of a part besides its force: the name an input
+// chooses it by (normal parts) or the parameters that choose it (tangential parts), its
+// input keys, and a factory from their values. Normal parts also say how stiff they are
+// for the time step and whether the lattice and eigen models may linearise them.
+template <class P>
+concept RegisteredNormalPart = NormalPart<P> &&
+    requires(const P part, const LawParameters& values) {
+  { P::name } -> std::convertible_to<std::string_view>;
+  {std::span<const LawKey>(P::keys)};
+  { P::linearisation } -> std::convertible_to<Linearisation>;
+  { P::from(values) } -> std::same_as<P>;
+  // The stiffness k that sets the contact duration t_c = pi / sqrt(k/m - ...).
+  { part.time_step_stiffness(1.0) } -> std::same_as<double>;
+};
+
+template <class P>
+concept RegisteredTangentialPart = TangentialPart<P> &&
+    requires(const P part, const LawParameters& values) {
+  { P::name } -> std::convertible_to<std::string_view>;
+  {std::span<const LawKey>(P::keys)};
+  { P::chosen_by(values) } -> std::same_as<bool>;
+  { P::from(values) } -> std::same_as<P>;
+  // The spring of a sticking contact, for the lattice and eigen matrices.
+  { part.tangent_stiffness() } -> std::same_as<double>;
+};
 
 template <NormalPart Normal, TangentialPart Tangential>
 struct ContactLaw {
