@@ -18,6 +18,7 @@
 
 #include "granwave/config/input.hpp"
 #include "granwave/eigen/dense_baseline.hpp"
+#include "granwave/eigen/eigen_analysis.hpp"
 #include "granwave/eigen/frozen_network.hpp"
 #include "granwave/eigen/spectrum.hpp"
 #include "granwave/simulation/setup.hpp"
@@ -50,8 +51,7 @@ int main(int argc, char** argv) {
   const granwave::Input input = granwave::load_input(argv[1], overrides);
   const granwave::Packing packing = granwave::build_packing(input);
   const granwave::FrozenNetwork net =
-      granwave::freeze_network(packing, {input.contact.kn, input.contact.kt, input.eigen.rotations,
-                                         granwave::lever_arm_named(input.contact.lever_arm)});
+      granwave::freeze_network(packing, granwave::spring_model(input));
   std::printf("n_dofs %lld\n", static_cast<long long>(net.n_dofs()));
 
   granwave::PetscSession session;

@@ -33,6 +33,11 @@ struct Field {
 // Every accepted key with the member of `in` it sets, in documentation order.
 std::vector<Field> fields_of(Input& in);
 
+// The input key of a contact-law part's key: "kn" -> "contact.kn".
+inline std::string contact_key(std::string_view name) { return "contact." + std::string(name); }
+// contact_key of every registered key, in the registry's order.
+const std::vector<std::string>& contact_law_key_names();
+
 // The complete input, defaults included, as TOML (the run file's `input` attribute).
 std::string effective_toml(const Input& in);
 

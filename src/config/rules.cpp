@@ -1,10 +1,13 @@
 // Every range and consistency rule of the input, in one place. Types are already checked
-// (schema.cpp); here each rule names the key the user should change.
+// (schema.cpp); here each rule names the key the user should change. The contact laws'
+// rules are declared by their parts (contact/registry.hpp) and phrased here.
 #include <algorithm>
 #include <filesystem>
-#include <initializer_list>
+#include <span>
+#include <vector>
 
 #include "detail.hpp"
+#include "granwave/contact/registry.hpp"
 
 namespace granwave::config_detail {
 namespace {
@@ -24,7 +27,7 @@ class Rules {
     if (!holds) diag_.fail(key, problem, nullptr, locate_by);
   }
   void one_of(std::string_view key, const std::string& value,
-              std::initializer_list<std::string_view> allowed) const {
+              const std::vector<std::string_view>& allowed) const {
     if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
     std::string list;
     for (std::string_view name : allowed) {
@@ -52,6 +55,66 @@ class Rules {
 };
 
 std::string num(double value) { return format_number(value); }
+
+// A contact-law key's rule, phrased as the other rules ("must be > contact.k1 (2)").
+void check_law_key(const Rules& r, const LawKey& key, const LawParameters& values,
+                   const std::string& suffix) {
+  const KeyRule& rule = key.rule;
+  const double bound = rule.other.empty() ? rule.low : values[rule.other];
+  std::string requirement;
+  if (rule.kind == KeyRule::Kind::inside) {
+    requirement = "must lie in (" + num(rule.low) + ", " + num(rule.high) + ")";
+  } else {
+    requirement = rule.kind == KeyRule::Kind::greater ? "must be > " : "must be >= ";
+    requirement +=
+        rule.other.empty() ? num(bound) : contact_key(rule.other) + " (" + num(bound) + ")";
+  }
+  r.require(contact_key(key.name), rule.holds(values[key.name], bound),
+            requirement + std::string(rule.why) + suffix);
+}
+
+// The keys of `keys` that are checked `checked`, in order, except that a rule comparing
+// with a key listed later waits for that key's own check (mu_s >= mu_d after mu_d >= 0).
+void check_law_keys(const Rules& r, std::span<const LawKey> keys, KeyChecked checked,
+                    const LawParameters& values, const std::string& suffix = {}) {
+  std::vector<const LawKey*> waiting;
+  std::vector<std::string_view> checked_names;
+  for (const LawKey& key : keys) {
+    if (key.checked != checked) continue;
+    const bool other_known = std::find(checked_names.begin(), checked_names.end(),
+                                       key.rule.other) != checked_names.end();
+    if (!key.rule.other.empty() && !other_known) {
+      waiting.push_back(&key);
+      continue;
+    }
+    check_law_key(r, key, values, suffix);
+    checked_names.push_back(key.name);
+    for (auto it = waiting.begin(); it != waiting.end();) {
+      if ((*it)->rule.other != key.name) {
+        ++it;
+        continue;
+      }
+      check_law_key(r, **it, values, suffix);
+      checked_names.push_back((*it)->name);
+      it = waiting.erase(it);
+    }
+  }
+  for (const LawKey* key : waiting) check_law_key(r, *key, values, suffix);
+}
+
+// The contact table: the law's name, then the keys checked whatever the law (registry
+// order), then the keys of the chosen law.
+void validate_contact(const Rules& r, const ContactInput& c) {
+  r.one_of("contact.normal", c.normal, normal_law_names());
+  check_law_keys(r, registered_law_keys(), KeyChecked::always, c.parameters);
+  r.one_of("contact.lever_arm", c.lever_arm, {"contact_point", "radius"});
+  const NormalLawEntry& normal = *find_normal_law(c.normal);
+  check_law_keys(r, normal.keys, KeyChecked::when_chosen, c.parameters,
+                 " for contact.normal = \"" + std::string(normal.name) + "\"");
+  const TangentialLawEntry& tangential = tangential_law_for(c.parameters);
+  check_law_keys(r, tangential.keys, KeyChecked::when_chosen, c.parameters,
+                 " for the \"" + std::string(tangential.name) + "\" tangential law");
+}
 
 }  // namespace
 
@@ -88,22 +151,7 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("packing.polydispersity.half_width", poly.half_width < p.radius,
             "must be < packing.radius (" + num(p.radius) + ")");
 
-  r.one_of("contact.normal", c.normal, {"linear", "hertz", "luding"});
-  r.require("contact.kn", c.kn > 0, "must be > 0");
-  r.require("contact.kh", c.kh > 0, "must be > 0");
-  r.require("contact.gamma_n", c.gamma_n >= 0, "must be >= 0");
-  r.require("contact.kt", c.kt >= 0, "must be >= 0");
-  r.require("contact.gamma_t", c.gamma_t >= 0, "must be >= 0");
-  r.require("contact.mu_d", c.mu_d >= 0, "must be >= 0");
-  r.require("contact.mu_s", c.mu_s >= c.mu_d, "must be >= contact.mu_d (" + num(c.mu_d) + ")");
-  r.one_of("contact.lever_arm", c.lever_arm, {"contact_point", "radius"});
-  if (c.normal == "luding") {
-    const std::string luding = " for contact.normal = \"luding\"";
-    r.require("contact.k1", c.k1 > 0, "must be > 0" + luding);
-    r.require("contact.k2", c.k2 > c.k1, "must be > contact.k1 (" + num(c.k1) + ")" + luding);
-    r.require("contact.kc", c.kc >= 0, "must be >= 0" + luding);
-    r.require("contact.phi_f", c.phi_f > 0 && c.phi_f < 1, "must lie in (0, 1)" + luding);
-  }
+  validate_contact(r, c);
 
   r.require("background.gamma_b", in.background.gamma_b >= 0, "must be >= 0");
   r.require("background.gamma_br", in.background.gamma_br >= 0, "must be >= 0");
@@ -114,7 +162,7 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.one_of("relax.method", in.relax.method, {"damped", "fire"});
   if (in.relax.gamma_br) r.require("relax.gamma_br", *in.relax.gamma_br >= 0, "must be >= 0");
   if (in.relax.enabled && in.relax.method == "fire")
-    r.require("relax.method", c.kt == 0.0,
+    r.require("relax.method", !tangential_law_for(c.parameters).active,
               "\"fire\" minimises energy and needs frictionless contacts (contact.kt = 0)");
 
   r.one_of("source.type", s.type,

@@ -1,5 +1,6 @@
 // The accepted keys and their types. Adding an input key means one line in fields_of()
 // (plus a rule in rules.cpp if it has a range); unknown-key checking follows automatically.
+// A contact law's keys are declared by its parts instead and come from the registry.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "detail.hpp"
+#include "granwave/contact/registry.hpp"
 
 namespace granwave::config_detail {
 namespace {
@@ -123,14 +125,36 @@ class FieldReader {
   const toml::node& node_;
 };
 
+// The contact laws' keys, declared by their parts, follow contact.normal in the
+// registry's order.
+void insert_contact_law_fields(std::vector<Field>& fields, ContactInput& c) {
+  const std::vector<std::string>& law_keys = contact_law_key_names();
+  std::vector<Field> law_fields;
+  for (std::size_t k = 0; k < law_keys.size(); ++k)
+    law_fields.push_back({law_keys[k], &c.parameters[registered_law_keys()[k].name]});
+  const auto normal = std::find_if(fields.begin(), fields.end(),
+                                   [](const Field& f) { return f.key == "contact.normal"; });
+  fields.insert(normal + 1, law_fields.begin(), law_fields.end());
+}
+
 }  // namespace
+
+const std::vector<std::string>& contact_law_key_names() {
+  // Kept for the program's life: a Field holds a view of its key.
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const LawKey& key : registered_law_keys()) out.push_back(contact_key(key.name));
+    return out;
+  }();
+  return names;
+}
 
 std::vector<Field> fields_of(Input& in) {
   PackingInput& p = in.packing;
   PolydispersityInput& poly = in.packing.polydispersity;
   ContactInput& c = in.contact;
   SourceInput& s = in.source;
-  return {
+  std::vector<Field> fields = {
       {"particles.density", &in.particles.density},
       {"packing.type", &p.type},
       {"packing.path", &p.path},
@@ -147,17 +171,6 @@ std::vector<Field> fields_of(Input& in) {
       {"packing.polydispersity.half_width", &poly.half_width},
       {"packing.polydispersity.seed", &poly.seed},
       {"contact.normal", &c.normal},
-      {"contact.kn", &c.kn},
-      {"contact.kh", &c.kh},
-      {"contact.gamma_n", &c.gamma_n},
-      {"contact.kt", &c.kt},
-      {"contact.gamma_t", &c.gamma_t},
-      {"contact.mu_s", &c.mu_s},
-      {"contact.mu_d", &c.mu_d},
-      {"contact.k1", &c.k1},
-      {"contact.k2", &c.k2},
-      {"contact.kc", &c.kc},
-      {"contact.phi_f", &c.phi_f},
       {"contact.lever_arm", &c.lever_arm},
       {"background.gamma_b", &in.background.gamma_b},
       {"background.gamma_br", &in.background.gamma_br},
@@ -212,6 +225,8 @@ std::vector<Field> fields_of(Input& in) {
       {"analysis.noise_floor", &in.analysis.noise_floor},
       {"analysis.arrival_threshold", &in.analysis.arrival_threshold},
   };
+  insert_contact_law_fields(fields, c);
+  return fields;
 }
 
 void read_fields(const toml::table& root, Input& in, const Diagnostics& diag) {

@@ -4,25 +4,30 @@
 #include <chrono>
 #include <cmath>
 
+#include "granwave/contact/registry.hpp"
 #include "granwave/eigen/mode_analysis.hpp"
 #include "granwave/eigen/petsc_system.hpp"
 #include "granwave/eigen/spectrum.hpp"
 
 namespace granwave {
 
-namespace {
-
 SpringModel spring_model(const Input& input) {
-  if (input.contact.normal != "linear")
+  const NormalLawEntry* normal = find_normal_law(input.contact.normal);
+  if (normal == nullptr || normal->linearisation != Linearisation::constant)
     throw input.error("contact.normal",
                       "granwave eigen needs linear contacts (two-sided springs k_n, k_t), got \"" +
                           input.contact.normal + "\"");
-  if (input.eigen.rotations && input.contact.kt <= 0.0)
+  const LawParameters& values = input.contact.parameters;
+  const double kt = tangential_law_for(values).tangent_stiffness(values);
+  if (input.eigen.rotations && kt <= 0.0)
     throw input.error("eigen.rotations",
                       "rotations couple to translations only through contact.kt > 0");
-  return {input.contact.kn, input.contact.kt, input.eigen.rotations,
-          lever_arm_named(input.contact.lever_arm)};
+  // One spring for every contact: the law's stiffness does not depend on the overlap.
+  const double kn = normal->at_rest(values, input.packing.overlap).stiffness;
+  return {kn, kt, input.eigen.rotations, lever_arm_named(input.contact.lever_arm)};
 }
+
+namespace {
 
 // Dispersion amplitudes and eigenvectors of every mode, accumulated on rank 0.
 class ModeCollector {

@@ -1,10 +1,26 @@
 #include "granwave/reports/lattice_model.hpp"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
-#include "granwave/contact/parts.hpp"
+#include "granwave/contact/registry.hpp"
 
 namespace granwave {
+namespace {
+
+// "\"linear\" and \"hertz\"": the normal laws the lattice model can linearise.
+std::string elastic_law_list() {
+  const std::vector<std::string_view> names = normal_law_names(Linearisation::elastic);
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) list += i + 1 == names.size() ? " and " : ", ";
+    list += "\"" + std::string(names[i]) + "\"";
+  }
+  return list;
+}
+
+}  // namespace
 
 double lattice_contact_distance(const Input& in) {
   return 2.0 * in.packing.radius - in.packing.overlap;
@@ -15,23 +31,19 @@ BlochParameters lattice_parameters(const Input& in, bool preload) {
     throw in.error("packing.type",
                    "lattice needs an \"fcc\" packing, got \"" + in.packing.type + "\"");
   const double a = in.packing.radius, delta = in.packing.overlap;
+  const NormalLawEntry* normal = find_normal_law(in.contact.normal);
+  if (normal == nullptr || normal->linearisation == Linearisation::none)
+    throw in.error("contact.normal", "lattice supports " + elastic_law_list() +
+                                         " contacts, got \"" + in.contact.normal + "\"");
+  // The law's tangent stiffness and force at the lattice's overlap.
+  const StaticContact rest = normal->at_rest(in.contact.parameters, delta);
   BlochParameters p;
-  if (in.contact.normal == "linear") {
-    p.kn = in.contact.kn;
-    p.preload = p.kn * delta;
-  } else if (in.contact.normal == "hertz") {
-    // Tangent stiffness of k_H delta^(3/2) at the lattice's overlap.
-    p.kn = 1.5 * in.contact.kh * std::sqrt(delta);
-    p.preload = in.contact.kh * delta * std::sqrt(delta);
-  } else {
-    throw in.error("contact.normal", "lattice supports \"linear\" and \"hertz\" contacts, got \"" +
-                                         in.contact.normal + "\"");
-  }
+  p.kn = rest.stiffness;
+  p.preload = preload ? rest.force : 0.0;
   if (!(delta > 0.0) || !(p.kn > 0.0))
     throw in.error("packing.overlap",
                    "lattice needs an overlap > 0 so that the contacts carry stiffness");
-  if (!preload) p.preload = 0.0;
-  p.kt = in.contact.kt;
+  p.kt = tangential_law_for(in.contact.parameters).tangent_stiffness(in.contact.parameters);
   p.mass = in.particles.density * 4.0 / 3.0 * M_PI * a * a * a;
   p.inertia = 0.4 * p.mass * a * a;  // as the engine's particles
   // The contact law's lever arm (a - delta/2, or a with contact.lever_arm = "radius").

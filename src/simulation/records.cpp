@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "granwave/contact/pair_kernel.hpp"
+#include "granwave/contact/registry.hpp"
 #include "granwave/simulation/gathered_table.hpp"
 #include "granwave/simulation/simulation.hpp"
 
@@ -56,7 +57,8 @@ ContactNetworkRecord Simulation::contact_network() {
   const ParticleStore& p = packing_.particles;
   integrator_.sync_history(contacts_);
   Table local{2, 9, {}, {}};
-  const double kt = input_.contact.kt;
+  const LawParameters& values = input_.contact.parameters;
+  const double kt = tangential_law_for(values).tangent_stiffness(values);
   std::visit(
       [&](const auto& law) {
         using Law = std::decay_t<decltype(law)>;

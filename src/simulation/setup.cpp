@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,46 +9,25 @@
 
 namespace granwave {
 
+const NormalLawEntry& normal_law_of(const ContactInput& c) {
+  const NormalLawEntry* law = find_normal_law(c.normal);
+  // Reached only with inputs that skipped load_input's checks.
+  if (law == nullptr) throw std::invalid_argument("unknown contact.normal '" + c.normal + "'");
+  return *law;
+}
+
 AnyContactLaw make_contact_law(const ContactInput& c) {
-  const CoulombSpring spring{c.kt, c.gamma_t, c.mu_s, c.mu_d};
-  const bool frictional = c.kt > 0.0;
   const double lever = lever_overlap_share(lever_arm_named(c.lever_arm));
-  if (c.normal == "hertz") {
-    const HertzNormal normal{c.kh, c.gamma_n};
-    if (frictional) return HertzFrictional{normal, spring, lever};
-    return HertzFrictionless{normal, {}, lever};
-  }
-  if (c.normal == "luding") {
-    const LudingNormal normal{c.k1, c.k2, c.kc, c.phi_f, c.gamma_n};
-    if (frictional) return LudingFrictional{normal, spring, lever};
-    return LudingFrictionless{normal, {}, lever};
-  }
-  const LinearNormal normal{c.kn, c.gamma_n};
-  if (frictional) return LinearFrictional{normal, spring, lever};
-  return LinearFrictionless{normal, {}, lever};
-}
-
-double stiffest_normal_stiffness(const ContactInput& c, double typical_overlap) {
-  if (c.normal == "hertz") return 1.5 * c.kh * std::sqrt(std::max(typical_overlap, 0.0));
-  if (c.normal == "luding") return c.k2;
-  return c.kn;
-}
-
-double contact_duration(double k, double gamma_n, double reduced_mass) {
-  const double eta0 = gamma_n / (2.0 * reduced_mass);
-  const double omega2 = k / reduced_mass - eta0 * eta0;
-  // An overdamped contact does not bounce, but its spring still limits the time step:
-  // fall back to the undamped duration.
-  return std::numbers::pi / std::sqrt(omega2 > 0.0 ? omega2 : k / reduced_mass);
+  return normal_law_of(c).make(c.parameters, lever);
 }
 
 TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
   // A Hertz contact with no overlap has no stiffness; use a thousandth of the radius.
   const double overlap =
       input.packing.overlap > 0.0 ? input.packing.overlap : 1.0e-3 * input.packing.radius;
-  const double k = stiffest_normal_stiffness(input.contact, overlap);
   TimeStepChoice out;
-  out.contact_duration = contact_duration(k, input.contact.gamma_n, 0.5 * smallest_mass);
+  out.contact_duration = contact_duration(normal_law_of(input.contact), input.contact.parameters,
+                                          overlap, 0.5 * smallest_mass);
   const double interval = input.output.interval;
   if (input.run.dt) {
     out.dt = *input.run.dt;

@@ -85,12 +85,12 @@ TEST(LoadInput, InterfaceExampleParsesToDocumentedValues) {
   EXPECT_DOUBLE_EQ(in.packing.polydispersity.half_width, 2.0e-6);
   EXPECT_EQ(in.packing.polydispersity.seed, 1u);
   EXPECT_EQ(in.contact.normal, "linear");
-  EXPECT_DOUBLE_EQ(in.contact.kn, 1.0e5);
-  EXPECT_DOUBLE_EQ(in.contact.gamma_n, 0.0);
-  EXPECT_DOUBLE_EQ(in.contact.kt, 0.0);
-  EXPECT_DOUBLE_EQ(in.contact.gamma_t, 0.0);
-  EXPECT_DOUBLE_EQ(in.contact.mu_s, 0.5);
-  EXPECT_DOUBLE_EQ(in.contact.mu_d, 0.5);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["kn"], 1.0e5);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["gamma_n"], 0.0);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["kt"], 0.0);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["gamma_t"], 0.0);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["mu_s"], 0.5);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["mu_d"], 0.5);
   EXPECT_DOUBLE_EQ(in.background.gamma_b, 0.0);
   EXPECT_DOUBLE_EQ(in.background.gamma_br, 0.0);
   EXPECT_FALSE(in.relax.enabled);
@@ -117,8 +117,8 @@ TEST(LoadInput, EmptyFileGivesTheHeaderDefaults) {
   EXPECT_EQ(in.packing.periodic, defaults.packing.periodic);
   EXPECT_EQ(in.packing.fixed_layers, defaults.packing.fixed_layers);
   EXPECT_FALSE(in.packing.polydispersity.enabled);
-  EXPECT_DOUBLE_EQ(in.contact.kn, defaults.contact.kn);
-  EXPECT_DOUBLE_EQ(in.contact.kh, defaults.contact.kh);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["kn"], defaults.contact.parameters["kn"]);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["kh"], defaults.contact.parameters["kh"]);
   EXPECT_FALSE(in.source.layer.has_value());
   EXPECT_FALSE(in.run.dt.has_value());
   EXPECT_FALSE(in.neighbor.skin.has_value());
@@ -163,11 +163,11 @@ progress = false
   EXPECT_EQ(in.packing.periodic, (std::array<bool, 3>{true, true, true}));
   EXPECT_TRUE(in.packing.fixed_layers.empty());
   EXPECT_EQ(in.contact.normal, "luding");
-  EXPECT_DOUBLE_EQ(in.contact.kh, 3.0e7);
-  EXPECT_DOUBLE_EQ(in.contact.k1, 1.0e5);
-  EXPECT_DOUBLE_EQ(in.contact.k2, 5.0e5);
-  EXPECT_DOUBLE_EQ(in.contact.kc, 1.0e4);
-  EXPECT_DOUBLE_EQ(in.contact.phi_f, 0.05);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["kh"], 3.0e7);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["k1"], 1.0e5);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["k2"], 5.0e5);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["kc"], 1.0e4);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["phi_f"], 0.05);
   EXPECT_EQ(in.source.type, "layer_shift");
   EXPECT_EQ(in.source.layer, 0);
   EXPECT_EQ(in.source.displacement, (std::array<double, 3>{0.0, 0.0, 2e-7}));
@@ -193,7 +193,7 @@ TEST(Overrides, NestedNumber) {
   const TempDir dir;
   const Input in =
       load_input(dir.write("in.toml", kInterfaceExample), {"contact.kn=2e5", "packing.nx = 8"});
-  EXPECT_DOUBLE_EQ(in.contact.kn, 2e5);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["kn"], 2e5);
   EXPECT_EQ(in.packing.nx, 8);
 }
 
@@ -219,7 +219,7 @@ TEST(Overrides, BooleansAndLaterOverridesWin) {
   const Input in = load_input(dir.write("in.toml", kInterfaceExample),
                               {"relax.enabled=true", "contact.kn=3e5", "contact.kn=4e5"});
   EXPECT_TRUE(in.relax.enabled);
-  EXPECT_DOUBLE_EQ(in.contact.kn, 4e5);
+  EXPECT_DOUBLE_EQ(in.contact.parameters["kn"], 4e5);
 }
 
 TEST(Overrides, CreateMissingTables) {
@@ -255,7 +255,7 @@ TEST(TomlText, HoldsTheOverridesAndReadsBackToTheSameInput) {
   EXPECT_NE(in.toml_text.find("standing_wave"), std::string::npos);
 
   const Input again = load_input(dir.write("again.toml", in.toml_text));
-  EXPECT_EQ(again.contact.kn, in.contact.kn);
+  EXPECT_EQ(again.contact.parameters["kn"], in.contact.parameters["kn"]);
   EXPECT_EQ(again.source.type, "standing_wave");
   EXPECT_EQ(again.source.modes, in.source.modes);
   EXPECT_EQ(again.run.dt, in.run.dt);

@@ -20,7 +20,7 @@ using namespace eigen_test;
 
 Input eigen_input(const std::string& method) {
   Input in;
-  in.contact.kn = kKn;
+  in.contact.parameters["kn"] = kKn;
   in.eigen.method = method;
   in.eigen.count_checks = 3;
   in.eigen.dos_bins = 40;

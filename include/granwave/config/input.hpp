@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "granwave/contact/law_keys.hpp"
+
 namespace granwave {
 
 // Bad input: names the file, line and key so the user can fix it. Drivers exit 2.
@@ -52,15 +54,10 @@ struct PackingInput {
 };
 
 struct ContactInput {
-  std::string normal = "linear";  // "linear" | "hertz" | "luding"
-  double kn = 1.0e5;              // N/m (linear)
-  double kh = 4.5e7;              // N/m^1.5 (hertz)
-  double gamma_n = 0.0;
-  double kt = 0.0;  // 0 = frictionless
-  double gamma_t = 0.0;
-  double mu_s = 0.5;
-  double mu_d = 0.5;
-  double k1 = 0.0, k2 = 0.0, kc = 0.0, phi_f = 0.0;  // luding
+  std::string normal = "linear";  // a normal part of the registry (contact/registry.hpp)
+  // Every registered part's keys (contact.kn, contact.kt, ...), at their defaults unless
+  // the input sets them: parameters["kn"].
+  LawParameters parameters;
   // Lever arm of the spin velocity and the torque: "contact_point" (a - delta/2) | "radius"
   std::string lever_arm = "contact_point";
 };

@@ -7,9 +7,15 @@
 
 #include "granwave/config/input.hpp"
 #include "granwave/eigen/eigen_file.hpp"
+#include "granwave/eigen/frozen_network.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 
 namespace granwave {
+
+// The frozen network's springs for the input's contact law, asked of the contact-law
+// registry. Throws InputError for a law without one stiffness for every contact (Hertz,
+// Luding) and for rotations without a tangential spring.
+SpringModel spring_model(const Input& input);
 
 // Throws InputError (through input.error) for what the eigen analysis cannot do (a
 // nonlinear contact law, a packing without free particles).

@@ -2,19 +2,17 @@
 // Turning a validated Input into the engine's objects.
 #include "granwave/config/input.hpp"
 #include "granwave/contact/laws.hpp"
+#include "granwave/contact/registry.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 
 namespace granwave {
 
+// The registry's entry for contact.normal (std::invalid_argument if none has that name).
+const NormalLawEntry& normal_law_of(const ContactInput& contact);
+
+// The registered law the input chooses: its normal part by name, its tangential part by
+// the parameters, and the lever arm.
 AnyContactLaw make_contact_law(const ContactInput& contact);
-
-// Normal stiffness that sets the time step: k_n (linear), the Hertz tangent stiffness
-// at `typical_overlap`, or k2 (luding).
-double stiffest_normal_stiffness(const ContactInput& contact, double typical_overlap);
-
-// Duration of a two-particle collision with reduced mass `reduced_mass` under the linear
-// law with stiffness k and dashpot gamma_n: pi / sqrt(k/m - (gamma_n/2m)^2).
-double contact_duration(double k, double gamma_n, double reduced_mass);
 
 struct TimeStepChoice {
   double dt = 0.0;
