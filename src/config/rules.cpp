@@ -116,18 +116,9 @@ void validate_contact(const Rules& r, const ContactInput& c) {
                  " for the \"" + std::string(tangential.name) + "\" tangential law");
 }
 
-}  // namespace
-
-void validate(const Input& in, const Diagnostics& diag) {
-  const Rules r(diag);
-  const PackingInput& p = in.packing;
+void validate_packing(const Rules& r, const PackingInput& p) {
   const PolydispersityInput& poly = p.polydispersity;
-  const ContactInput& c = in.contact;
-  const SourceInput& s = in.source;
   const std::string layers = " for packing.layers = " + std::to_string(p.layers);
-
-  r.require("particles.density", in.particles.density > 0, "must be > 0");
-
   r.one_of("packing.type", p.type, {"fcc", "file", "random_loose"});
   if (p.type == "file") {
     // Reported against packing.type's line when path is missing: that is what asked for it.
@@ -150,7 +141,63 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("packing.polydispersity.half_width", poly.half_width >= 0, "must be >= 0");
   r.require("packing.polydispersity.half_width", poly.half_width < p.radius,
             "must be < packing.radius (" + num(p.radius) + ")");
+}
 
+void validate_eigen(const Rules& r, const EigenInput& e, const Diagnostics& diag) {
+  r.one_of("eigen.method", e.method, {"all", "interval", "dos"});
+  r.one_of("eigen.dos_estimator", e.dos_estimator, {"kpm", "inertia"});
+  r.require("eigen.f_min", e.f_min >= 0, "must be >= 0");
+  r.require("eigen.f_max", e.f_max >= 0, "must be >= 0");
+  if (e.method == "interval") {
+    r.need("eigen.f_max", diag.find("eigen.f_max") != nullptr,
+           "is required for eigen.method = \"interval\"", "eigen.method");
+    r.require("eigen.f_max", e.f_max > e.f_min,
+              "must be > eigen.f_min (" + num(e.f_min) + ") for eigen.method = \"interval\"");
+  }
+  r.require("eigen.dos_bins", e.dos_bins >= 1, "must be >= 1");
+  r.require("eigen.kpm_moments", e.kpm_moments >= 2, "must be >= 2");
+  r.require("eigen.kpm_vectors", e.kpm_vectors >= 1, "must be >= 1");
+  r.require("eigen.count_checks", e.count_checks >= 0, "must be >= 0");
+  r.require("eigen.dispersion_bins", e.dispersion_bins >= 1, "must be >= 1");
+}
+
+void validate_modes(const Rules& r, const ModesInput& m, int n_layers) {
+  const std::string layers = " for packing.layers = " + std::to_string(n_layers);
+  for (std::size_t i = 0; i < m.sets.size(); ++i) {
+    const std::vector<int>& set = m.sets[i];
+    const std::string which = "set " + std::to_string(i + 1) + " ";
+    r.need("modes.sets", !set.empty(), which + "must list at least one mode number", {});
+    for (int kappa : set)
+      r.need("modes.sets", kappa >= 1 && kappa <= n_layers / 2,
+             which + "has mode " + std::to_string(kappa) + " outside [1, " +
+                 std::to_string(n_layers / 2) + "]" + layers,
+             {});
+    for (std::size_t a = 0; a < set.size(); ++a)
+      for (std::size_t b = a + 1; b < set.size(); ++b)
+        r.need("modes.sets", set[a] != set[b],
+               which + "lists mode " + std::to_string(set[a]) + " twice", {});
+  }
+  r.require("modes.fields", !m.fields.empty(), "must list at least one layer field");
+  r.require("modes.early_steps", m.early_steps >= 1, "must be >= 1");
+  r.require("modes.fit_first", m.fit_first >= 0, "must be >= 0");
+  r.require("modes.fit_last", m.fit_last > m.fit_first,
+            "must be > modes.fit_first (" + std::to_string(m.fit_first) + ")");
+  r.require("modes.fit_last", m.fit_last <= m.early_steps,
+            "must be <= modes.early_steps (" + std::to_string(m.early_steps) + ")");
+}
+
+}  // namespace
+
+void validate(const Input& in, const Diagnostics& diag) {
+  const Rules r(diag);
+  const PackingInput& p = in.packing;
+  const ContactInput& c = in.contact;
+  const SourceInput& s = in.source;
+  const std::string layers = " for packing.layers = " + std::to_string(p.layers);
+
+  r.require("particles.density", in.particles.density > 0, "must be > 0");
+
+  validate_packing(r, p);
   validate_contact(r, c);
 
   r.require("background.gamma_b", in.background.gamma_b >= 0, "must be >= 0");
@@ -198,45 +245,8 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("output.snapshot_every", in.output.snapshot_every >= 0, "must be >= 0");
   r.require("output.checkpoint_every", in.output.checkpoint_every >= 0, "must be >= 0");
 
-  const EigenInput& e = in.eigen;
-  r.one_of("eigen.method", e.method, {"all", "interval", "dos"});
-  r.one_of("eigen.dos_estimator", e.dos_estimator, {"kpm", "inertia"});
-  r.require("eigen.f_min", e.f_min >= 0, "must be >= 0");
-  r.require("eigen.f_max", e.f_max >= 0, "must be >= 0");
-  if (e.method == "interval") {
-    r.need("eigen.f_max", diag.find("eigen.f_max") != nullptr,
-           "is required for eigen.method = \"interval\"", "eigen.method");
-    r.require("eigen.f_max", e.f_max > e.f_min,
-              "must be > eigen.f_min (" + num(e.f_min) + ") for eigen.method = \"interval\"");
-  }
-  r.require("eigen.dos_bins", e.dos_bins >= 1, "must be >= 1");
-  r.require("eigen.kpm_moments", e.kpm_moments >= 2, "must be >= 2");
-  r.require("eigen.kpm_vectors", e.kpm_vectors >= 1, "must be >= 1");
-  r.require("eigen.count_checks", e.count_checks >= 0, "must be >= 0");
-  r.require("eigen.dispersion_bins", e.dispersion_bins >= 1, "must be >= 1");
-
-  const ModesInput& m = in.modes;
-  for (std::size_t i = 0; i < m.sets.size(); ++i) {
-    const std::vector<int>& set = m.sets[i];
-    const std::string which = "set " + std::to_string(i + 1) + " ";
-    r.need("modes.sets", !set.empty(), which + "must list at least one mode number", {});
-    for (int kappa : set)
-      r.need("modes.sets", kappa >= 1 && kappa <= p.layers / 2,
-             which + "has mode " + std::to_string(kappa) + " outside [1, " +
-                 std::to_string(p.layers / 2) + "]" + layers,
-             {});
-    for (std::size_t a = 0; a < set.size(); ++a)
-      for (std::size_t b = a + 1; b < set.size(); ++b)
-        r.need("modes.sets", set[a] != set[b],
-               which + "lists mode " + std::to_string(set[a]) + " twice", {});
-  }
-  r.require("modes.fields", !m.fields.empty(), "must list at least one layer field");
-  r.require("modes.early_steps", m.early_steps >= 1, "must be >= 1");
-  r.require("modes.fit_first", m.fit_first >= 0, "must be >= 0");
-  r.require("modes.fit_last", m.fit_last > m.fit_first,
-            "must be > modes.fit_first (" + std::to_string(m.fit_first) + ")");
-  r.require("modes.fit_last", m.fit_last <= m.early_steps,
-            "must be <= modes.early_steps (" + std::to_string(m.early_steps) + ")");
+  validate_eigen(r, in.eigen, diag);
+  validate_modes(r, in.modes, p.layers);
   validate_analysis(in.analysis, diag);
 }
 
