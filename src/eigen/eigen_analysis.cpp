@@ -86,6 +86,99 @@ std::vector<double> binned_power(const std::vector<double>& frequency,
 
 }  // namespace
 
+namespace {
+
+// What the count checks need to know of the spectrum computed before them.
+struct SpectrumRange {
+  double f_hi = 0.0;          // Hz, top of the analysed range
+  double count_offset = 0.0;  // eigenvalues below the computed interval
+  ChebyshevMoments kpm;       // the KPM estimator's moments, if used
+};
+
+// method = "all" or "interval": the eigenpairs themselves, their DOS and dispersion images.
+void compute_modes(const DistributedSystem& system, const FrozenNetwork& net,
+                   const Packing& packing, const EigenInput& e, int rank, SpectrumRange& range,
+                   EigenFileRecord& r) {
+  const double bound = system.eigenvalue_bound() * 1.001;
+  // Just below zero, so that the zero modes of free or fully periodic packings are inside
+  // and the shift is never singular.
+  const double below_zero = -1e-3 * bound;
+  double lo = below_zero, hi = bound;
+  if (e.method == "interval") {
+    lo = e.f_min > 0.0 ? eigenvalue_of_frequency(e.f_min) : below_zero;
+    hi = eigenvalue_of_frequency(e.f_max);
+    range.f_hi = e.f_max;
+    if (e.f_min > 0.0)
+      range.count_offset = static_cast<double>(count_eigenvalues_below(system, lo));
+  }
+  ModeCollector collect(net, packing.n_layers / 2, e.eigenvectors, r);
+  r.eigenvalue = eigenpairs_in_interval(
+      system, lo, hi, true, [&](double v, std::span<const double> x) { collect(v, x); });
+  for (double v : r.eigenvalue) r.frequency.push_back(frequency_of_eigenvalue(v));
+  r.dos_estimator = "modes";
+  const double f_lo = e.method == "interval" ? e.f_min : 0.0;
+  r.dos_edges = bin_edges(f_lo, range.f_hi, e.dos_bins);
+  r.dos_counts = histogram(r.frequency, f_lo, range.f_hi, e.dos_bins);
+  r.n_wavenumbers = packing.n_layers / 2;
+  r.dispersion_length = net.box.length(2);
+  // Slightly above the highest mode, so that no bin edge falls on a lattice frequency
+  // (a degenerate cluster split by rounding would make the image rank-dependent).
+  const double image_hi = r.frequency.empty() ? 1.0 : r.frequency.back() * (1.0 + 1e-6);
+  r.dispersion_edges = bin_edges(0.0, image_hi, e.dispersion_bins);
+  if (rank == 0) {
+    r.image_longitudinal = binned_power(r.frequency, r.dispersion_longitudinal, r.n_wavenumbers,
+                                        image_hi, e.dispersion_bins);
+    r.image_transverse = binned_power(r.frequency, r.dispersion_transverse, r.n_wavenumbers,
+                                      image_hi, e.dispersion_bins);
+  }
+}
+
+// method = "dos": the density of states from eigenvalue counts (exact, by inertia) or KPM.
+void estimate_density_of_states(const DistributedSystem& system, const EigenInput& e,
+                                SpectrumRange& range, EigenFileRecord& r) {
+  if (e.f_max > 0.0) range.f_hi = e.f_max;
+  r.dos_estimator = e.dos_estimator;
+  r.dos_edges = bin_edges(0.0, range.f_hi, e.dos_bins);
+  std::vector<double> below(r.dos_edges.size(), 0.0);
+  if (e.dos_estimator == "kpm") {
+    range.kpm = kpm_moments(system, e.kpm_moments, e.kpm_vectors, e.kpm_seed);
+    r.kpm_moments = range.kpm.mu;
+    for (std::size_t k = 0; k < below.size(); ++k)
+      below[k] = kpm_count_below(range.kpm, eigenvalue_of_frequency(r.dos_edges[k]));
+  } else {
+    // Exact counts at every bin edge; the lowest edge (0) counts nothing below it.
+    for (std::size_t k = 1; k < below.size(); ++k)
+      below[k] = static_cast<double>(
+          count_eigenvalues_below(system, eigenvalue_of_frequency(r.dos_edges[k])));
+    if (e.f_max <= 0.0) below.back() = static_cast<double>(r.n_dofs);
+  }
+  for (std::size_t k = 0; k + 1 < below.size(); ++k)
+    r.dos_counts.push_back(below[k + 1] - below[k]);
+}
+
+// eigen.count_checks: the exact count below a few frequencies against the estimator's.
+void check_counts(const DistributedSystem& system, const EigenInput& e, const SpectrumRange& range,
+                  EigenFileRecord& r) {
+  for (int c = 0; c < e.count_checks; ++c) {
+    const double f = range.f_hi * (c + 1) / (e.count_checks + 1);
+    const double lambda = eigenvalue_of_frequency(f);
+    r.check_frequency.push_back(f);
+    r.check_exact_count.push_back(static_cast<double>(count_eigenvalues_below(system, lambda)));
+    double estimate = range.count_offset;
+    if (!r.kpm_moments.empty()) {
+      estimate = kpm_count_below(range.kpm, lambda);
+    } else if (e.method == "dos") {
+      estimate = r.check_exact_count.back();  // inertia: the estimator is the exact count
+    } else {
+      estimate += static_cast<double>(std::count_if(r.eigenvalue.begin(), r.eigenvalue.end(),
+                                                    [&](double v) { return v < lambda; }));
+    }
+    r.check_estimated_count.push_back(estimate);
+  }
+}
+
+}  // namespace
+
 EigenFileRecord analyse_modes(const Input& input, const Packing& packing, MPI_Comm comm) {
   const auto start = std::chrono::steady_clock::now();
   const EigenInput& e = input.eigen;
@@ -111,79 +204,14 @@ EigenFileRecord analyse_modes(const Input& input, const Packing& packing, MPI_Co
   r.n_contacts = net.n_contacts;
   r.eigenvalue_bound = system.eigenvalue_bound();
   for (std::size_t i : net.block_particle) r.dof_particle_id.push_back(net.particles.id[i]);
-  const double bound = system.eigenvalue_bound() * 1.001;
-  // Just below zero, so that the zero modes of free or fully periodic packings are inside
-  // and the shift is never singular.
-  const double below_zero = -1e-3 * bound;
 
-  double f_hi = frequency_of_eigenvalue(bound);
-  double count_offset = 0.0;  // eigenvalues below the computed interval
-  ChebyshevMoments kpm;
-  if (e.method == "all" || e.method == "interval") {
-    double lo = below_zero, hi = bound;
-    if (e.method == "interval") {
-      lo = e.f_min > 0.0 ? eigenvalue_of_frequency(e.f_min) : below_zero;
-      hi = eigenvalue_of_frequency(e.f_max);
-      f_hi = e.f_max;
-      if (e.f_min > 0.0) count_offset = static_cast<double>(count_eigenvalues_below(system, lo));
-    }
-    ModeCollector collect(net, packing.n_layers / 2, e.eigenvectors, r);
-    r.eigenvalue = eigenpairs_in_interval(
-        system, lo, hi, true, [&](double v, std::span<const double> x) { collect(v, x); });
-    for (double v : r.eigenvalue) r.frequency.push_back(frequency_of_eigenvalue(v));
-    r.dos_estimator = "modes";
-    const double f_lo = e.method == "interval" ? e.f_min : 0.0;
-    r.dos_edges = bin_edges(f_lo, f_hi, e.dos_bins);
-    r.dos_counts = histogram(r.frequency, f_lo, f_hi, e.dos_bins);
-    r.n_wavenumbers = packing.n_layers / 2;
-    r.dispersion_length = net.box.length(2);
-    // Slightly above the highest mode, so that no bin edge falls on a lattice frequency
-    // (a degenerate cluster split by rounding would make the image rank-dependent).
-    const double image_hi = r.frequency.empty() ? 1.0 : r.frequency.back() * (1.0 + 1e-6);
-    r.dispersion_edges = bin_edges(0.0, image_hi, e.dispersion_bins);
-    if (rank == 0) {
-      r.image_longitudinal = binned_power(r.frequency, r.dispersion_longitudinal, r.n_wavenumbers,
-                                          image_hi, e.dispersion_bins);
-      r.image_transverse = binned_power(r.frequency, r.dispersion_transverse, r.n_wavenumbers,
-                                        image_hi, e.dispersion_bins);
-    }
-  } else {
-    if (e.f_max > 0.0) f_hi = e.f_max;
-    r.dos_estimator = e.dos_estimator;
-    r.dos_edges = bin_edges(0.0, f_hi, e.dos_bins);
-    std::vector<double> below(r.dos_edges.size(), 0.0);
-    if (e.dos_estimator == "kpm") {
-      kpm = kpm_moments(system, e.kpm_moments, e.kpm_vectors, e.kpm_seed);
-      r.kpm_moments = kpm.mu;
-      for (std::size_t k = 0; k < below.size(); ++k)
-        below[k] = kpm_count_below(kpm, eigenvalue_of_frequency(r.dos_edges[k]));
-    } else {
-      // Exact counts at every bin edge; the lowest edge (0) counts nothing below it.
-      for (std::size_t k = 1; k < below.size(); ++k)
-        below[k] = static_cast<double>(
-            count_eigenvalues_below(system, eigenvalue_of_frequency(r.dos_edges[k])));
-      if (e.f_max <= 0.0) below.back() = static_cast<double>(r.n_dofs);
-    }
-    for (std::size_t k = 0; k + 1 < below.size(); ++k)
-      r.dos_counts.push_back(below[k + 1] - below[k]);
-  }
-
-  for (int c = 0; c < e.count_checks; ++c) {
-    const double f = f_hi * (c + 1) / (e.count_checks + 1);
-    const double lambda = eigenvalue_of_frequency(f);
-    r.check_frequency.push_back(f);
-    r.check_exact_count.push_back(static_cast<double>(count_eigenvalues_below(system, lambda)));
-    double estimate = count_offset;
-    if (!r.kpm_moments.empty()) {
-      estimate = kpm_count_below(kpm, lambda);
-    } else if (e.method == "dos") {
-      estimate = r.check_exact_count.back();  // inertia: the estimator is the exact count
-    } else {
-      estimate += static_cast<double>(std::count_if(r.eigenvalue.begin(), r.eigenvalue.end(),
-                                                    [&](double v) { return v < lambda; }));
-    }
-    r.check_estimated_count.push_back(estimate);
-  }
+  SpectrumRange range;
+  range.f_hi = frequency_of_eigenvalue(system.eigenvalue_bound() * 1.001);
+  if (e.method == "all" || e.method == "interval")
+    compute_modes(system, net, packing, e, rank, range, r);
+  else
+    estimate_density_of_states(system, e, range, r);
+  check_counts(system, e, range, r);
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   MPI_Bcast(&r.wall_seconds, 1, MPI_DOUBLE, 0, comm);
   return r;
