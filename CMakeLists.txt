@@ -46,7 +46,21 @@ pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 # Lattice theory: zhegv for the 6x6 Bloch problems (liblapack-dev).
 find_package(LAPACK REQUIRED)
 
-set(GRANWAVE_INCLUDE ${CMAKE_SOURCE_DIR}/include)
+# The command line (CLI11) and its JSON output (nlohmann-json): Debian's libcli11-dev and
+# nlohmann-json3-dev, both header-only. Debian 12's CLI11 ships a config file; any other
+# install that lacks one is found by its header.
+find_package(CLI11 CONFIG QUIET)
+if(NOT TARGET CLI11::CLI11)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+find_package(nlohmann_json 3.9 REQUIRED)
+
+# GRANWAVE_VERSION, the git revision, build type and dependency versions, defined once.
+include(cmake/build_info.cmake)
+
+set(GRANWAVE_INCLUDE ${PROJECT_SOURCE_DIR}/include ${GRANWAVE_GENERATED_INCLUDE})
 
 add_subdirectory(src)
 add_subdirectory(drivers)

@@ -9,7 +9,7 @@ packages=(
   libhdf5-openmpi-dev hdf5-tools
   libfftw3-dev
   liblapack-dev
-  libtomlplusplus-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   petsc-dev slepc-dev
   libgtest-dev libbenchmark-dev
   python3 python3-h5py python3-matplotlib python3-numpy

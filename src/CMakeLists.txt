@@ -39,11 +39,10 @@ granwave_layer(eigen DEPS granwave_packing granwave_neighbor granwave_contact gr
 granwave_layer(simulation DEPS granwave_parallel_io granwave_integrate granwave_sources granwave_probes
                granwave_packing granwave_config granwave_io)
 # The reports on run files and lattice models (analysis report, lattice file).
-granwave_layer(reports DEPS granwave_config granwave_contact granwave_io granwave_analysis granwave_lattice)
+granwave_layer(reports DEPS granwave_config granwave_contact granwave_io granwave_analysis granwave_lattice
+               nlohmann_json::nlohmann_json)
 # Many simulations: ensembles of realizations, standing-wave modes.
 granwave_layer(workflows DEPS granwave_simulation granwave_reports granwave_analysis)
 # The command line: one file per subcommand.
-granwave_layer(app DEPS granwave_workflows granwave_simulation granwave_reports granwave_eigen)
-foreach(layer simulation workflows app)
-  target_compile_definitions(granwave_${layer} PRIVATE GRANWAVE_VERSION="${PROJECT_VERSION}")
-endforeach()
+granwave_layer(app DEPS granwave_workflows granwave_simulation granwave_reports granwave_eigen
+               CLI11::CLI11 nlohmann_json::nlohmann_json)

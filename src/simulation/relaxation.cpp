@@ -4,12 +4,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "granwave/build_info.hpp"
 #include "granwave/integrate/fire.hpp"
 #include "granwave/simulation/simulation.hpp"
-
-#ifndef GRANWAVE_VERSION
-#define GRANWAVE_VERSION "dev"
-#endif
 
 namespace granwave {
 

@@ -5,16 +5,13 @@
 #include <filesystem>
 #include <optional>
 
+#include "granwave/build_info.hpp"
 #include "granwave/domain/debug_jitter.hpp"
 #include "granwave/simulation/debug_failure.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/simulation/run_output.hpp"
 #include "granwave/simulation/sample_buffer.hpp"
 #include "granwave/sources/sources.hpp"
-
-#ifndef GRANWAVE_VERSION
-#define GRANWAVE_VERSION "dev"
-#endif
 
 namespace granwave {
 

@@ -9,12 +9,9 @@
 #include "granwave/analysis/ensemble_statistics.hpp"
 #include "granwave/analysis/fourier_magnitudes.hpp"
 #include "granwave/analysis/time_of_flight.hpp"
+#include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/simulation/simulation.hpp"
-
-#ifndef GRANWAVE_VERSION
-#define GRANWAVE_VERSION "dev"
-#endif
 
 namespace granwave {
 

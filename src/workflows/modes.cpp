@@ -9,14 +9,11 @@
 #include <span>
 
 #include "granwave/analysis/mode_spectra.hpp"
+#include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/io/packing_file.hpp"
 #include "granwave/simulation/setup.hpp"
 #include "granwave/simulation/simulation.hpp"
-
-#ifndef GRANWAVE_VERSION
-#define GRANWAVE_VERSION "dev"
-#endif
 
 namespace granwave {
 
