@@ -5,6 +5,7 @@
 
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/reports/analysis_report.hpp"
+#include "granwave/reports/json_output.hpp"
 
 namespace granwave {
 namespace {
@@ -116,23 +117,6 @@ void write_stiffness(hid_t parent, const AnalysisReport& r) {
   put_attribute(g.get(), "volume", s.volume);
 }
 
-// JSON numbers; NaN and infinities (no such value) become null.
-std::string number(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 void write_analysis(const std::string& path, const AnalysisReport& r) {
@@ -169,50 +153,58 @@ void write_analysis(const std::string& path, const AnalysisReport& r) {
 }
 
 std::string analysis_json(const AnalysisReport& r) {
-  std::ostringstream o;
   const StiffnessReport& s = r.stiffness;
-  o << "{\"file\": " << quoted(r.file) << ", \"field\": " << quoted(r.field)
-    << ", \"run_complete\": " << (r.run_complete ? "true" : "false")
-    << ", \"window_end\": " << number(static_cast<double>(r.window_samples - 1) * r.sample_interval)
-    << ",\n \"tof\": {\"speed_peak\": " << number(r.tof.speed.peak)
-    << ", \"speed_5\": " << number(r.tof.speed.at_5)
-    << ", \"speed_10\": " << number(r.tof.speed.at_10)
-    << ", \"speed_zero\": " << number(r.tof.speed.zero) << ", \"fit_layers\": [" << r.fit_layers[0]
-    << ", " << r.fit_layers[1]
-    << "]},\n \"dispersion\": {\"omega0\": " << number(r.dispersion.omega0)
-    << ", \"speed_k0\": " << number(r.dispersion.speed_k0)
-    << ", \"omega0_negative\": " << number(r.dispersion.omega0_negative)
-    << ", \"omega0_theory\": " << number(r.dispersion.omega0_theory) << ", \"band_gaps\": [";
-  for (std::size_t i = 0; i < r.dispersion.gaps.size(); ++i)
-    o << (i ? ", [" : "[") << number(r.dispersion.gaps[i].first) << ", "
-      << number(r.dispersion.gaps[i].second) << "]";
+  JsonObject gaps = JsonObject::array();
+  for (const auto& [low, high] : r.dispersion.gaps) gaps.push_back({low, high});
   const bool band = !r.srt.frequency.empty();
-  o << "]},\n \"srt\": {\"layers\": [" << r.srt_layers[0] << ", " << r.srt_layers[1]
-    << "], \"band\": [" << number(band ? r.srt.frequency.front() : NAN) << ", "
-    << number(band ? r.srt.frequency.back() : NAN) << "], \"vp_low\": " << number(r.srt_vp_low)
-    << ", \"inv_q_mean\": " << number(r.srt_inv_q_mean)
-    << ", \"vp_constant_q\": " << number(r.srt.constant_q_velocity)
-    << ", \"inv_q_constant_q\": " << number(r.srt.constant_q_inv_q)
-    << "},\n \"stiffness\": {\"vp_z\": " << number(s.speed.vp_z)
-    << ", \"vs_z\": " << number(s.speed.vs_z) << ", \"vp_x\": " << number(s.speed.vp_x)
-    << ", \"vs_x\": " << number(s.speed.vs_x) << ", \"bulk_density\": " << number(s.bulk_density)
-    << ",\n  \"C\": [";
+  JsonObject c = JsonObject::array();
   for (int a = 0; a < 3; ++a) {
-    o << (a ? ", [" : "[");
+    JsonObject ca = JsonObject::array();
     for (int b = 0; b < 3; ++b) {
-      o << (b ? ", [" : "[");
-      for (int c = 0; c < 3; ++c) {
-        o << (c ? ", [" : "[");
-        for (int d = 0; d < 3; ++d) o << (d ? ", " : "") << number(s.c(a, b, c, d));
-        o << "]";
+      JsonObject cab = JsonObject::array();
+      for (int k = 0; k < 3; ++k) {
+        JsonObject cabk = JsonObject::array();
+        for (int l = 0; l < 3; ++l) cabk.push_back(s.c(a, b, k, l));
+        cab.push_back(cabk);
       }
-      o << "]";
+      ca.push_back(cab);
     }
-    o << "]";
+    c.push_back(ca);
   }
-  o << "]},\n \"damping_ratio\": " << number(r.damping_ratio) << ", \"damping_layers\": ["
-    << r.source_layer << ", " << r.damping_receiver << "]}\n";
-  return o.str();
+  const JsonObject json = {
+      {"file", r.file},
+      {"field", r.field},
+      {"run_complete", r.run_complete},
+      {"window_end", static_cast<double>(r.window_samples - 1) * r.sample_interval},
+      {"tof",
+       {{"speed_peak", r.tof.speed.peak},
+        {"speed_5", r.tof.speed.at_5},
+        {"speed_10", r.tof.speed.at_10},
+        {"speed_zero", r.tof.speed.zero},
+        {"fit_layers", {r.fit_layers[0], r.fit_layers[1]}}}},
+      {"dispersion",
+       {{"omega0", r.dispersion.omega0},
+        {"speed_k0", r.dispersion.speed_k0},
+        {"omega0_negative", r.dispersion.omega0_negative},
+        {"omega0_theory", r.dispersion.omega0_theory},
+        {"band_gaps", gaps}}},
+      {"srt",
+       {{"layers", {r.srt_layers[0], r.srt_layers[1]}},
+        {"band", {band ? r.srt.frequency.front() : NAN, band ? r.srt.frequency.back() : NAN}},
+        {"vp_low", r.srt_vp_low},
+        {"inv_q_mean", r.srt_inv_q_mean},
+        {"vp_constant_q", r.srt.constant_q_velocity},
+        {"inv_q_constant_q", r.srt.constant_q_inv_q}}},
+      {"stiffness",
+       {{"vp_z", s.speed.vp_z},
+        {"vs_z", s.speed.vs_z},
+        {"vp_x", s.speed.vp_x},
+        {"vs_x", s.speed.vs_x},
+        {"bulk_density", s.bulk_density},
+        {"C", c}}},
+      {"damping_ratio", r.damping_ratio},
+      {"damping_layers", {r.source_layer, r.damping_receiver}}};
+  return json_text(json) + "\n";
 }
 
 std::string analysis_summary(const AnalysisReport& r) {
