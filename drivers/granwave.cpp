@@ -12,22 +12,17 @@ namespace {
 
 // Every subcommand of the command line; a new one is one line here.
 constexpr granwave::Subcommand kSubcommands[] = {
-    {"run", "INPUT.toml      build, excite, integrate and record a wave run",
-     granwave::run_subcommand},
-    {"analyze", "FILE.h5     time of flight, dispersion, spectral ratio, stiffness -> /analysis",
-     granwave::analyze_subcommand},
-    {"lattice", "INPUT.toml  Bloch dispersion branches of the input's FCC lattice",
-     granwave::lattice_subcommand},
-    {"relax", "INPUT.toml --out PACKING.h5   relax a packing and save it for later runs",
-     granwave::relax_subcommand},
-    {"ensemble", "INPUT.toml --realizations R --out FILE.h5   averages over seeded packings",
-     granwave::ensemble_subcommand},
-    {"eigen", "INPUT.toml    eigenmodes and density of states of the frozen contact network",
-     granwave::eigen_subcommand},
-    {"modes", "INPUT.toml --realizations R --out FILE.h5   standing waves, mode transfer rates",
-     granwave::modes_subcommand},
-    {"master-equation", "--modes K1,K2 --out ME.h5   energy transfer between modes, eq. 5.2",
-     granwave::master_equation_subcommand},
+    {"run", "build, excite, integrate and record a wave run", granwave::define_run},
+    {"analyze", "time of flight, dispersion, spectral ratio, stiffness -> /analysis",
+     granwave::define_analyze},
+    {"lattice", "Bloch dispersion branches of the input's FCC lattice", granwave::define_lattice},
+    {"relax", "relax a packing and save it for later runs", granwave::define_relax},
+    {"ensemble", "averages over seeded packings", granwave::define_ensemble},
+    {"eigen", "eigenmodes and density of states of the frozen contact network",
+     granwave::define_eigen, true},
+    {"modes", "standing waves, mode transfer rates", granwave::define_modes},
+    {"master-equation", "energy transfer between the modes of --modes K1,K2,... (eq. 5.2)",
+     granwave::define_master_equation},
 };
 
 // Started by an MPI launcher (Open MPI, or any PMI/PMIx one)? A plain start skips

@@ -36,7 +36,7 @@ granwave_test_dir(simulation LIBS granwave_simulation)
 granwave_test_dir(reports LIBS granwave_reports)
 granwave_test_dir(workflows LIBS granwave_workflows)
 granwave_test_dir(app LIBS granwave_app)
-granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io)
+granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io nlohmann_json::nlohmann_json)
 granwave_test_dir(physics LIBS granwave_workflows granwave_io granwave_analysis)
 
 add_subdirectory(crosscheck)

@@ -1,31 +1,50 @@
 #include "granwave/app/cli.hpp"
 
-#include <algorithm>
+#include <CLI/CLI.hpp>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <string>
 
+#include "granwave/app/cli_parse.hpp"
+#include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 
 namespace granwave {
 
 namespace {
 
+// Each subcommand with its required arguments, from the same definitions as its help.
 std::string main_help(std::span<const Subcommand> subcommands) {
   std::string help = "usage: granwave SUBCOMMAND [options]\n\nsubcommands:\n";
-  // A summary is "ARGS   what it does": usage on one line, what it does under it.
   for (const Subcommand& s : subcommands) {
-    const std::string summary = s.summary;
-    const auto gap = summary.find("  ");
-    const auto what = gap == std::string::npos ? gap : summary.find_first_not_of(' ', gap);
-    help += "  " + std::string(s.name) + " " + summary.substr(0, gap) + "\n";
-    if (what != std::string::npos) help += "      " + summary.substr(what) + "\n";
+    const DefinedSubcommand d = define_subcommand(s);
+    help += "  " + std::string(s.name) + required_arguments(*d.app) + "\n";
+    help += "      " + std::string(s.summary) + "\n";
   }
   help +=
-      "\n`granwave SUBCOMMAND --help` describes each. Exit status: 0 success, 2 bad input or\n"
-      "usage, 1 runtime failure.\n";
+      "\n`granwave SUBCOMMAND --help` or `granwave help SUBCOMMAND` describes each;\n"
+      "`granwave --version` names the build. Exit status: 0 success, 2 bad input or usage,\n"
+      "1 runtime failure.\n";
   return help;
+}
+
+std::string version_text() {
+  namespace b = build_info;
+  return std::string("granwave ") + b::kVersion + " (git " + b::kGitRevision + ")\n" +
+         "build: " + b::kBuildType + ", SIMD " + b::simd_level() + "\n" + "libraries: HDF5 " +
+         b::kHdf5Version + ", PETSc " + b::kPetscVersion + ", SLEPc " + b::kSlepcVersion +
+         ", FFTW " + b::kFftwVersion + ", " + b::kMpiVersion + "\n";
+}
+
+const Subcommand* find_subcommand(std::span<const Subcommand> subcommands,
+                                  const std::string& name) {
+  for (const Subcommand& s : subcommands)
+    if (name == s.name) return &s;
+  std::vector<std::string> names;
+  for (const Subcommand& s : subcommands) names.emplace_back(s.name);
+  const std::string suggestion = closest_name(name, names);
+  throw UsageError{"unknown subcommand '" + name + "'" +
+                   (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?")};
 }
 
 // How long a rank that met a bad input waits for the others to end too: they read the
@@ -40,112 +59,49 @@ void end_job(Communicator& communicator, int status, const char* what, const cha
   communicator.abort(status);
 }
 
+// Parses and runs; `usage` gets the usage text that goes with a usage error.
 int dispatch(int argc, char** argv, Communicator& communicator,
-             std::span<const Subcommand> subcommands) {
+             std::span<const Subcommand> subcommands, std::string& usage) {
   const bool talk = communicator.rank() == 0;
+  usage = main_help(subcommands);
   if (argc < 2) throw UsageError{"missing SUBCOMMAND"};
-  const std::string sub = argv[1];
-  if (sub == "--help" || sub == "-h" || sub == "help") {
-    if (talk) std::fputs(main_help(subcommands).c_str(), stdout);
+  std::string name = argv[1];
+  std::vector<std::string> words(argv + 2, argv + argc);
+  if (name == "--version" || name == "-V") {
+    if (talk) std::fputs(version_text().c_str(), stdout);
     return kExitOk;
   }
-  if (sub == "--version") {
-    if (talk) std::printf("granwave %s\n", GRANWAVE_VERSION);
+  if (name == "--help" || name == "-h" || name == "help") {
+    if (words.empty()) {
+      if (talk) std::fputs(usage.c_str(), stdout);
+      return kExitOk;
+    }
+    name = words.front();
+    words = {"--help"};
+  }
+  const Subcommand& s = *find_subcommand(subcommands, name);
+  DefinedSubcommand d = define_subcommand(s);
+  usage = subcommand_usage(*d.app, s.petsc_options) + "`granwave " + name +
+          " --help` describes every option.\n";
+  Invocation invocation{communicator, {}};
+  if (s.petsc_options) invocation.petsc_options = take_petsc_options(words);
+  if (!parse_subcommand(*d.app, name, words)) {
+    if (talk) std::fputs(subcommand_help(*d.app).c_str(), stdout);
     return kExitOk;
   }
-  for (const Subcommand& s : subcommands)
-    if (sub == s.name) return s.main(argc, argv, communicator);
-  throw UsageError{"unknown subcommand '" + sub + "'"};
+  return d.run(invocation);
 }
 
 }  // namespace
-
-int parse_positive_int(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || value < 1 || value > 1000000)
-    throw UsageError{option + " needs a positive integer, not '" + text + "'"};
-  return static_cast<int>(value);
-}
-
-RealizationArguments parse_realization_arguments(const CommonArguments& args, int job_ranks,
-                                                 const std::string& name) {
-  RealizationArguments out;
-  for (const auto& [option, value] : args.valued) {
-    if (option == "--realizations") out.realizations = parse_positive_int(option, value);
-    if (option == "--ranks-per-realization")
-      out.ranks_per_realization = parse_positive_int(option, value);
-  }
-  if (out.realizations == 0) throw UsageError{name + " needs --realizations R"};
-  if (job_ranks % out.ranks_per_realization != 0)
-    throw UsageError{"--ranks-per-realization " + std::to_string(out.ranks_per_realization) +
-                     " does not divide the " + std::to_string(job_ranks) + " ranks of the job"};
-  return out;
-}
-
-bool has_flag(const CommonArguments& args, const std::string& flag) {
-  return std::find(args.flags.begin(), args.flags.end(), flag) != args.flags.end();
-}
-
-CommonArguments parse_common_arguments(int argc, char** argv,
-                                       std::span<const char* const> extra_flags,
-                                       std::span<const char* const> extra_valued) {
-  CommonArguments args;
-  auto listed = [](std::span<const char* const> names, const std::string& a) {
-    return std::any_of(names.begin(), names.end(), [&](const char* n) { return a == n; });
-  };
-  for (int k = 2; k < argc; ++k) {
-    std::string a = argv[k];
-    std::string inline_value;
-    bool has_inline = false;
-    if (a.rfind("--", 0) == 0) {
-      if (const auto eq = a.find('='); eq != std::string::npos) {
-        inline_value = a.substr(eq + 1);
-        a = a.substr(0, eq);
-        has_inline = true;
-      }
-    }
-    auto value = [&]() -> std::string {
-      if (has_inline) return inline_value;
-      if (k + 1 >= argc) throw UsageError{a + " needs a value"};
-      return argv[++k];
-    };
-    auto no_value = [&] {
-      if (has_inline) throw UsageError{a + " takes no value"};
-    };
-    if (a == "--help" || a == "-h") {
-      no_value();
-      args.help = true;
-    } else if (a == "--json") {
-      no_value();
-      args.json = true;
-    } else if (a == "--set") {
-      args.overrides.push_back(value());
-    } else if (a == "--out") {
-      args.out = value();
-    } else if (listed(extra_flags, a)) {
-      no_value();
-      args.flags.push_back(a);
-    } else if (listed(extra_valued, a)) {
-      args.valued.emplace_back(a, value());
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError{"unknown option '" + std::string(argv[k]) + "'"};
-    } else if (args.file.empty()) {
-      args.file = a;
-    } else {
-      throw UsageError{"more than one input file ('" + args.file + "', '" + a + "')"};
-    }
-  }
-  return args;
-}
 
 int cli_main(int argc, char** argv, Communicator& communicator,
              std::span<const Subcommand> subcommands) {
   const bool talk = communicator.rank() == 0;
   int status = kExitOk;
   std::string what, message;  // of a usage or input error
+  std::string usage;          // of the subcommand met, else the main help
   try {
-    status = dispatch(argc, argv, communicator, subcommands);
+    status = dispatch(argc, argv, communicator, subcommands, usage);
   } catch (const UsageError& e) {
     status = kExitBadInput;
     what = "usage error";
@@ -172,8 +128,7 @@ int cli_main(int argc, char** argv, Communicator& communicator,
                  message.c_str());
   else if (failed && talk)
     std::fprintf(stderr, "granwave: %s: %s\n", what.c_str(), message.c_str());
-  if (failed && talk && what == "usage error")
-    std::fprintf(stderr, "\n%s", main_help(subcommands).c_str());
+  if (failed && talk && what == "usage error") std::fprintf(stderr, "\n%s", usage.c_str());
   return status;
 }
 

@@ -1,13 +1,17 @@
 // `granwave lattice INPUT.toml`: Bloch dispersion branches of the input's FCC lattice with
 // translations and spins (physics.md 10, thesis chapter 3).
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 #include <string>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/lattice/fcc_lattice.hpp"
+#include "granwave/reports/json_output.hpp"
 #include "granwave/reports/lattice_file.hpp"
 #include "granwave/reports/lattice_model.hpp"
 
@@ -15,26 +19,12 @@ namespace granwave {
 
 namespace {
 
-const char* kLatticeHelp =
-    "usage: granwave lattice INPUT.toml [--out FILE.h5] [--json] [--set key=value]...\n"
-    "                        [--direction X,Y,Z] [--points N] [--preload]\n"
-    "\n"
-    "Bloch dispersion of the FCC lattice of INPUT.toml (packing.radius, packing.overlap,\n"
-    "particles.density, contact.kn or kh, contact.kt): the six branches omega(k) with\n"
-    "translations and rotations, from k = 0 to the Brillouin-zone edge, each followed\n"
-    "through crossings and labelled P, S, R_s or R_p at long wavelengths.\n"
-    "\n"
-    "  --out FILE.h5      write k, frequencies, labels and polarisation (docs/file-format.md)\n"
-    "  --json             print k (rad/m), f (Hz, 6 per k), labels, slopes.P, slopes.S (m/s)\n"
-    "  --set key=value    override any input key, as for `run`; repeatable\n"
-    "  --direction X,Y,Z  direction of the wave vector (default 0,0,1: across the layers)\n"
-    "  --points N         number of k values, >= 2 (default 201)\n"
-    "  --preload          include the geometric stiffness of the contact forces at rest\n"
-    "                     (-f0/s across each contact; off: the thesis's model)\n"
-    "  --help             this text\n";
-
-constexpr const char* kLatticeFlags[] = {"--preload"};
-constexpr const char* kLatticeValued[] = {"--direction", "--points"};
+struct LatticeOptions {
+  CommonOptions common;
+  std::string direction = "0,0,1";
+  std::string points = "201";
+  bool preload = false;
+};
 
 Vec3 parse_direction(const std::string& text) {
   std::string cleaned = text;
@@ -61,29 +51,21 @@ int parse_points(const std::string& text) {
   return n;
 }
 
-void print_json(const LatticeResult& r) {
+void print_lattice_json(const LatticeResult& r) {
   const Dispersion& d = r.dispersion;
-  std::string out = "{\"k\": [";
-  char number[32];
-  auto num = [&](double v) {
-    std::snprintf(number, sizeof number, "%.17g", v);
-    return std::string(number);
-  };
-  for (std::size_t i = 0; i < d.k.size(); ++i) out += (i ? ", " : "") + num(d.k[i]);
-  out += "], \"f\": [";
+  JsonObject f = JsonObject::array();
   for (std::size_t i = 0; i < d.k.size(); ++i) {
-    out += i ? ", [" : "[";
-    for (int b = 0; b < kBranches; ++b)
-      out += (b ? ", " : "") + num(d.omega_at(i, b) / (2.0 * M_PI));
-    out += "]";
+    JsonObject row = JsonObject::array();
+    for (int b = 0; b < kBranches; ++b) row.push_back(d.omega_at(i, b) / (2.0 * M_PI));
+    f.push_back(row);
   }
-  out += "], \"labels\": [";
-  for (int b = 0; b < kBranches; ++b) out += (b ? ", \"" : "\"") + d.labels[b] + "\"";
-  out += "], \"slopes\": {\"P\": " + num(r.slopes.p) + ", \"S\": " + num(r.slopes.s[0]) +
-         ", \"S2\": " + num(r.slopes.s[1]) + "}, \"direction\": [" + num(d.direction.x) + ", " +
-         num(d.direction.y) + ", " + num(d.direction.z) + "], \"zone_edge\": " + num(r.zone_edge) +
-         "}\n";
-  std::fputs(out.c_str(), stdout);
+  print_json(
+      JsonObject{{"k", d.k},
+                 {"f", f},
+                 {"labels", std::vector<std::string>(d.labels.begin(), d.labels.end())},
+                 {"slopes", {{"P", r.slopes.p}, {"S", r.slopes.s[0]}, {"S2", r.slopes.s[1]}}},
+                 {"direction", {d.direction.x, d.direction.y, d.direction.z}},
+                 {"zone_edge", r.zone_edge}});
 }
 
 void print_summary(const LatticeResult& r) {
@@ -99,30 +81,20 @@ void print_summary(const LatticeResult& r) {
                 d.omega_at(d.k.size() - 1, b) / (2.0 * M_PI));
 }
 
-}  // namespace
-
-int lattice_subcommand(int argc, char** argv, Communicator& communicator) {
-  const CommonArguments args = parse_common_arguments(argc, argv, kLatticeFlags, kLatticeValued);
+int lattice(const LatticeOptions& o, Communicator& communicator) {
+  require_file(o.common, "lattice", "an INPUT.toml");
+  const Vec3 direction = parse_direction(o.direction);
+  const int points = parse_points(o.points);
+  const Input input = load_input(o.common.file, o.common.overrides);
   const bool talk = communicator.rank() == 0;
-  if (args.help) {
-    if (talk) std::fputs(kLatticeHelp, stdout);
-    return kExitOk;
-  }
-  if (args.file.empty()) throw UsageError{"lattice needs an INPUT.toml"};
-  Vec3 direction{0.0, 0.0, 1.0};
-  int points = 201;
-  for (const auto& [option, value] : args.valued) {
-    if (option == "--direction") direction = parse_direction(value);
-    if (option == "--points") points = parse_points(value);
-  }
-  const Input input = load_input(args.file, args.overrides);
+  if (o.common.verbose_on(communicator.rank())) print_effective_input(input.toml_text);
   if (input.packing.polydispersity.enabled && talk)
     std::fprintf(
         stderr, "granwave lattice: [packing.polydispersity] ignored, the lattice has radius %g m\n",
         input.packing.radius);
 
   LatticeResult result;
-  result.parameters = lattice_parameters(input, has_flag(args, "--preload"));
+  result.parameters = lattice_parameters(input, o.preload);
   result.contact_distance = lattice_contact_distance(input);
   const BravaisLattice lattice = fcc_square_layers(result.contact_distance);
   result.zone_edge = zone_edge(lattice, direction);
@@ -132,14 +104,40 @@ int lattice_subcommand(int argc, char** argv, Communicator& communicator) {
   result.input_toml = input.toml_text;
 
   if (!talk) return kExitOk;
-  if (!args.out.empty()) write_lattice_file(args.out, result, GRANWAVE_VERSION);
-  if (args.json) {
-    print_json(result);
-  } else {
+  if (!o.common.out.empty()) write_lattice_file(o.common.out, result, GRANWAVE_VERSION);
+  if (o.common.json) print_lattice_json(result);
+  if (o.common.summary_on(0)) {
     print_summary(result);
-    if (!args.out.empty()) std::printf("granwave: wrote %s\n", args.out.c_str());
+    if (!o.common.out.empty()) std::printf("granwave: wrote %s\n", o.common.out.c_str());
   }
   return kExitOk;
+}
+
+}  // namespace
+
+SubcommandRun define_lattice(CLI::App& app) {
+  app.description(
+      "Bloch dispersion of the FCC lattice of INPUT.toml (packing.radius, packing.overlap,\n"
+      "particles.density, contact.kn or kh, contact.kt): the six branches omega(k) with\n"
+      "translations and rotations, from k = 0 to the Brillouin-zone edge, each followed\n"
+      "through crossings and labelled P, S, R_s or R_p at long wavelengths.");
+  auto o = std::make_shared<LatticeOptions>();
+  add_file(app, o->common, "INPUT.toml", "the input file (docs/input-reference.md)");
+  add_out(app, o->common, "FILE.h5",
+          "write k, frequencies, labels and polarisation (docs/file-format.md)", "no file");
+  add_set(app, o->common, "override any input key, as for `run`; repeatable");
+  add_json(app, o->common,
+           "print k (rad/m), f (Hz, 6 per k), labels, slopes.P, slopes.S (m/s)\n"
+           "as one JSON object instead of the summary");
+  app.add_option("--direction", o->direction,
+                 "direction of the wave vector (default 0,0,1: across the layers)")
+      ->type_name("X,Y,Z");
+  app.add_option("--points", o->points, "number of k values, >= 2 (default 201)")->type_name("N");
+  app.add_flag("--preload", o->preload,
+               "include the geometric stiffness of the contact forces at rest\n"
+               "(-f0/s across each contact; off: the thesis's model)");
+  add_verbosity(app, o->common, "also print the effective input first");
+  return [o](const Invocation& in) { return lattice(*o, in.communicator); };
 }
 
 }  // namespace granwave

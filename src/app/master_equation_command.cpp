@@ -1,44 +1,41 @@
 // `granwave master-equation`: the linear master equation of energy transfer between
 // mode numbers (thesis 5.2.4, physics.md 11) with the linear-growth rates
 // b^i_j = c_hat kappa_i kappa_j, from energy inserted in one or more modes.
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "granwave/analysis/master_equation.hpp"
 #include "granwave/app/cli.hpp"
+#include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/io/master_equation_file.hpp"
+#include "granwave/reports/json_output.hpp"
 
 namespace granwave {
 
 namespace {
 
-const char* kMasterEquationHelp =
-    "usage: granwave master-equation --modes K1[,K2...] [--bands B] [--c-hat C]\n"
-    "                                [--t-max T] [--samples S] [--method M]\n"
-    "                                [--out FILE.h5] [--json]\n"
-    "\n"
-    "Solves dq_i/dtau = -b^i q_i + sum_{j!=i} b^i_j q_j (thesis eq. 5.2) for the energy\n"
-    "fractions q of the bands kappa = 1..B, with b^i_j = c_hat kappa_i kappa_j (eq. 5.5),\n"
-    "b^i = sum_{j!=i} b^j_i (total energy conserved) and tau = t^2. At t = 0 the energy is\n"
-    "shared equally by the listed modes.\n"
-    "\n"
-    "  --modes K1,K2,...  inserted mode numbers, distinct, in 1..B (required)\n"
-    "  --bands B          number of bands, 1 to 2000 (default 100)\n"
-    "  --c-hat C          linear-growth coefficient in s^-2, >= 0 (default 3.4e4, thesis)\n"
-    "  --t-max T          last time in s, > 0 (default 5e-4)\n"
-    "  --samples S        times 0, T/(S-1), ..., T; 2 to 1000000 (default 500)\n"
-    "  --method M         automatic (default), symmetric_eigen or uniformization\n"
-    "  --out FILE.h5      write /master_equation/{time, tau, q} (docs/file-format.md)\n"
-    "  --json             print the run's summary as one JSON object\n"
-    "  --help             this text\n";
-
-constexpr const char* kMasterEquationValued[] = {"--modes", "--bands",   "--c-hat",
-                                                 "--t-max", "--samples", "--method"};
+// The options of their own, as the command line gives them (parsed below, so that the
+// messages name the option), and their --set names.
+struct MasterEquationArguments {
+  CommonOptions common;
+  struct Valued {
+    const char* flag;
+    const char* key;  // --set key=value
+    std::string value;
+    CLI::Option* option = nullptr;
+  };
+  std::vector<Valued> valued = {{"--modes", "modes", {}},     {"--bands", "bands", {}},
+                                {"--c-hat", "c_hat", {}},     {"--t-max", "t_max", {}},
+                                {"--samples", "samples", {}}, {"--method", "method", {}}};
+};
 
 // q is samples x bands doubles: keep it within a few GB.
 constexpr double kLargestTable = 2e8;
@@ -94,14 +91,37 @@ struct Options {
   analysis::MasterEquationMethod method = analysis::MasterEquationMethod::automatic;
 };
 
-Options parse_options(const CommonArguments& args) {
-  if (!args.file.empty())
-    throw UsageError{"master-equation takes no input file, got '" + args.file + "'"};
-  if (!args.overrides.empty())
-    throw UsageError{"master-equation has no input keys for --set; use its own options"};
+// A --set value as the option would take it: a TOML array [8, 10] as 8,10, a TOML string
+// "uniformization" without its quotes.
+std::string option_text(std::string value) {
+  std::string out;
+  for (char c : value)
+    if (c != '[' && c != ']' && c != ' ' && c != '"' && c != '\'') out += c;
+  return out;
+}
+
+// (option, value) in the order they apply: --set first, the options themselves win.
+std::vector<std::pair<std::string, std::string>> given_values(const MasterEquationArguments& a) {
+  std::vector<std::pair<std::string, std::string>> given;
+  for (const std::string& set : a.common.overrides) {
+    const std::size_t eq = set.find('=');
+    const std::string key = set.substr(0, eq);
+    const auto match =
+        std::find_if(a.valued.begin(), a.valued.end(), [&](const auto& v) { return key == v.key; });
+    if (eq == std::string::npos || match == a.valued.end())
+      throw UsageError{"--set " + set + ": master-equation has no key '" + key +
+                       "'; its keys are modes, bands, c_hat, t_max, samples, method"};
+    given.emplace_back(match->flag, option_text(set.substr(eq + 1)));
+  }
+  for (const auto& v : a.valued)
+    if (v.option->count() > 0) given.emplace_back(v.flag, v.value);
+  return given;
+}
+
+Options parse_options(const MasterEquationArguments& a) {
   Options o;
   bool have_modes = false;
-  for (const auto& [option, value] : args.valued) {
+  for (const auto& [option, value] : given_values(a)) {
     if (option == "--modes") {
       o.modes = parse_modes(value);
       have_modes = true;
@@ -137,13 +157,6 @@ Options parse_options(const CommonArguments& args) {
   return o;
 }
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
 struct Summary {
   std::vector<double> inserted_share;  // sum of q over the inserted modes, per sample
   double half_time = std::numeric_limits<double>::quiet_NaN();  // share first <= 1/2
@@ -175,21 +188,20 @@ std::string mode_list(const std::vector<std::int64_t>& modes, const char* separa
   return out;
 }
 
-void print_json(const MasterEquationRecord& r, const Summary& s, const std::string& out) {
-  std::string json = "{\"bands\": " + std::to_string(r.bands) + ", \"c_hat\": " + number(r.c_hat) +
-                     ", \"modes\": [" + mode_list(r.modes, ", ") +
-                     "], \"samples\": " + std::to_string(r.time.size()) +
-                     ", \"t_max\": " + number(r.time.back()) + ", \"method\": \"" + r.method +
-                     "\", \"out\": " + (out.empty() ? "null" : toml_string(out)) +
-                     ", \"energy_error\": " + number(s.energy_error) +
-                     ", \"final_max_deviation_from_uniform\": " + number(s.final_deviation) +
-                     ", \"half_time\": " + number(s.half_time) + ", \"time\": [";
-  for (std::size_t n = 0; n < r.time.size(); ++n) json += (n ? ", " : "") + number(r.time[n]);
-  json += "], \"inserted_share\": [";
-  for (std::size_t n = 0; n < r.time.size(); ++n)
-    json += (n ? ", " : "") + number(s.inserted_share[n]);
-  json += "]}\n";
-  std::fputs(json.c_str(), stdout);
+void print_master_equation_json(const MasterEquationRecord& r, const Summary& s,
+                                const std::string& out) {
+  print_json(JsonObject{{"bands", r.bands},
+                        {"c_hat", r.c_hat},
+                        {"modes", r.modes},
+                        {"samples", r.time.size()},
+                        {"t_max", r.time.back()},
+                        {"method", r.method},
+                        {"out", out.empty() ? JsonObject(nullptr) : JsonObject(out)},
+                        {"energy_error", s.energy_error},
+                        {"final_max_deviation_from_uniform", s.final_deviation},
+                        {"half_time", s.half_time},
+                        {"time", r.time},
+                        {"inserted_share", s.inserted_share}});
 }
 
 void print_summary(const MasterEquationRecord& r, const Summary& s) {
@@ -206,17 +218,9 @@ void print_summary(const MasterEquationRecord& r, const Summary& s) {
               r.time.back(), s.final_deviation, s.energy_error);
 }
 
-}  // namespace
-
-int master_equation_subcommand(int argc, char** argv, Communicator& communicator) {
-  const CommonArguments args = parse_common_arguments(argc, argv, {}, kMasterEquationValued);
-  const bool talk = communicator.rank() == 0;
-  if (args.help) {
-    if (talk) std::fputs(kMasterEquationHelp, stdout);
-    return kExitOk;
-  }
+int master_equation(const MasterEquationArguments& args, Communicator& communicator) {
   const Options o = parse_options(args);
-  if (!talk) return kExitOk;  // small and serial: rank 0 does it all
+  if (communicator.rank() != 0) return kExitOk;  // small and serial: rank 0 does it all
 
   const std::size_t bands = static_cast<std::size_t>(o.bands);
   const analysis::MasterEquationRates rates = analysis::linear_growth_rates(bands, o.c_hat);
@@ -239,14 +243,43 @@ int master_equation_subcommand(int argc, char** argv, Communicator& communicator
   }
   r.q = analysis::solve_master_equation(rates, q0, r.tau, o.method);
   const Summary s = summarise(r);
-  if (!args.out.empty()) write_master_equation_file(args.out, r);
-  if (args.json) {
-    print_json(r, s, args.out);
-  } else {
+  const std::string& out = args.common.out;
+  if (!out.empty()) write_master_equation_file(out, r);
+  if (args.common.json) print_master_equation_json(r, s, out);
+  if (args.common.summary_on(0)) {
     print_summary(r, s);
-    if (!args.out.empty()) std::printf("granwave: wrote %s\n", args.out.c_str());
+    if (!out.empty()) std::printf("granwave: wrote %s\n", out.c_str());
   }
   return kExitOk;
+}
+
+}  // namespace
+
+SubcommandRun define_master_equation(CLI::App& app) {
+  app.description(
+      "Solves dq_i/dtau = -b^i q_i + sum_{j!=i} b^i_j q_j (thesis eq. 5.2) for the energy\n"
+      "fractions q of the bands kappa = 1..B, with b^i_j = c_hat kappa_i kappa_j (eq. 5.5),\n"
+      "b^i = sum_{j!=i} b^j_i (total energy conserved) and tau = t^2. At t = 0 the energy is\n"
+      "shared equally by the listed modes.");
+  auto a = std::make_shared<MasterEquationArguments>();
+  const char* const help[] = {"inserted mode numbers, distinct, in 1..B (required)",
+                              "number of bands, 1 to 2000 (default 100)",
+                              "linear-growth coefficient in s^-2, >= 0 (default 3.4e4, thesis)",
+                              "last time in s, > 0 (default 5e-4)",
+                              "times 0, T/(S-1), ..., T; 2 to 1000000 (default 500)",
+                              "automatic (default), symmetric_eigen or uniformization"};
+  const char* const type[] = {"K1,K2,...", "B", "C", "T", "S", "M"};
+  for (std::size_t k = 0; k < a->valued.size(); ++k)
+    a->valued[k].option =
+        app.add_option(a->valued[k].flag, a->valued[k].value, help[k])->type_name(type[k]);
+  add_out(app, a->common, "FILE.h5", "write /master_equation/{time, tau, q} (docs/file-format.md)",
+          "no file");
+  add_set(app, a->common,
+          "set one of the options above by its name, e.g. --set c_hat=3e4 or\n"
+          "--set modes=[8,10] (the option itself wins); repeatable");
+  add_json(app, a->common, "print the run's summary as one JSON object instead of the summary");
+  add_verbosity(app, a->common, "(nothing more: the summary is all there is)");
+  return [a](const Invocation& in) { return master_equation(*a, in.communicator); };
 }
 
 }  // namespace granwave

@@ -1,5 +1,6 @@
 #include "granwave/app/progress.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace granwave {
@@ -24,6 +25,23 @@ void ProgressLine::update(long step, long steps, double wall, long particles) {
 
 void ProgressLine::finish() {
   if (tty_ && printed_) std::fputc('\n', out_);
+}
+
+StdoutDiversion::StdoutDiversion(To to) {
+  if (to == To::nowhere_else) return;
+  const int target = to == To::stderr_stream ? STDERR_FILENO : open("/dev/null", O_WRONLY);
+  if (target < 0) return;
+  std::fflush(stdout);
+  saved_ = dup(STDOUT_FILENO);
+  if (saved_ >= 0) dup2(target, STDOUT_FILENO);
+  if (target != STDERR_FILENO) close(target);
+}
+
+StdoutDiversion::~StdoutDiversion() {
+  if (saved_ < 0) return;
+  std::fflush(stdout);
+  dup2(saved_, STDOUT_FILENO);
+  close(saved_);
 }
 
 }  // namespace granwave

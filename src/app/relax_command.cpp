@@ -1,56 +1,74 @@
 // `granwave relax INPUT.toml --out PACKING.h5`: build the packing, relax it, save it.
+#include <CLI/CLI.hpp>
 #include <cstdio>
+#include <memory>
 
 #include "granwave/app/cli.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/simulation.hpp"
 
 namespace granwave {
 
 namespace {
 
-const char* kRelaxHelp =
-    "usage: granwave relax INPUT.toml --out PACKING.h5 [--set key=value]...\n"
-    "\n"
-    "Builds the packing of INPUT.toml (e.g. a weakly polydisperse FCC bar), relaxes it\n"
-    "as [relax] says (relax.enabled is implied; relax.method = \"damped\" or \"fire\") and\n"
-    "saves the relaxed state (positions, velocities, radii, contact history) to a packing\n"
-    "file that runs load with packing.type = \"file\", packing.path = \"PACKING.h5\".\n"
-    "Prints the relaxation outcome: steps, E_kin/E_pot, coordination number.\n"
-    "\n"
-    "  --out PACKING.h5   the packing file to write (required)\n"
-    "  --set key=value    override any input key by its dotted path; repeatable\n"
-    "  --help             this text\n";
+void print_relax_json(const CommonOptions& o, const RelaxRecord& r) {
+  print_json(JsonObject{{"file", o.out},
+                        {"method", r.method},
+                        {"converged", r.converged},
+                        {"steps", r.steps},
+                        {"time", r.time},
+                        {"wall_seconds", r.wall_seconds},
+                        {"ekin_epot_ratio", r.ratio},
+                        {"coordination_number", r.coordination_number},
+                        {"n_contacts", r.n_contacts},
+                        {"epot", r.epot}});
+}
 
-}  // namespace
+void print_relax_summary(const CommonOptions& o, const RelaxRecord& r) {
+  std::printf(
+      "granwave: relaxed (%s) %s after %lld steps (%.6g s simulated, %.3g s wall): "
+      "E_kin/E_pot = %.3g\n",
+      r.method.c_str(), r.converged ? "converged" : "NOT converged",
+      static_cast<long long>(r.steps), r.time, r.wall_seconds, r.ratio);
+  std::printf("granwave: coordination number %.6f (%lld contacts), E_pot = %.6g J\n",
+              r.coordination_number, static_cast<long long>(r.n_contacts), r.epot);
+  std::printf("granwave: wrote %s\n", o.out.c_str());
+}
 
-int relax_subcommand(int argc, char** argv, Communicator& communicator) {
-  CommonArguments args = parse_common_arguments(argc, argv);
-  if (args.help) {
-    if (communicator.rank() == 0) std::fputs(kRelaxHelp, stdout);
-    return kExitOk;
-  }
-  if (args.json) throw UsageError{"unknown option '--json'"};
-  if (args.file.empty()) throw UsageError{"relax needs an INPUT.toml"};
-  if (args.out.empty()) throw UsageError{"relax needs --out PACKING.h5"};
-  args.overrides.insert(args.overrides.begin(), "relax.enabled=true");
-  const Input input = load_input(args.file, args.overrides);
+int relax(const CommonOptions& o, Communicator& communicator) {
+  require_file(o, "relax", "an INPUT.toml");
+  std::vector<std::string> overrides = o.overrides;
+  overrides.insert(overrides.begin(), "relax.enabled=true");
+  const Input input = load_input(o.file, overrides);
+  if (o.verbose_on(communicator.rank())) print_effective_input(input.toml_text);
   Simulation simulation(input, communicator);
   const RelaxRecord& outcome = simulation.relax();
   const PackingFileRecord record = simulation.packing_file_record();
   if (communicator.rank() == 0) {
-    write_packing_file(args.out, record);
-    std::printf(
-        "granwave: relaxed (%s) %s after %lld steps (%.6g s simulated, %.3g s wall): "
-        "E_kin/E_pot = %.3g\n",
-        outcome.method.c_str(), outcome.converged ? "converged" : "NOT converged",
-        static_cast<long long>(outcome.steps), outcome.time, outcome.wall_seconds, outcome.ratio);
-    std::printf("granwave: coordination number %.6f (%lld contacts), E_pot = %.6g J\n",
-                outcome.coordination_number, static_cast<long long>(outcome.n_contacts),
-                outcome.epot);
-    std::printf("granwave: wrote %s\n", args.out.c_str());
+    write_packing_file(o.out, record);
+    if (o.json) print_relax_json(o, outcome);
+    if (o.summary_on(0)) print_relax_summary(o, outcome);
   }
   return outcome.converged ? kExitOk : kExitRuntimeFailure;
+}
+
+}  // namespace
+
+SubcommandRun define_relax(CLI::App& app) {
+  app.description(
+      "Builds the packing of INPUT.toml (e.g. a weakly polydisperse FCC bar), relaxes it\n"
+      "as [relax] says (relax.enabled is implied; relax.method = \"damped\" or \"fire\") and\n"
+      "saves the relaxed state (positions, velocities, radii, contact history) to a packing\n"
+      "file that runs load with packing.type = \"file\", packing.path = \"PACKING.h5\".\n"
+      "Prints the relaxation outcome: steps, E_kin/E_pot, coordination number.");
+  auto o = std::make_shared<CommonOptions>();
+  add_file(app, *o, "INPUT.toml", "the input file (docs/input-reference.md)");
+  add_out(app, *o, "PACKING.h5", "the packing file to write");
+  add_set(app, *o, "override any input key by its dotted path; repeatable");
+  add_json(app, *o, "print the relaxation outcome as one JSON object instead of the summary");
+  add_verbosity(app, *o, "also print the effective input first");
+  return [o](const Invocation& in) { return relax(*o, in.communicator); };
 }
 
 }  // namespace granwave

@@ -18,8 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr Subcommand kTable[] = {
-    {"master-equation", "--modes K   test table", master_equation_subcommand}};
+constexpr Subcommand kTable[] = {{"master-equation", "test table", define_master_equation}};
 
 struct Result {
   int status = -1;
@@ -86,7 +85,7 @@ TEST_F(MasterEquationCommand, JsonSummarisesTheRun) {
   const Result r = run({"--modes", "2", "--bands", "10", "--samples", "3", "--json"});
   ASSERT_EQ(r.status, kExitOk) << r.err;
   for (const char* part : {"\"bands\": 10", "\"modes\": [2]", "\"samples\": 3", "\"out\": null",
-                           "\"method\": \"symmetric_eigen\"", "\"inserted_share\": [1, "})
+                           "\"method\": \"symmetric_eigen\"", "\"inserted_share\": [1.0, "})
     EXPECT_NE(r.out.find(part), std::string::npos) << part << " not in " << r.out;
 }
 
@@ -100,6 +99,21 @@ TEST_F(MasterEquationCommand, UniformizationCanBeAskedFor) {
   EXPECT_EQ(fb.method, "uniformization");
   ASSERT_EQ(fa.q.size(), fb.q.size());
   for (std::size_t k = 0; k < fa.q.size(); ++k) EXPECT_NEAR(fa.q[k], fb.q[k], 1e-12);
+}
+
+TEST_F(MasterEquationCommand, SetNamesTheOptionsAndTheOptionsWin) {
+  const std::string a = path("a.h5"), b = path("b.h5");
+  ASSERT_EQ(run({"--set", "modes=[3,5]", "--set", "bands=20", "--set", "method=\"uniformization\"",
+                 "--out", a})
+                .status,
+            kExitOk);
+  const MasterEquationRecord fa = read_master_equation_file(a);
+  EXPECT_EQ(fa.modes, (std::vector<std::int64_t>{3, 5}));
+  EXPECT_EQ(fa.bands, 20);
+  EXPECT_EQ(fa.method, "uniformization");
+  ASSERT_EQ(run({"--set", "bands=20", "--bands", "10", "--modes", "2", "--out", b}).status,
+            kExitOk);
+  EXPECT_EQ(read_master_equation_file(b).bands, 10);
 }
 
 TEST_F(MasterEquationCommand, BadArgumentsExitTwoWithAReasonAndNoFile) {
@@ -126,7 +140,8 @@ TEST_F(MasterEquationCommand, BadArgumentsExitTwoWithAReasonAndNoFile) {
       {{"--modes", "1", "--bands", "2000", "--samples", "1000000"}, "values of q is more than"},
       {{"--modes", "1", "--frobnicate"}, "unknown option '--frobnicate'"},
       {{"--modes", "1", "input.toml"}, "takes no input file, got 'input.toml'"},
-      {{"--modes", "1", "--set", "a=1"}, "no input keys for --set"},
+      {{"--modes", "1", "--set", "a=1"}, "master-equation has no key 'a'"},
+      {{"--set", "modes=[1]", "--set", "bands=0"}, "--bands needs an integer from 1 to 2000"},
   };
   for (const auto& [args, message] : cases) {
     std::vector<std::string> full = args;

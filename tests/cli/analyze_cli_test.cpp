@@ -127,7 +127,7 @@ TEST(AnalyzeCli, Help) {
   const TempDir dir;
   const Outcome o = run_granwave(dir, {"analyze", "--help"});
   EXPECT_EQ(o.status, 0) << o;
-  EXPECT_TRUE(Contains(o.out, "usage: granwave analyze FILE.h5 [--json]"));
+  EXPECT_TRUE(Contains(o.out, "usage: granwave analyze FILE.h5 [--set key=value]... [--json]"));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// The command line itself: usage errors exit 2 with the usage text, --help exits 0, and a
+// The command line itself: usage errors exit 2 with the usage text (the subcommand's once
+// it is known, else the main one), --help exits 0, and a
 // short valid run of the reference input exits 0 and leaves a complete run file whose
 // stored input carries the --set overrides.
 #include <gtest/gtest.h>
@@ -22,18 +23,21 @@ std::string reference_input_path() {
 // ---------------------------------------------------------------------------------------
 // Usage errors.
 
-void expect_usage_error(const std::vector<std::string>& args, const std::string& problem) {
+void expect_usage_error(const std::vector<std::string>& args, const std::string& problem,
+                        const std::string& usage = kRunUsage) {
   const TempDir dir;
   const Outcome o = run_granwave(dir, args);
   EXPECT_TRUE(o.exited) << o;
   EXPECT_EQ(o.status, 2) << o;
   EXPECT_TRUE(Contains(o.err, "granwave: usage error: " + problem));
-  EXPECT_TRUE(Contains(o.err, kMainUsage));
+  EXPECT_TRUE(Contains(o.err, usage));
   expect_no_complete_output(dir, dir.path("out.h5"));
 }
 
 TEST(CliUsage, UnknownOption) {
   expect_usage_error({"run", reference_input_path(), "--bogus"}, "unknown option '--bogus'");
+  expect_usage_error({"run", reference_input_path(), "--otu", "x.h5"},
+                     "unknown option '--otu'; did you mean '--out'?");
 }
 
 TEST(CliUsage, NoInputFile) { expect_usage_error({"run"}, "run needs an INPUT.toml"); }
@@ -43,10 +47,11 @@ TEST(CliUsage, NoInputFileButOptions) {
 }
 
 TEST(CliUsage, UnknownSubcommand) {
-  expect_usage_error({"frobnicate"}, "unknown subcommand 'frobnicate'");
+  expect_usage_error({"frobnicate"}, "unknown subcommand 'frobnicate'", kMainUsage);
+  expect_usage_error({"rn"}, "unknown subcommand 'rn'; did you mean 'run'?", kMainUsage);
 }
 
-TEST(CliUsage, NoSubcommand) { expect_usage_error({}, "missing SUBCOMMAND"); }
+TEST(CliUsage, NoSubcommand) { expect_usage_error({}, "missing SUBCOMMAND", kMainUsage); }
 
 TEST(CliUsage, TwoInputFiles) {
   expect_usage_error({"run", "a.toml", "b.toml"}, "more than one input file");

@@ -1,84 +1,101 @@
 #pragma once
-// The granwave command line (interfaces.md "Command line"). Exit status: 0 success,
-// 2 bad input or usage, 1 runtime failure.
+// The granwave command line (interfaces.md "Command line", docs/user-guide.md "Flags of
+// every subcommand"), parsed with CLI11. Exit status: 0 success, 2 bad input or usage,
+// 1 runtime failure.
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "granwave/domain/communicator.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace granwave {
 
 inline constexpr int kExitOk = 0, kExitRuntimeFailure = 1, kExitBadInput = 2;
 
-// Thrown for a malformed command line; cli_main prints it with the main help, exit 2.
+// Thrown for a malformed command line; cli_main prints it with the usage of the
+// subcommand that was being parsed or run (the main help before one is known), exit 2.
 struct UsageError {
   std::string message;
 };
 
-// One subcommand: `main` gets the whole argv (argv[1] is the subcommand's name) and
-// runs on every rank; only rank 0 should print.
-struct Subcommand {
-  const char* name;
-  const char* summary;  // "ARGS   what it does", printed after the name in the main help
-  int (*main)(int argc, char** argv, Communicator& communicator);
+// What a subcommand's work gets once its command line is parsed.
+struct Invocation {
+  Communicator& communicator;
+  std::vector<std::string> petsc_options;  // passed through untouched (eigen only)
 };
 
-// Dispatches argv[1] to the matching subcommand; turns UsageError and InputError into
-// exit status 2 and any other exception into 1 (aborting all ranks).
+using SubcommandRun = std::function<int(const Invocation&)>;
+
+// One subcommand: `define` declares its positional argument and options on `app` (help,
+// usage and parsing all come from these definitions) and returns the work to run once
+// they are parsed, on every rank; only rank 0 should print.
+struct Subcommand {
+  const char* name;
+  const char* summary;  // one line for the main help and the top of the subcommand's help
+  SubcommandRun (*define)(CLI::App& app);
+  bool petsc_options = false;  // -eps_* ... and everything after `--` go to PETSc
+};
+
+// Parses argv[1] as the subcommand and the rest with its definitions, then runs it;
+// turns UsageError and InputError into exit status 2 and any other exception into 1
+// (aborting all ranks). `granwave help SUBCOMMAND` is `granwave SUBCOMMAND --help`.
 int cli_main(int argc, char** argv, Communicator& communicator,
              std::span<const Subcommand> subcommands);
 
-// The arguments most subcommands share: one positional file, `--set key=value`
-// (repeatable), `--out FILE`, `--json`, `--help`, plus flags and valued options of the
-// subcommand's own. Unknown options are a UsageError.
-struct CommonArguments {
-  std::string file;
-  std::vector<std::string> overrides;
-  std::string out;
-  bool json = false;
-  bool help = false;
-  std::vector<std::string> flags;                           // given flags, as named
-  std::vector<std::pair<std::string, std::string>> valued;  // (option, value)
+// The common flags. Each subcommand binds the ones its row of the flag table lists, with
+// the adders below, so that a flag means the same and reads the same everywhere.
+enum class Verbosity { quiet, normal, verbose };
+
+struct CommonOptions {
+  std::string file;                    // the positional INPUT.toml or FILE.h5
+  std::string out;                     // --out FILE
+  std::vector<std::string> overrides;  // --set key=value, in order
+  bool json = false;                   // --json: one JSON object on stdout, nothing else
+  std::string field;                   // --field NAME
+  Verbosity verbosity = Verbosity::normal;
+
+  // Whether rank `rank` prints the human summary (not with --quiet or --json).
+  bool summary_on(int rank) const { return rank == 0 && !json && verbosity != Verbosity::quiet; }
+  bool verbose_on(int rank) const { return rank == 0 && verbosity == Verbosity::verbose; }
 };
 
-CommonArguments parse_common_arguments(int argc, char** argv,
-                                       std::span<const char* const> extra_flags = {},
-                                       std::span<const char* const> extra_valued = {});
-
-bool has_flag(const CommonArguments& args, const std::string& flag);
+// The positional file (`name` = "INPUT.toml" or "FILE.h5"); required, checked before
+// the work with require_file so that the message can say what the file is.
+void add_file(CLI::App& app, CommonOptions& o, const char* name, const char* description);
+void require_file(const CommonOptions& o, const char* subcommand, const char* what);
+// `-o, --out NAME`: required, or optional with the default `optional_default` describes.
+void add_out(CLI::App& app, CommonOptions& o, const char* name, const std::string& description,
+             const char* optional_default = nullptr);
+void add_set(CLI::App& app, CommonOptions& o, const std::string& description);
+void add_json(CLI::App& app, CommonOptions& o, const std::string& description);
+void add_field(CLI::App& app, CommonOptions& o, const char* default_field,
+               const std::string& description);
+// `-q, --quiet` and `-v, --verbose` (exclusive); `verbose` says what -v adds.
+void add_verbosity(CLI::App& app, CommonOptions& o, const std::string& verbose);
 
 // The value of a count option such as --realizations: an integer in [1, 1000000], else a
 // UsageError naming the option.
 int parse_positive_int(const std::string& option, const std::string& text);
 
-// `--realizations R` (required) and `--ranks-per-realization g` (default 1, dividing the
-// job's ranks) of the grouped subcommands (ensemble, modes); `name` is the subcommand's,
-// for the messages.
-struct RealizationArguments {
-  int realizations = 0;
-  int ranks_per_realization = 1;
-};
-RealizationArguments parse_realization_arguments(const CommonArguments& args, int job_ranks,
-                                                 const std::string& name);
+// Whether `text` is valid UTF-8 (a file name that can go into TOML or JSON unchanged).
+bool is_utf8(const std::string& text);
 
-// The `run` subcommand (src/app/run_command.cpp).
-int run_subcommand(int argc, char** argv, Communicator& communicator);
-// The `eigen` subcommand (src/app/eigen_command.cpp).
-int eigen_subcommand(int argc, char** argv, Communicator& communicator);
-// The `relax` subcommand (src/app/relax_command.cpp).
-int relax_subcommand(int argc, char** argv, Communicator& communicator);
-// The `ensemble` subcommand (src/app/ensemble_command.cpp).
-int ensemble_subcommand(int argc, char** argv, Communicator& communicator);
-// The `analyze` subcommand (src/app/analyze_command.cpp).
-int analyze_subcommand(int argc, char** argv, Communicator& communicator);
+// Prints the effective input (after --set) on stderr for --verbose.
+void print_effective_input(const std::string& toml_text);
 
-// The `modes` subcommand (src/app/modes_command.cpp).
-int modes_subcommand(int argc, char** argv, Communicator& communicator);
-
-// The `lattice` subcommand (src/app/lattice_command.cpp).
-int lattice_subcommand(int argc, char** argv, Communicator& communicator);
-// The `master-equation` subcommand (src/app/master_equation_command.cpp).
-int master_equation_subcommand(int argc, char** argv, Communicator& communicator);
+// The subcommands (src/app/*_command.cpp), in the order of the main help.
+SubcommandRun define_run(CLI::App& app);
+SubcommandRun define_analyze(CLI::App& app);
+SubcommandRun define_lattice(CLI::App& app);
+SubcommandRun define_relax(CLI::App& app);
+SubcommandRun define_ensemble(CLI::App& app);
+SubcommandRun define_eigen(CLI::App& app);
+SubcommandRun define_modes(CLI::App& app);
+SubcommandRun define_master_equation(CLI::App& app);
 
 }  // namespace granwave

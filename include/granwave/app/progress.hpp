@@ -19,4 +19,19 @@ class ProgressLine {
   bool printed_ = false;
 };
 
+// The workflows print one line per finished realization on stdout. With --json (stdout
+// carries one JSON object) those lines go to stderr, with --quiet nowhere, for as long
+// as this lives.
+class StdoutDiversion {
+ public:
+  enum class To { nowhere_else, stderr_stream, null_device };
+  explicit StdoutDiversion(To to);
+  ~StdoutDiversion();
+  StdoutDiversion(const StdoutDiversion&) = delete;
+  StdoutDiversion& operator=(const StdoutDiversion&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
 }  // namespace granwave

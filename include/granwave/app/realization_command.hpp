@@ -1,0 +1,50 @@
+#pragma once
+// The command line of the subcommands that spread seeded realizations over groups of
+// ranks (ensemble, modes): INPUT.toml, --realizations R, --ranks-per-realization g,
+// the required --out, --set, --json and the verbosity flags, read the same way by both.
+#include <string>
+#include <vector>
+
+#include "granwave/app/cli.hpp"
+#include "granwave/app/progress.hpp"
+
+namespace granwave {
+
+struct RealizationArguments {
+  CommonOptions common;
+  std::string realizations;                 // required
+  std::string ranks_per_realization = "1";  // must divide the job's ranks
+};
+
+// `what` names one realization in the help ("realizations (seeds)", "packings (seeds)").
+void add_realization_arguments(CLI::App& app, RealizationArguments& a, const char* what,
+                               const char* out_description);
+
+// What the workflows take, checked: the input, the overrides (progress lines off: the
+// groups would interleave them), the output and the counts.
+struct RealizationPlan {
+  std::string input_file;
+  std::vector<std::string> overrides;
+  std::string out;
+  int realizations = 0;
+  int ranks_per_realization = 1;
+
+  template <class WorkflowOptions>
+  void fill(WorkflowOptions& w) const {
+    w.input_file = input_file;
+    w.overrides = overrides;
+    w.out = out;
+    w.realizations = realizations;
+    w.ranks_per_realization = ranks_per_realization;
+  }
+};
+
+// UsageError for a missing input or a bad count; with --verbose, prints the effective
+// input on rank 0 (an input error then shows before any realization starts).
+RealizationPlan realization_plan(const RealizationArguments& a, const Communicator& world,
+                                 const char* name);
+
+// Where the workflow's per-realization lines go (see StdoutDiversion).
+StdoutDiversion::To realization_lines(const CommonOptions& o);
+
+}  // namespace granwave
