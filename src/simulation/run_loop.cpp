@@ -5,14 +5,11 @@
 #include <filesystem>
 #include <optional>
 
+#include "granwave/build_info.hpp"
 #include "granwave/simulation/debug_failure.hpp"
 #include "granwave/simulation/run_output.hpp"
 #include "granwave/simulation/sample_buffer.hpp"
 #include "granwave/simulation/simulation.hpp"
-
-#ifndef GRANWAVE_VERSION
-#define GRANWAVE_VERSION "dev"
-#endif
 
 namespace granwave {
 namespace {
