@@ -2,10 +2,11 @@
 // Pass 1 of the force pass (force_pass.cpp): every work item of the plan once, in
 // canonical orientation. The kernel has no branches and the history is item-ordered, so
 // the loop vectorises (`omp simd`); lanes compute exactly what scalar code would (no
-// reassociation, no contraction). Plain pointers marked restrict: the byte-sized contact
-// flags written here could otherwise alias every column.
+// reassociation, no contraction). The columns are read and written through the views of
+// force_columns.hpp.
 #include <algorithm>
 
+#include "force_columns.hpp"
 #include "granwave/contact/pair_kernel.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/integrate/force_pass.hpp"
@@ -50,29 +51,10 @@ struct GeometryColumns {
 template <class Law, bool kRecord>
 std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, const PairPlan& plan,
                             PairResults& r) {
-  const double *__restrict rx = p.r[0].data(), *__restrict ry = p.r[1].data(),
-                          *__restrict rz = p.r[2].data();
-  const double *__restrict vx = p.v[0].data(), *__restrict vy = p.v[1].data(),
-                          *__restrict vz = p.v[2].data();
-  const double *__restrict wx = p.w[0].data(), *__restrict wy = p.w[1].data(),
-                          *__restrict wz = p.w[2].data();
-  const double* __restrict radius_lo = plan.radius_lo.data(), * __restrict radius_hi =
-                                                                  plan.radius_hi.data();
-  const std::uint64_t* __restrict lo = plan.lo.data(), * __restrict hi = plan.hi.data();
-  const double *__restrict sx = plan.sx.data(), *__restrict sy = plan.sy.data(),
-                          *__restrict sz = plan.sz.data();
-  const std::uint64_t* __restrict owned_entries = plan.owned_entries.data();
+  const ParticleMotion m(p);
+  const PlanItems pl(plan);
+  const PairColumns<false> out(r);
   const std::size_t items = plan.items();
-  double* __restrict history = r.history.data();
-  std::uint64_t* __restrict touching = r.touching.data();
-  double* __restrict fx = r.fx.data(), * __restrict fy = r.fy.data(), * __restrict fz = r.fz.data();
-  // One named pointer per column: an array of pointers would be reloaded in the loop.
-  double *__restrict tx = r.torque[0].data(), *__restrict ty = r.torque[1].data(),
-                    *__restrict tz = r.torque[2].data();
-  double* __restrict half_energy = r.half_energy.data();
-  double *__restrict nx = r.normal[0].data(), *__restrict ny = r.normal[1].data(),
-                    *__restrict nz = r.normal[2].data();
-  double* __restrict lever_lo = r.lever_lo.data(), * __restrict lever_hi = r.lever_hi.data();
   // A copy the loop can keep in registers: through the reference, the parameters (and
   // what is computed from them alone, such as 1/k_t) were reloaded for every vector.
   const Law local_law = law;
@@ -80,46 +62,47 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
   const double stress_arm_cut = 0.5 - local_law.lever_share;
   const auto input = [&](std::size_t w, std::size_t a, std::size_t b)
       __attribute__((always_inline)) {
-    return PairInput{{(rx[a] - rx[b]) + sx[w], (ry[a] - ry[b]) + sy[w], (rz[a] - rz[b]) + sz[w]},
-                     radius_lo[w],
-                     radius_hi[w],
-                     {vx[a], vy[a], vz[a]},
-                     {vx[b], vy[b], vz[b]},
-                     {wx[a], wy[a], wz[a]},
-                     {wx[b], wy[b], wz[b]}};
+    return PairInput{{(m.rx[a] - m.rx[b]) + pl.sx[w], (m.ry[a] - m.ry[b]) + pl.sy[w],
+                      (m.rz[a] - m.rz[b]) + pl.sz[w]},
+                     pl.radius_lo[w],
+                     pl.radius_hi[w],
+                     {m.vx[a], m.vy[a], m.vz[a]},
+                     {m.vx[b], m.vy[b], m.vz[b]},
+                     {m.wx[a], m.wy[a], m.wz[a]},
+                     {m.wx[b], m.wy[b], m.wz[b]}};
   };
   // Stores item w's results; returns the change of its owned entries' contact state.
   const auto store = [&](std::size_t w, PairOutput c) __attribute__((always_inline)) {
     const std::uint64_t state = c.touching ? 1 : 0;
-    const std::int64_t changed = state != touching[w] ? owned_entries[w] : 0;
-    touching[w] = state;
-    fx[w] = c.force[0];  // hi's is the exact negative: the gather subtracts it
-    fy[w] = c.force[1];
-    fz[w] = c.force[2];
+    const std::int64_t changed = state != out.touching[w] ? pl.owned_entries[w] : 0;
+    out.touching[w] = state;
+    out.fx[w] = c.force[0];  // hi's is the exact negative: the gather subtracts it
+    out.fy[w] = c.force[1];
+    out.fz[w] = c.force[2];
     if constexpr (Law::TangentialType::is_active) {
       // contact_torque() for both partners, written out so that c stays in registers.
       const double n0 = c.normal[0], n1 = c.normal[1], n2 = c.normal[2];
       const double t0 = c.tangential[0], t1 = c.tangential[1], t2 = c.tangential[2];
       const double cross[3] = {n1 * t2 - n2 * t1, n2 * t0 - n0 * t2, n0 * t1 - n1 * t0};
-      tx[w] = -c.lever_self * cross[0];
-      ty[w] = -c.lever_self * cross[1];
-      tz[w] = -c.lever_self * cross[2];
-      tx[items + w] = -c.lever_other * cross[0];
-      ty[items + w] = -c.lever_other * cross[1];
-      tz[items + w] = -c.lever_other * cross[2];
+      out.tx[w] = -c.lever_self * cross[0];
+      out.ty[w] = -c.lever_self * cross[1];
+      out.tz[w] = -c.lever_self * cross[2];
+      out.tx[items + w] = -c.lever_other * cross[0];
+      out.ty[items + w] = -c.lever_other * cross[1];
+      out.tz[items + w] = -c.lever_other * cross[2];
     }
     if constexpr (kRecord) {
       // What each side's moment -a' n_a f_b needs (the gather forms it, with lo's n and
       // f for both sides: hi's are both negated).
-      half_energy[w] = 0.5 * c.energy;
-      nx[w] = c.normal[0];
-      ny[w] = c.normal[1];
-      nz[w] = c.normal[2];
+      out.half_energy[w] = 0.5 * c.energy;
+      out.nx[w] = c.normal[0];
+      out.ny[w] = c.normal[1];
+      out.nz[w] = c.normal[2];
       // The stress takes the arm to the contact point, a - delta/2, whatever the torque's
       // lever arm: from that arm, so that no radius column is read again (a contact-point
       // law subtracts an exact zero; an open pair's zeros stay zeros).
-      lever_lo[w] = -(c.lever_self - stress_arm_cut * c.overlap);
-      lever_hi[w] = -(c.lever_other - stress_arm_cut * c.overlap);
+      out.lever_lo[w] = -(c.lever_self - stress_arm_cut * c.overlap);
+      out.lever_hi[w] = -(c.lever_other - stress_arm_cut * c.overlap);
     }
     return changed;
   };
@@ -130,15 +113,16 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
     // Lo planes (pair_plan.hpp): lo is the index along the plane, read without gathers.
     const auto item = [&](std::size_t w, std::size_t a, std::size_t b)
         __attribute__((always_inline)) {
-      return store(w, evaluate_pair(local_law, input(w, a, b), History{history + w, items}, dt));
+      return store(w,
+                   evaluate_pair(local_law, input(w, a, b), History{out.history + w, items}, dt));
     };
     for (std::size_t s = 0; s < plan.planes; ++s) {
       const std::size_t first = s * stride;
 #pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
-      for (std::size_t i = 0; i < width; ++i) changes += item(first + i, i, hi[first + i]);
+      for (std::size_t i = 0; i < width; ++i) changes += item(first + i, i, pl.hi[first + i]);
     }
 #pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
-    for (std::size_t w = general; w < items; ++w) changes += item(w, lo[w], hi[w]);
+    for (std::size_t w = general; w < items; ++w) changes += item(w, pl.lo[w], pl.hi[w]);
   } else {
     // Two loops per block of items, the stages of evaluate_pair, with the geometry kept
     // in L1-resident columns in between: each loop body is short enough for the core to
@@ -149,13 +133,13 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
 #pragma omp simd simdlen(kGeometryLanes)
       for (std::size_t j = 0; j < count; ++j) {
         const std::size_t w = first + j;
-        const PairInput in = input(w, lo_of(w, j), hi[w]);  // named: else built in memory
-        g.store(j, pair_geometry(local_law, in, History{history + w, items}));
+        const PairInput in = input(w, lo_of(w, j), pl.hi[w]);  // named: else built in memory
+        g.store(j, pair_geometry(local_law, in, History{out.history + w, items}));
       }
 #pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
       for (std::size_t j = 0; j < count; ++j) {
         const std::size_t w = first + j;
-        changes += store(w, finish_pair(local_law, g.load(j), History{history + w, items}, dt));
+        changes += store(w, finish_pair(local_law, g.load(j), History{out.history + w, items}, dt));
       }
     };
     for (std::size_t s = 0; s < plan.planes; ++s)
@@ -166,7 +150,7 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
       }
     for (std::size_t first = general; first < items; first += GeometryColumns::kBlock)
       block(first, std::min(GeometryColumns::kBlock, items - first),
-            [lo](std::size_t w, std::size_t) { return lo[w]; });
+            [lo = pl.lo](std::size_t w, std::size_t) { return lo[w]; });
   }
   return changes;
 }

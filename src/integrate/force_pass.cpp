@@ -1,9 +1,11 @@
 #include "granwave/integrate/force_pass.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "evaluate_items.hpp"
 #include "gather_forces.hpp"
+#include "granwave/integrate/contact_state.hpp"
 
 namespace granwave {
 
@@ -12,32 +14,6 @@ void ContactRecord::resize(std::size_t n) {
   energy.resize(n);
   for (auto& m : moment) m.resize(n);
   contacts.resize(n);
-}
-
-void start_results(const PairPlan& plan, const ContactList& contacts, PairResults& results) {
-  const std::size_t items = plan.items(), h = static_cast<std::size_t>(contacts.history_size());
-  results.touching.resize(items);
-  results.history.resize(items * h);
-  for (std::size_t w = 0; w < items; ++w) {
-    const std::size_t e = plan.entry[w];
-    const bool padding = e == PairPlan::kNoEntry;
-    results.touching[w] = padding ? 0 : contacts.touching[e];
-    for (std::size_t k = 0; k < h; ++k)
-      results.history[k * items + w] = padding ? 0.0 : contacts.history[e * h + k];
-  }
-}
-
-void store_history(const PairPlan& plan, const PairResults& results, ContactList& contacts) {
-  const std::size_t items = plan.items(), h = static_cast<std::size_t>(contacts.history_size());
-  if (results.history.size() != items * h)
-    throw std::logic_error("store_history: results do not belong to this plan");
-  for (std::size_t w = 0; w < items; ++w) {
-    if (plan.entry[w] == PairPlan::kNoEntry) continue;
-    contacts.touching[plan.entry[w]] = static_cast<std::uint8_t>(results.touching[w]);
-    for (std::size_t k = 0; k < h; ++k)
-      contacts.history[plan.entry[w] * h + k] = results.history[k * items + w];
-  }
-  sync_mirrors(plan, contacts);
 }
 
 namespace {
@@ -55,15 +31,17 @@ void resize_results(PairResults& r, std::size_t items) {
 }
 
 template <class Law, bool kRecord>
-ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, ContactList& list,
-                          const PairPlan& plan, PairResults& r, ContactRecord* record) {
+ForcePassStats force_pass(const Law& law, double dt, ParticleStore& p, const PairPlan& plan,
+                          PairResults& r, ContactRecord* record) {
   if (r.touching.size() != plan.items())
     throw std::logic_error("force pass: the results do not belong to the pair plan");
   resize_results<Law, kRecord>(r, plan.items());
   const std::int64_t changes = detail::evaluate_items<Law, kRecord>(law, dt, p, plan, r);
-  detail::gather_forces<Law, kRecord>(p, list, plan, r, record);
+  detail::gather_forces<Law, kRecord>(p, plan, r, record);
   return {changes};
 }
+
+}  // namespace
 
 void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p) {
   if (damping.gamma_b == 0.0 && damping.gamma_br == 0.0) return;
@@ -76,17 +54,18 @@ void apply_background_damping(const BackgroundDamping& damping, ParticleStore& p
   }
 }
 
-}  // namespace
-
 ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
-                              ParticleStore& particles, ContactList& contacts, const PairPlan& plan,
-                              PairResults& results, ContactRecord* record) {
+                              ParticleStore& particles, ContactState& contacts,
+                              ContactRecord* record) {
+  if (!contacts.planned()) throw std::logic_error("force pass: the contacts have no pair plan");
   if (record) record->resize(particles.n_local());
+  const PairPlan& plan = contacts.plan();
+  PairResults& results = contacts.results();
   const ForcePassStats stats = std::visit(
       [&](const auto& l) {
         using Law = std::decay_t<decltype(l)>;
-        return record ? force_pass<Law, true>(l, dt, particles, contacts, plan, results, record)
-                      : force_pass<Law, false>(l, dt, particles, contacts, plan, results, nullptr);
+        return record ? force_pass<Law, true>(l, dt, particles, plan, results, record)
+                      : force_pass<Law, false>(l, dt, particles, plan, results, nullptr);
       },
       law);
   apply_background_damping(damping, particles);
@@ -96,12 +75,10 @@ ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping&
 ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
                               ParticleStore& particles, ContactList& contacts,
                               ContactRecord* record) {
-  const PairPlan plan = plan_pairs(particles, contacts);
-  PairResults results;
-  start_results(plan, contacts, results);
-  const ForcePassStats stats =
-      compute_forces(law, damping, dt, particles, contacts, plan, results, record);
-  store_history(plan, results, contacts);
+  ContactState state(std::move(contacts));
+  state.replan(particles);
+  const ForcePassStats stats = compute_forces(law, damping, dt, particles, state, record);
+  contacts = state.release();
   return stats;
 }
 

@@ -43,27 +43,20 @@ Integrator::Integrator(AnyContactLaw law, BackgroundDamping damping, double dt, 
       dt_(dt),
       box_(box),
       neighbors_(skin),
+      contacts_(ContactList(history_size(law))),
       communicator_(communicator) {}
 
-void Integrator::refresh_neighbors(ParticleStore& particles, ContactList& contacts,
-                                   bool force_rebuild) {
+void Integrator::refresh_neighbors(ParticleStore& particles, bool force_rebuild) {
   const double moved2 = communicator_.max_all(neighbors_.max_displacement2(particles));
   if (force_rebuild || neighbors_.stale(moved2)) {
-    // Mirror entries travel and are matched by ids too: bring them up to date first.
-    if (plan_.history_source.size() == contacts.n_entries())
-      store_history(plan_, results_, contacts);
-    communicator_.migrate_and_rebuild_halo(particles, contacts);
-    neighbors_.build(particles, box_, contacts, &communicator_.binning());
-    plan_ = plan_pairs(particles, contacts);
-    start_results(plan_, contacts, results_);
+    // Entries travel and are matched by ids: edit() hands the history back first.
+    ContactList& list = contacts_.edit();
+    communicator_.migrate_and_rebuild_halo(particles, list);
+    neighbors_.build(particles, box_, list, &communicator_.binning());
+    contacts_.replan(particles);
   } else {
     communicator_.update_halo(particles);
   }
-}
-
-ForcePassStats Integrator::forces(ParticleStore& particles, ContactList& contacts,
-                                  ContactRecord* record) {
-  return compute_forces(law_, damping_, dt_, particles, contacts, plan_, results_, record);
 }
 
 namespace {
@@ -80,10 +73,10 @@ std::pair<std::size_t, std::size_t> tangential_history(const AnyContactLaw& law)
 
 }  // namespace
 
-void Integrator::initialize(ParticleStore& particles, ContactList& contacts,
-                            ContactRecord* record) {
-  if (contacts.history_size() != history_size(law_)) contacts = ContactList(history_size(law_));
-  refresh_neighbors(particles, contacts, true);
+void Integrator::initialize(ParticleStore& particles, ContactRecord* record) {
+  if (contacts_.history_size() != history_size(law_))
+    contacts_.adopt(ContactList(history_size(law_)));
+  refresh_neighbors(particles, true);
   // The forces at t = 0 are evaluated, not integrated (physics.md 2): no time has passed,
   // so no tangential spring may move, not even a sliding one shortened to its limit. A
   // spring advanced here by v_t(0) dt would lead the motion by one step for the rest of
@@ -91,32 +84,31 @@ void Integrator::initialize(ParticleStore& particles, ContactList& contacts,
   // part's history (Luding's maximum overlap) is a state, not an integral, and keeps the
   // t = 0 overlap.
   const auto [first, end] = tangential_history(law_);
-  const std::size_t items = plan_.items();
-  const std::vector<double> springs(results_.history.begin() + first * items,
-                                    results_.history.begin() + end * items);
-  compute_forces(law_, damping_, 0.0, particles, contacts, plan_, results_, record);
+  const std::size_t items = contacts_.plan().items();
+  const auto& history = std::as_const(contacts_).results().history;
+  const std::vector<double> springs(history.begin() + first * items, history.begin() + end * items);
+  compute_forces(law_, damping_, 0.0, particles, contacts_, record);
+  PairResults& results = contacts_.results();
   for (std::size_t k = first; k < end; ++k)
     for (std::size_t w = 0; w < items; ++w)
-      results_.history[k * items + w] =
-          results_.touching[w] != 0 ? springs[(k - first) * items + w] : 0.0;
-  sync_history(contacts);  // the list's contact state is that of t = 0
+      results.history[k * items + w] =
+          results.touching[w] != 0 ? springs[(k - first) * items + w] : 0.0;
   state_changes_ = 0;
 }
 
-void Integrator::resume(ParticleStore& particles, ContactList& contacts, std::int64_t steps,
+void Integrator::resume(ParticleStore& particles, ContactList contacts, std::int64_t steps,
                         std::int64_t entry_state_changes) {
-  plan_ = PairPlan{};  // the restored list is complete; nothing to sync from
-  results_ = PairResults{};
-  refresh_neighbors(particles, contacts, true);
+  contacts_.adopt(std::move(contacts));  // complete: nothing to hand back from
+  refresh_neighbors(particles, true);
   steps_ = steps;
   state_changes_ = entry_state_changes;
 }
 
-void Integrator::step(ParticleStore& particles, ContactList& contacts, ContactRecord* record) {
+void Integrator::step(ParticleStore& particles, ContactRecord* record) {
   kick(particles, 0.5 * dt_);
   drift(particles, dt_);
-  refresh_neighbors(particles, contacts, false);
-  state_changes_ += forces(particles, contacts, record).state_changes;
+  refresh_neighbors(particles, false);
+  state_changes_ += compute_forces(law_, damping_, dt_, particles, contacts_, record).state_changes;
   kick(particles, 0.5 * dt_);
   ++steps_;
 }

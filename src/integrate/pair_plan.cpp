@@ -125,17 +125,8 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   const auto items = static_cast<std::uint32_t>(plan.items());
   plan.owned_entries.assign(items, 0);
   for (std::size_t k = 0; k < entries; ++k) ++plan.owned_entries[plan.item_of_entry[k]];
+  plan.entry_offset = list.offset;
   return plan;
-}
-
-void sync_mirrors(const PairPlan& plan, ContactList& list) {
-  const std::size_t h = static_cast<std::size_t>(list.history_size());
-  for (std::size_t k = 0; k < plan.history_source.size(); ++k) {
-    const std::size_t m = plan.history_source[k];
-    if (m == k) continue;
-    list.touching[k] = list.touching[m];
-    std::copy_n(list.history.begin() + m * h, h, list.history.begin() + k * h);
-  }
 }
 
 }  // namespace granwave

@@ -1,5 +1,7 @@
 // The restart state of a Simulation: to and from the run file's /checkpoint. Gathered on
 // rank 0 in id order on the way out, spread over the slabs on the way in.
+#include <utility>
+
 #include "granwave/simulation/gathered_table.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/simulation/simulation.hpp"
@@ -21,9 +23,8 @@ std::vector<std::vector<double>*> checkpoint_arrays(CheckpointRecord& c) {
 
 CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
                                                std::int64_t snapshots_written) {
-  integrator_.sync_history(contacts_);
   const ParticleStore& p = packing_.particles;
-  const ContactList& list = contacts_;
+  const ContactList& list = integrator_.contacts();
   const int h = list.history_size();
   Table particles{3, kColumns, {}, {}}, entries{3, 3 + h, {}, {}};
   const auto columns = p.double_columns();
@@ -76,14 +77,14 @@ CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
 void Simulation::restore(const CheckpointRecord& c) {
   packing_.particles = particles_from_state(c);
   // The saved entries carry the history; the neighbour build matches them by ids.
-  contacts_ = contacts_from_state(c);
-  communicator_.distribute(packing_.particles, &contacts_, packing_.box, packing_.layer_z,
+  ContactList saved = contacts_from_state(c);
+  communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z,
                            halo_width());
   // Every owned side counted its entries' changes; the total is what matters.
   const std::int64_t changes = communicator_.rank() == 0 ? c.entry_state_changes : 0;
   // The layer positions were measured on the reference state, which the checkpoint keeps.
   layer_z_ = reference_layer_z();
-  integrator_.resume(packing_.particles, contacts_, c.step, changes);
+  integrator_.resume(packing_.particles, std::move(saved), c.step, changes);
 }
 
 }  // namespace granwave

@@ -10,15 +10,15 @@
 namespace granwave {
 
 PackingRecord Simulation::packing_record() {
-  integrator_.sync_history(contacts_);  // the entries' contact state
   const ParticleStore& p = packing_.particles;
+  const ContactList& contacts = integrator_.contacts();
   Table local{3, 4, {}, {}};
   std::int64_t counts[3] = {0, 0, 0};  // touching entries, mobile particles, their entries
   for (std::size_t i = 0; i < p.n_local(); ++i) {
     local.add_row({p.id[i], p.layer[i], p.fixed[i]},
                   {p.radius[i], p.r0[0][i], p.r0[1][i], p.r0[2][i]});
     std::int64_t c = 0;
-    for (std::size_t k = contacts_.begin(i); k < contacts_.end(i); ++k) c += contacts_.touching[k];
+    for (std::size_t k = contacts.begin(i); k < contacts.end(i); ++k) c += contacts.touching[k];
     counts[0] += c;
     if (!p.fixed[i]) {
       counts[1] += 1;
@@ -54,7 +54,7 @@ PackingRecord Simulation::packing_record() {
 
 ContactNetworkRecord Simulation::contact_network() {
   const ParticleStore& p = packing_.particles;
-  integrator_.sync_history(contacts_);
+  const ContactList& contacts = integrator_.contacts();
   Table local{2, 9, {}, {}};
   const double kt = input_.contact.kt;
   std::visit(
@@ -62,16 +62,16 @@ ContactNetworkRecord Simulation::contact_network() {
         using Law = std::decay_t<decltype(law)>;
         std::vector<double> history(Law::history_size);
         for (std::size_t i = 0; i < p.n_local(); ++i)
-          for (std::size_t k = contacts_.begin(i); k < contacts_.end(i); ++k) {
+          for (std::size_t k = contacts.begin(i); k < contacts.end(i); ++k) {
             // Once per contact, from its lower-id side (pairs are stored i < j by id).
-            if (!contacts_.touching[k] || contacts_.partner_id[k] < p.id[i]) continue;
-            const std::size_t j = contacts_.partner[k];
+            if (!contacts.touching[k] || contacts.partner_id[k] < p.id[i]) continue;
+            const std::size_t j = contacts.partner[k];
             PairInput in{};
-            for (int d = 0; d < 3; ++d) in.d[d] = (p.r[d][i] - p.r[d][j]) + contacts_.shift[d][k];
+            for (int d = 0; d < 3; ++d) in.d[d] = (p.r[d][i] - p.r[d][j]) + contacts.shift[d][k];
             in.radius_self = p.radius[i];
             in.radius_other = p.radius[j];
             // Evaluate on a copy of the history: recording must not change the run.
-            const double* h = contacts_.history.data() + k * Law::history_size;
+            const double* h = contacts.history.data() + k * Law::history_size;
             std::copy(h, h + Law::history_size, history.begin());
             const PairOutput c = evaluate_pair(law, in, history.data(), 0.0);
             local.add_row({p.id[i], p.id[j]}, {c.normal[0], c.normal[1], c.normal[2], in.d[0],

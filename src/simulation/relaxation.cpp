@@ -52,7 +52,7 @@ void Simulation::relax_damped(RelaxRecord& outcome) {
   const BackgroundDamping wave_damping = integrator_.damping();
   integrator_.set_damping(
       {input_.relax.gamma_b, input_.relax.gamma_br.value_or(wave_damping.gamma_br)});
-  integrator_.initialize(p, contacts_, &record_);
+  integrator_.initialize(p, &record_);
   const long max_steps = std::lround(input_.relax.max_time / integrator_.dt());
   for (long s = 1; s <= max_steps; ++s) {
     const bool check = s % kCheckEvery == 0 || s == max_steps;
@@ -71,7 +71,7 @@ void Simulation::relax_fire(RelaxRecord& outcome) {
   ParticleStore& p = packing_.particles;
   const double dt = integrator_.dt();
   FireMinimizer fire(dt);
-  integrator_.initialize(p, contacts_, &record_);
+  integrator_.initialize(p, &record_);
   double elapsed = 0.0;
   for (long s = 1;; ++s) {
     const bool last = elapsed + integrator_.dt() >= input_.relax.max_time;

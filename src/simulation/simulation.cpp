@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <utility>
 
 #include "granwave/domain/debug_jitter.hpp"
 #include "granwave/simulation/debug_failure.hpp"
@@ -64,9 +65,9 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
 void Simulation::load_packing_file(const std::string& path) {
   // Every rank read the same whole file (build_packing); the contact history comes along.
   const PackingFileRecord file = read_packing_file(path);
-  contacts_ = contacts_from_state(file.state);
-  communicator_.distribute(packing_.particles, &contacts_, packing_.box, packing_.layer_z,
-                           halo_width_);
+  ContactList saved = contacts_from_state(file.state);
+  communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z, halo_width_);
+  integrator_.adopt_contacts(std::move(saved));
   relax_ = file.relax;
   from_rest_ = true;
 }
@@ -89,7 +90,7 @@ const Sample& Simulation::sample_on_root() {
 
 void Simulation::step(bool record) {
   debug_jitter();
-  integrator_.step(packing_.particles, contacts_, record ? &record_ : nullptr);
+  integrator_.step(packing_.particles, record ? &record_ : nullptr);
 }
 
 const RelaxRecord& Simulation::prepare() {
@@ -148,7 +149,7 @@ void Simulation::excite() {
                        "source type '" + s.type + "' is not available in this version");
   }
   integrator_.restart_clock();
-  integrator_.initialize(p, contacts_, &record_);
+  integrator_.initialize(p, &record_);
 }
 
 void Simulation::run(const std::string& out_path, const ProgressFn& progress, bool resume) {

@@ -41,42 +41,43 @@ double spring_x(const ContactList& contacts) { return contacts.history[0]; }
 // The pair, and an integrator that has evaluated its t = 0 forces.
 class InitialSprings : public ::testing::Test {
  protected:
-  InitialSprings() { integrator.initialize(p, contacts, nullptr); }
+  InitialSprings() { integrator.initialize(p, nullptr); }
   Integrator new_integrator() { return {sticking_law(), {}, kDt, big_box(), 1e-4, comm}; }
 
   ParticleStore p = sliding_pair();
   SerialCommunicator comm;
-  ContactList contacts;
   Integrator integrator = new_integrator();
+  // Asked for anew after every step: the integrator hands the history back then.
+  const ContactList& contacts() const { return integrator.contacts(); }
 };
 
 TEST_F(InitialSprings, TimeZeroLeavesNewSpringsAtZero) {
-  ASSERT_EQ(contacts.count_touching(), 2u);
-  for (double h : contacts.history) EXPECT_EQ(h, 0.0);
+  ASSERT_EQ(contacts().count_touching(), 2u);
+  for (double h : contacts().history) EXPECT_EQ(h, 0.0);
   EXPECT_EQ(p.f[0][0], 0.0);  // no tangential force before anything moved
   EXPECT_EQ(p.f[0][1], 0.0);
 }
 
 TEST_F(InitialSprings, FirstStepAdvancesTheSpringOnce) {
-  integrator.step(p, contacts, nullptr);
-  integrator.sync_history(contacts);
+  integrator.step(p, nullptr);
   // Nothing pushed the pair along x before the step, so |v_t| = kSpeed throughout it.
-  EXPECT_NEAR(std::abs(spring_x(contacts)), kSpeed * kDt, 1e-6 * kSpeed * kDt);
+  EXPECT_NEAR(std::abs(spring_x(contacts())), kSpeed * kDt, 1e-6 * kSpeed * kDt);
   // The upper sphere is held back by k_t v dt, not by twice that.
   EXPECT_NEAR(p.f[0][1], -kKt * kSpeed * kDt, 1e-6 * kKt * kSpeed * kDt);
 }
 
 TEST_F(InitialSprings, StoredSpringsAreKeptAtTimeZero) {
-  for (int s = 0; s < 5; ++s) integrator.step(p, contacts, nullptr);
-  integrator.sync_history(contacts);
-  const std::vector<double> stored = contacts.history;
-  ASSERT_NE(spring_x(contacts), 0.0);
+  for (int s = 0; s < 5; ++s) integrator.step(p, nullptr);
+  const std::vector<double> stored = integrator.contacts().history;
+  ASSERT_NE(spring_x(integrator.contacts()), 0.0);
   // As a run from a packing file starts: a new integrator on the saved state.
   Integrator second = new_integrator();
-  second.initialize(p, contacts, nullptr);
-  EXPECT_EQ(contacts.history, stored);
+  second.adopt_contacts(integrator.contacts());
+  second.initialize(p, nullptr);
+  EXPECT_EQ(second.contacts().history, stored);
   // The force at t = 0 is the stored spring's, -k_t xi on lo.
-  EXPECT_NEAR(p.f[0][0], -kKt * spring_x(contacts), 1e-6 * kKt * std::abs(spring_x(contacts)));
+  const double spring = spring_x(second.contacts());
+  EXPECT_NEAR(p.f[0][0], -kKt * spring, 1e-6 * kKt * std::abs(spring));
 }
 
 }  // namespace

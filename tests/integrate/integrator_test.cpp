@@ -26,9 +26,8 @@ TEST(Integrator, TimeReversible) {
   const ParticleStore start = p;
   SerialCommunicator comm;
   Integrator integrator(LinearFrictionless{{1e5, 0.0}, {}}, {}, 2e-7, bar.box, 1e-4, comm);
-  ContactList contacts;
-  integrator.initialize(p, contacts, nullptr);
-  for (int s = 0; s < 500; ++s) integrator.step(p, contacts, nullptr);
+  integrator.initialize(p, nullptr);
+  for (int s = 0; s < 500; ++s) integrator.step(p, nullptr);
   // Moved measurably ...
   double moved = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -37,7 +36,7 @@ TEST(Integrator, TimeReversible) {
   // ... and back: reverse the velocities and integrate as long again.
   for (int d = 0; d < 3; ++d)
     for (std::size_t i = 0; i < p.size(); ++i) p.v[d][i] = -p.v[d][i];
-  for (int s = 0; s < 500; ++s) integrator.step(p, contacts, nullptr);
+  for (int s = 0; s < 500; ++s) integrator.step(p, nullptr);
   for (std::size_t i = 0; i < p.size(); ++i)
     for (int d = 0; d < 3; ++d) {
       EXPECT_NEAR(p.r[d][i], start.r[d][i], 1e-15) << "particle " << i;
@@ -53,9 +52,8 @@ TEST(Integrator, FixedParticlesStayPut) {
   SerialCommunicator comm;
   Integrator integrator(LinearFrictional{{1e5, 0.0}, {2e4, 0.0, 0.5, 0.5}}, {}, 2e-7, bar.box, 1e-4,
                         comm);
-  ContactList contacts;
-  integrator.initialize(p, contacts, nullptr);
-  for (int s = 0; s < 200; ++s) integrator.step(p, contacts, nullptr);
+  integrator.initialize(p, nullptr);
+  for (int s = 0; s < 200; ++s) integrator.step(p, nullptr);
   bool some_moved = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.fixed[i]) {
@@ -74,13 +72,12 @@ TEST(Integrator, StaticFccBarStaysInEquilibrium) {
   Packing bar = small_bar(true);
   SerialCommunicator comm;
   Integrator integrator(LinearFrictionless{{1e5, 0.0}, {}}, {}, 2e-7, bar.box, 1e-4, comm);
-  ContactList contacts;
-  integrator.initialize(bar.particles, contacts, nullptr);
+  integrator.initialize(bar.particles, nullptr);
   for (std::size_t i = 0; i < bar.particles.size(); ++i)
     for (int d = 0; d < 3;
          ++d)  // Rounding of absolute positions (ulp(z) k_n ~ 4e-13 N) against 0.1 N per contact.
       EXPECT_NEAR(bar.particles.f[d][i], 0.0, 1e-11 * 0.1);
-  EXPECT_EQ(contacts.count_touching(), 12 * bar.particles.size());
+  EXPECT_EQ(integrator.contacts().count_touching(), 12 * bar.particles.size());
 }
 
 TEST(Integrator, BackgroundDampingRemovesEnergy) {
@@ -90,8 +87,7 @@ TEST(Integrator, BackgroundDampingRemovesEnergy) {
   SerialCommunicator comm;
   Integrator integrator(LinearFrictional{{1e5, 0.0}, {2e4, 0.0, 0.5, 0.5}}, {0.05, 0.05}, 2e-7,
                         bar.box, 1e-4, comm);
-  ContactList contacts;
-  integrator.initialize(p, contacts, nullptr);
+  integrator.initialize(p, nullptr);
   auto kinetic = [&] {
     double e = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -100,7 +96,7 @@ TEST(Integrator, BackgroundDampingRemovesEnergy) {
     return e;
   };
   const double e0 = kinetic();
-  for (int s = 0; s < 3000; ++s) integrator.step(p, contacts, nullptr);
+  for (int s = 0; s < 3000; ++s) integrator.step(p, nullptr);
   EXPECT_LT(kinetic(), 0.2 * e0);
 }
 

@@ -33,9 +33,8 @@ ContactRecord moments(LeverArm arm) {
   const LinearFrictional law{{kKn, 0.0}, {kKt, 0.0, 10.0, 10.0}, lever_overlap_share(arm)};
   const Box box{{-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}, {false, false, false}};
   Integrator integrator(law, {}, 2e-7, box, 1e-4, comm);
-  ContactList contacts;
   ContactRecord record;
-  integrator.initialize(p, contacts, &record);
+  integrator.initialize(p, &record);
   return record;
 }
 

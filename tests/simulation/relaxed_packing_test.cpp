@@ -72,7 +72,7 @@ void expect_static(std::vector<std::string> overrides, double ratio, double max_
     return r;
   }();
   sim.integrator().set_damping({0.0, 0.0});
-  sim.integrator().initialize(p, const_cast<ContactList&>(sim.contacts()), nullptr);
+  sim.integrator().initialize(p, nullptr);
   const long steps = 20000;  // 4 ms, about 200 contact durations
   for (long s = 1; s <= steps; ++s) sim.step(s == steps);
   double drift = 0.0;

@@ -1,10 +1,10 @@
 #pragma once
 // One contact seen from one of its particles ("self"); n points from the other particle
-// to self. Each owner of a pair evaluates it from its own side. The two views are exact
-// negatives of each other (negation and the two-term sums involved are exact in IEEE
-// arithmetic), so the forces are equal and opposite to the bit and both copies of the
-// history stay consistent; and since every input is an exact copy, the result does not
-// depend on where the partner lives.
+// to self. The force pass evaluates every pair once per rank, in canonical orientation
+// (self is the lower global id, integrate/pair_plan.hpp), and gives the other particle the
+// exact negative of the force; a pair whose partner is a ghost is evaluated on both ranks
+// from bitwise equal inputs (every input is an exact copy), so the result and the one
+// history the pair has do not depend on where the partner lives.
 #include <cmath>
 
 #include "granwave/contact/parts.hpp"

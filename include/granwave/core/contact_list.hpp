@@ -1,9 +1,11 @@
 #pragma once
 // Full contact (Verlet) list in CSR form: every owned particle lists all its partners,
 // sorted by partner global id. Each pair therefore appears on both sides, and each side
-// keeps a copy of the pair's history, seen from the pair's lower-id particle (the force
-// pass keeps the copies equal, integrate/pair_plan.hpp). The forces on a particle are a
-// sum in a fixed order that does not depend on the decomposition.
+// keeps a copy of the pair's history, seen from the pair's lower-id particle. While a
+// pair plan lasts, the current history is in the force pass's columns, and the list is
+// reached only through integrate/contact_state.hpp, which hands it back to both copies.
+// The forces on a particle are a sum in a fixed order that does not depend on the
+// decomposition.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -42,7 +42,7 @@ struct PairResults {
   Column<std::uint64_t> touching;
   // The items' contact history while the plan lasts, one column per history value
   // (value k of item w at k * items + w), so that consecutive items are consecutive in
-  // memory. The list entries are brought up to date by store_history().
+  // memory. Owned by ContactState, which hands it back to the list entries.
   Column<double> history;
   // Recording passes: half of each contact's energy, the normal and each side's lever
   // arm -a', from which the gather forms the moments -a' n_a f_b.
@@ -51,24 +51,22 @@ struct PairResults {
   Column<double> lever_lo, lever_hi;
 };
 
-// Sizes `results` for `plan` and takes the items' contact state and history from the
-// list entries.
-void start_results(const PairPlan& plan, const ContactList& contacts, PairResults& results);
-
-// Writes the items' history and contact state back into their list entries and their
-// mirrors, so that every entry holds its pair's current history (before migration, rebuilds,
-// checkpoints and anything else that reads the list's history).
-void store_history(const PairPlan& plan, const PairResults& results, ContactList& contacts);
-
 struct ForcePassStats {
   std::int64_t state_changes = 0;  // owned entries whose contact opened or closed
 };
 
-ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
-                              ParticleStore& particles, ContactList& contacts, const PairPlan& plan,
-                              PairResults& results, ContactRecord* record = nullptr);
+class ContactState;
 
-// Convenience for tests and one-off evaluations: plans the pairs itself.
+// F -= gamma_b v and T -= gamma_br a^2 w on the owned particles: the last stage of a pass.
+void apply_background_damping(const BackgroundDamping& damping, ParticleStore& particles);
+
+// The pass over the plan of `contacts`, whose item columns then hold the new history.
+ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
+                              ParticleStore& particles, ContactState& contacts,
+                              ContactRecord* record = nullptr);
+
+// Convenience for tests and one-off evaluations: plans the pairs itself, and leaves the
+// new history in the list.
 ForcePassStats compute_forces(const AnyContactLaw& law, const BackgroundDamping& damping, double dt,
                               ParticleStore& particles, ContactList& contacts,
                               ContactRecord* record = nullptr);

@@ -3,12 +3,14 @@
 // tangential springs, background damping) see the half-step velocities v(t + dt/2), as in
 // LAMMPS's fix nve/sphere; documented in docs/theory.md.
 #include <cstdint>
+#include <utility>
 
 #include "granwave/contact/laws.hpp"
 #include "granwave/core/contact_list.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/domain/box.hpp"
 #include "granwave/domain/communicator.hpp"
+#include "granwave/integrate/contact_state.hpp"
 #include "granwave/integrate/force_pass.hpp"
 #include "granwave/neighbor/neighbor_list.hpp"
 
@@ -40,35 +42,34 @@ class Integrator {
   void set_dt(double dt) { dt_ = dt; }
   const BackgroundDamping& damping() const { return damping_; }
 
+  // The contact list with every entry's current history (the integrator owns it; see
+  // integrate/contact_state.hpp). Ask again after a step: the history is handed back then.
+  const ContactList& contacts() const { return contacts_.list(); }
+  // Replaces the contact list (a packing file's saved contacts, in this rank's slab); the
+  // next initialize() continues from its history.
+  void adopt_contacts(ContactList contacts) { contacts_.adopt(std::move(contacts)); }
+
   // Builds halo and neighbour list and computes the forces at the current state, without
   // advancing any tangential spring (the t = 0 rule of physics.md 2).
-  void initialize(ParticleStore& particles, ContactList& contacts, ContactRecord* record);
-  // Continues from a restored state (positions, velocities, forces and contact history
+  void initialize(ParticleStore& particles, ContactRecord* record);
+  // Continues from a restored state (positions, velocities, forces and the contact list
   // of a checkpoint): rebuilds halo and neighbour list but, unlike initialize(), does not
   // recompute the forces, which would advance the tangential springs a second time.
-  void resume(ParticleStore& particles, ContactList& contacts, std::int64_t steps,
+  void resume(ParticleStore& particles, ContactList contacts, std::int64_t steps,
               std::int64_t entry_state_changes);
   // One step; `record` (may be null) receives the per-particle contact quantities of the
   // force pass at the end of the step.
-  void step(ParticleStore& particles, ContactList& contacts, ContactRecord* record);
+  void step(ParticleStore& particles, ContactRecord* record);
 
  private:
-  void refresh_neighbors(ParticleStore& particles, ContactList& contacts, bool force_rebuild);
-  ForcePassStats forces(ParticleStore& particles, ContactList& contacts, ContactRecord* record);
+  void refresh_neighbors(ParticleStore& particles, bool force_rebuild);
 
- public:
-  // Brings every contact-list entry's history up to date (before checkpoints and
-  // anything else that reads the list's history).
-  void sync_history(ContactList& contacts) const { store_history(plan_, results_, contacts); }
-
- private:
   AnyContactLaw law_;
   BackgroundDamping damping_;
   double dt_;
   Box box_;
   NeighborList neighbors_;
-  PairPlan plan_;
-  PairResults results_;
+  ContactState contacts_;
   Communicator& communicator_;
   std::int64_t steps_ = 0;
   std::int64_t state_changes_ = 0;

@@ -6,8 +6,9 @@
 // from bitwise equal inputs. Every entry of the list points at its item, so a particle
 // sums its contacts in partner-id order from the items, whatever the decomposition.
 //
-// Contact history lives in the list entry of the item (seen from lo); the other entry of
-// an owned-owned pair is a mirror whose history is refreshed by sync_mirrors().
+// While the plan lasts, each pair's history lives in the force pass's item columns; at a
+// hand-back (integrate/contact_state.hpp) it goes to the list entry of the item (seen from
+// lo), and from there to the other entry of an owned-owned pair, its mirror.
 //
 // Item order: the first `planes * plane_stride` items are lo planes. Item s * plane_stride + i
 // is owned particle i's s-th pair with a higher-id partner, so along a plane lo is the
@@ -44,6 +45,9 @@ struct PairPlan {
   StaggeredColumn<std::uint32_t> item_of_entry;
   // Per list entry that is a mirror: the entry it copies history from (else itself).
   std::vector<std::uint32_t> history_source;
+  // Per owned particle, the range of its list entries (a copy of the list's offsets, so
+  // that the force pass needs the plan alone).
+  std::vector<std::uint32_t> entry_offset;
   // Per owned particle: its first entry whose partner has a higher id. The entries before
   // it have the particle as hi, and subtract the item's force (lo's) instead of adding it.
   std::vector<std::uint32_t> first_lo_entry;
@@ -55,9 +59,5 @@ struct PairPlan {
 };
 
 PairPlan plan_pairs(const ParticleStore& particles, const ContactList& contacts);
-
-// Copies each item's history and contact state into the mirror entries, so that every
-// entry holds the pair's current history (before migration, rebuilds and checkpoints).
-void sync_mirrors(const PairPlan& plan, ContactList& contacts);
 
 }  // namespace granwave

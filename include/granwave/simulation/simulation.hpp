@@ -24,7 +24,7 @@ class Simulation {
   const Input& input() const { return input_; }
   const Packing& packing() const { return packing_; }
   ParticleStore& particles() { return packing_.particles; }
-  const ContactList& contacts() const { return contacts_; }
+  const ContactList& contacts() const { return integrator_.contacts(); }
   const TimeStepChoice& time_step() const { return time_step_; }
   // Owned particles over all ranks (collective).
   std::int64_t particle_count();
@@ -90,7 +90,6 @@ class Simulation {
   Input input_;
   Communicator& communicator_;
   Packing packing_;
-  ContactList contacts_;
   ContactRecord record_;
   TimeStepChoice time_step_;
   Integrator integrator_;
