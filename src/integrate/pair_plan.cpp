@@ -33,6 +33,27 @@ std::size_t plane_stride(std::size_t width) {
 // touches and every value the kernel computes for it stays finite.
 double padding_gap(double radius) { return 1.0 + 4.0 * radius; }
 
+// item_of_entry of an entry not yet linked to its pair's item (an owned-owned pair's
+// entry on the hi side).
+constexpr std::uint32_t kMirror = 0xffffffffu;
+
+// Mirrors: the partner (owned, lower id) lists this owner; partner lists are sorted.
+void link_mirrors(const ParticleStore& p, const ContactList& list, PairPlan& plan) {
+  for (std::size_t i = 0; i < list.n_owners(); ++i)
+    for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
+      if (plan.item_of_entry[k] != kMirror) continue;
+      const std::uint32_t j = list.partner[k];
+      const auto first = list.partner_id.begin() + list.begin(j);
+      const auto last = list.partner_id.begin() + list.end(j);
+      const auto it = std::lower_bound(first, last, p.id[i]);
+      if (it == last || *it != p.id[i])
+        throw std::logic_error("pair plan: contact list is not symmetric");
+      const std::size_t m = static_cast<std::size_t>(it - list.partner_id.begin());
+      plan.item_of_entry[k] = plan.item_of_entry[m];
+      plan.history_source[k] = static_cast<std::uint32_t>(m);
+    }
+}
+
 }  // namespace
 
 PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
@@ -42,7 +63,6 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   std::vector<double> sign(entries, 1.0);  // +1 where the owner is lo
   plan.history_source.resize(entries);
   for (std::size_t k = 0; k < entries; ++k) plan.history_source[k] = static_cast<std::uint32_t>(k);
-  constexpr std::uint32_t kMirror = 0xffffffffu;
 
   // Partners are sorted by id, so the entries with the owner as lo are the last ones.
   std::vector<std::uint32_t> lo_pairs(owners, 0);
@@ -108,22 +128,8 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       plan.radius_hi[w] = p.radius[plan.hi[w]];
     }
   }
-  // Mirrors: the partner (owned, lower id) lists this owner; partner lists are sorted.
-  for (std::size_t i = 0; i < list.n_owners(); ++i)
-    for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
-      if (plan.item_of_entry[k] != kMirror) continue;
-      const std::uint32_t j = list.partner[k];
-      const auto first = list.partner_id.begin() + list.begin(j);
-      const auto last = list.partner_id.begin() + list.end(j);
-      const auto it = std::lower_bound(first, last, p.id[i]);
-      if (it == last || *it != p.id[i])
-        throw std::logic_error("pair plan: contact list is not symmetric");
-      const std::size_t m = static_cast<std::size_t>(it - list.partner_id.begin());
-      plan.item_of_entry[k] = plan.item_of_entry[m];
-      plan.history_source[k] = static_cast<std::uint32_t>(m);
-    }
-  const auto items = static_cast<std::uint32_t>(plan.items());
-  plan.owned_entries.assign(items, 0);
+  link_mirrors(p, list, plan);
+  plan.owned_entries.assign(plan.items(), 0);
   for (std::size_t k = 0; k < entries; ++k) ++plan.owned_entries[plan.item_of_entry[k]];
   plan.entry_offset = list.offset;
   return plan;
