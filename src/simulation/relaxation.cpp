@@ -49,7 +49,7 @@ void Simulation::relax_damped(RelaxRecord& outcome) {
   const BackgroundDamping wave_damping = integrator_.damping();
   integrator_.set_damping(
       {input_.relax.gamma_b, input_.relax.gamma_br.value_or(wave_damping.gamma_br)});
-  integrator_.initialize(p, contacts_, &record_);
+  integrator_.initialize(p, &record_);
   const long max_steps = std::lround(input_.relax.max_time / integrator_.dt());
   outcome.steps = advance(1, max_steps,
                           {[&](long s) { return s % kCheckEvery == 0 || s == max_steps; },
@@ -65,7 +65,7 @@ void Simulation::relax_fire(RelaxRecord& outcome) {
   ParticleStore& p = packing_.particles;
   const double dt = integrator_.dt();
   FireMinimizer fire(dt);
-  integrator_.initialize(p, contacts_, &record_);
+  integrator_.initialize(p, &record_);
   double elapsed = 0.0;
   bool last = false, judge = false;
   outcome.steps = advance(1, -1,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <utility>
 
 #include "granwave/domain/layer_reducer.hpp"
 #include "granwave/simulation/packing_state.hpp"
@@ -55,9 +56,9 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
 void Simulation::load_packing_file(const std::string& path) {
   // Every rank read the same whole file (build_packing); the contact history comes along.
   const PackingFileRecord file = read_packing_file(path);
-  contacts_ = contacts_from_state(file.state);
-  communicator_.distribute(packing_.particles, &contacts_, packing_.box, packing_.layer_z,
-                           halo_width_);
+  ContactList saved = contacts_from_state(file.state);
+  communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z, halo_width_);
+  integrator_.adopt_contacts(std::move(saved));
   relax_ = file.relax;
   from_rest_ = true;
 }
@@ -134,7 +135,7 @@ void Simulation::excite() {
                        "source type '" + s.type + "' is not available in this version");
   }
   integrator_.restart_clock();
-  integrator_.initialize(p, contacts_, &record_);
+  integrator_.initialize(p, &record_);
 }
 
 CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {

@@ -8,7 +8,7 @@ namespace granwave {
 
 void Simulation::step(bool record) {
   debug_jitter();
-  integrator_.step(packing_.particles, contacts_, record ? &record_ : nullptr);
+  integrator_.step(packing_.particles, record ? &record_ : nullptr);
 }
 
 long Simulation::advance(long first, long last, const StepHooks& hooks) {
