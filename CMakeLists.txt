@@ -17,7 +17,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # the branch-free contact kernel may compute both sides of a select; values are unchanged.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -fno-trapping-math
                     -fopenmp-simd)
-# The force pass vectorises to the widest vectors the build machine has (AVX-512 here).
+# The force pass vectorises to the widest vectors the build machine has (AVX2 or AVX-512).
 # Vector lanes round exactly like scalar code (no contraction, no reassociation), so the
 # results are the same bits either way; turn this off to build for other machines.
 option(GRANWAVE_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)

@@ -13,9 +13,10 @@
 
 namespace granwave::detail {
 
-// Contacts per vector. Measured on this AMD EPYC (docs/performance.md): loops bound by
-// their gathers (the frictionless laws' one loop, and the geometry stage of the
-// tangential laws) are fastest with 4, the tangential stage with 8 (AVX-512).
+// Contacts per vector. Measured on an AVX-512 AMD EPYC (docs/performance.md): loops bound
+// by their gathers (the frictionless laws' one loop, and the geometry stage of the
+// tangential laws) are fastest with 4, the tangential stage with 8. Not yet re-measured
+// on AVX2-only machines (issue 20).
 template <class Law>
 inline constexpr int kLanes = Law::TangentialType::is_active ? 8 : 4;
 inline constexpr int kGeometryLanes = 4;
