@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "granwave/config/input.hpp"
+
 namespace granwave {
 
 namespace {
@@ -97,21 +99,6 @@ class HelpFormatter : public CLI::Formatter {
  private:
   bool petsc_options_;
 };
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 // A value-taking option given last or followed by another option: CLI11 would say
 // "1 required TEXT missing"; say it in the subcommand's words.

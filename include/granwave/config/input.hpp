@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "granwave/contact/law_keys.hpp"
@@ -183,6 +184,9 @@ Input load_input(const std::string& path, const std::vector<std::string>& overri
 
 // TOML string literal of `s`, to pass a path as an override value.
 std::string toml_string(const std::string& s);
+
+// Levenshtein distance, for the "did you mean" of unknown keys and options.
+std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // The [analysis] settings stored in a run file's input (its TOML text, `stored_toml`)
 // with `analysis.key=value` overrides applied and checked, for `granwave analyze`. Only
