@@ -33,7 +33,7 @@ option(GRANWAVE_BUILD_TESTS "Build the test suite" ON)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 set(HDF5_PREFER_PARALLEL TRUE)
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
 if(NOT HDF5_IS_PARALLEL)
   message(WARNING "HDF5 is not the parallel build; install libhdf5-openmpi-dev")
 endif()
@@ -64,6 +64,7 @@ set(GRANWAVE_INCLUDE ${PROJECT_SOURCE_DIR}/include ${GRANWAVE_GENERATED_INCLUDE}
 
 add_subdirectory(src)
 add_subdirectory(drivers)
+add_subdirectory(python)
 
 if(GRANWAVE_BUILD_TESTS)
   enable_testing()

@@ -27,7 +27,7 @@ granwave_layer(sources DEPS granwave_core)
 granwave_layer(probes DEPS granwave_integrate)
 granwave_layer(packing DEPS granwave_domain)
 granwave_layer(config DEPS granwave_contact PkgConfig::TOMLPP)
-granwave_layer(io DEPS granwave_core HDF5::HDF5 MPI::MPI_C)
+granwave_layer(io DEPS granwave_core HDF5::HDF5 hdf5::hdf5_hl MPI::MPI_C)
 # Parallel I/O: the run file opened from every rank (MPI-IO driver of parallel HDF5).
 granwave_layer(parallel_io DEPS granwave_parallel granwave_io)
 granwave_layer(analysis DEPS granwave_core PkgConfig::FFTW LAPACK::LAPACK)

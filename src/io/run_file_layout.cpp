@@ -4,7 +4,8 @@
 namespace granwave::io_detail {
 
 bool is_valid_field_name(std::string_view name) {
-  if (name.empty() || name == "." || name == "time" || name == "layer_z" || name == "global") {
+  if (name.empty() || name == "." || name == "time" || name == "layer_z" || name == "layer" ||
+      name == "global") {
     return false;
   }
   return name.find_first_of(",/") == std::string_view::npos;

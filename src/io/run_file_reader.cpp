@@ -30,7 +30,7 @@ std::vector<std::string> field_names(hid_t group, const char* order_attribute,
   }
   std::vector<std::string> names;
   for (const std::string& name : h5::link_names(group)) {
-    if (name == "time" || name == "layer_z") continue;
+    if (name == "time" || name == "layer_z" || name == "layer") continue;
     if (is_dataset(group, name) && dataset_rank(group, name) == wanted_rank) {
       names.push_back(name);
     }

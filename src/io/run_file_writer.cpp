@@ -12,17 +12,10 @@
 #include "xdmf.hpp"
 
 namespace granwave {
-namespace {
+using io_detail::write_attribute_units;
+using io_detail::write_units;
 
-// Rows per chunk of the time-growing datasets. Every flush rewrites each partly filled chunk
-// whole, so chunks are kept small: 1-D series get 8 KiB, [T, L] fields up to 64 rows but
-// about 64 KiB (measured: 1 MiB chunks of 2000 layers made each append several times
-// slower). 64 KiB also stays well inside HDF5's default 1 MiB per-dataset chunk cache.
-constexpr hsize_t kSeriesChunkRows = 1024;
-hsize_t field_chunk_rows(std::size_t layers) {
-  const hsize_t target = (64 * 1024 / sizeof(double)) / std::max<std::size_t>(layers, 1);
-  return std::clamp<hsize_t>(target, 1, 64);
-}
+namespace {
 
 void check_field_names(const std::string& path, const std::vector<std::string>& names) {
   for (auto it = names.begin(); it != names.end(); ++it) {
@@ -30,10 +23,6 @@ void check_field_names(const std::string& path, const std::vector<std::string>& 
       throw std::invalid_argument(path + ": invalid or repeated signal field name '" + *it + "'");
     }
   }
-}
-
-void write_units(hid_t object, const char* units) {
-  if (units != nullptr) h5::write_string_attribute(object, "units", units);
 }
 
 }  // namespace
@@ -56,36 +45,6 @@ void RunFileWriter::Impl::write_connectivity(hid_t snapshot_group, const std::st
   h5::write_dataset<std::int64_t>(snapshot_group, "connectivity", vertices, {n});
   connectivity_path = group_path + "/connectivity";
   connectivity_particles = particles;
-}
-
-void RunFileWriter::Impl::create_signals() {
-  h5::Group signals = h5::open_or_create_group(file.get(), "signals");
-  // The field order is part of the layout (append_sample's values are field-major), and
-  // HDF5 lists links by name, so the order is kept explicitly.
-  h5::write_string_attribute(signals.get(), "layer_fields",
-                             io_detail::join_field_names(layout.layer_fields));
-  h5::write_string_attribute(signals.get(), "global_fields",
-                             io_detail::join_field_names(layout.global_fields));
-
-  time = h5::create_growing_dataset(signals.get(), "time", 0, kSeriesChunkRows);
-  write_units(time.get(), "s");
-  h5::Dataset layer_z =
-      h5::write_dataset<double>(signals.get(), "layer_z", layout.layer_z, {layout.layer_z.size()});
-  write_units(layer_z.get(), "m");
-
-  const std::size_t layers = layout.layer_z.size();
-  for (const std::string& name : layout.layer_fields) {
-    h5::Dataset dataset =
-        h5::create_growing_dataset(signals.get(), name, layers, field_chunk_rows(layers));
-    write_units(dataset.get(), io_detail::field_units(name, false));
-    layer_fields.push_back(std::move(dataset));
-  }
-  h5::Group global = h5::open_or_create_group(signals.get(), "global");
-  for (const std::string& name : layout.global_fields) {
-    h5::Dataset dataset = h5::create_growing_dataset(global.get(), name, 0, kSeriesChunkRows);
-    write_units(dataset.get(), io_detail::field_units(name, true));
-    global_fields.push_back(std::move(dataset));
-  }
 }
 
 RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& header,
@@ -190,6 +149,8 @@ void RunFileWriter::write_packing(const PackingRecord& packing) {
   h5::write_double_array_attribute(g, "box_lo", packing.box_lo);
   h5::write_double_array_attribute(g, "box_hi", packing.box_hi);
   h5::write_double_attribute(g, "layer_spacing", packing.layer_spacing);
+  for (const char* name : {"box_lo", "box_hi", "layer_spacing"})
+    write_attribute_units(g, name, "m");
   impl.flush();
 }
 
@@ -231,6 +192,7 @@ void RunFileWriter::write_snapshot(const SnapshotRecord& snapshot) {
         h5::open_or_create_group(snapshots.get(), io_detail::snapshot_group_name(index));
     const hid_t g = group.get();
     h5::write_double_attribute(g, "time", snapshot.time);
+    write_attribute_units(g, "time", "s");
     impl.write_connectivity(g, "/snapshots/" + io_detail::snapshot_group_name(index), n);
     h5::write_dataset<std::int64_t>(g, "id", snapshot.id, {n});
     write_units(h5::write_dataset<double>(g, "position", snapshot.position, {n, 3}).get(), "m");
@@ -270,6 +232,8 @@ void RunFileWriter::write_perf(const PerfRecord& perf) {
   h5::write_double_attribute(group.get(), "wall_seconds", perf.wall_seconds);
   h5::write_double_attribute(group.get(), "particle_steps_per_second",
                              perf.particle_steps_per_second);
+  write_attribute_units(group.get(), "wall_seconds", "s");
+  write_attribute_units(group.get(), "particle_steps_per_second", "1/s");
   impl.flush();
 }
 
