@@ -148,7 +148,8 @@ def granwave_run(args, input_path, out, log, overrides=(), ranks=None):
     with open(log) as f:
         m = re.search(r"granwave: ([0-9.eE+-]+) particle-steps per second", f.read())
     with h5py.File(out, "r") as f:
-        perf = {k: float(v) for k, v in f["perf"].attrs.items()}
+        # The numbers only: `<name>_units` attributes (docs/file-format.md) are strings.
+        perf = {k: float(v) for k, v in f["perf"].attrs.items() if not k.endswith("_units")}
     perf["printed_particle_steps_per_second"] = float(m.group(1)) if m else None
     perf["others_cores"] = LAST["others_cores"]
     return perf
