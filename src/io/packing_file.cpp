@@ -6,6 +6,7 @@
 
 #include "granwave/io/hdf5_io.hpp"
 #include "relax_attributes.hpp"
+#include "run_file_layout.hpp"
 #include "staged_file.hpp"
 #include "state_arrays.hpp"
 
@@ -31,8 +32,11 @@ void write_contents(hid_t root, const PackingFileRecord& record) {
     const std::array<double, 3> periodic{double(record.periodic[0]), double(record.periodic[1]),
                                          double(record.periodic[2])};
     h5::write_double_array_attribute(g, "periodic", periodic);
-    h5::write_dataset<double>(g, "layer_z", std::span<const double>(record.layer_z),
-                              {record.layer_z.size()});
+    for (const char* name : {"layer_spacing", "box_lo", "box_hi"})
+      io_detail::write_attribute_units(g, name, "m");
+    const h5::Dataset layer_z = h5::write_dataset<double>(
+        g, "layer_z", std::span<const double>(record.layer_z), {record.layer_z.size()});
+    io_detail::write_units(layer_z.get(), "m");
     const h5::Group state = h5::open_or_create_group(g, "state");
     write_state_arrays(state.get(), record.state);
   }

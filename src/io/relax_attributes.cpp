@@ -1,6 +1,7 @@
 #include "relax_attributes.hpp"
 
 #include "granwave/io/hdf5_io.hpp"
+#include "run_file_layout.hpp"
 
 namespace granwave {
 
@@ -15,6 +16,10 @@ void write_relax_attributes(hid_t g, const RelaxRecord& r) {
   h5::write_double_attribute(g, "epot", r.epot);
   h5::write_double_attribute(g, "coordination_number", r.coordination_number);
   h5::write_int64_attribute(g, "n_contacts", r.n_contacts);
+  io_detail::write_attribute_units(g, "time", "s");
+  io_detail::write_attribute_units(g, "wall_seconds", "s");
+  io_detail::write_attribute_units(g, "ekin", "J");
+  io_detail::write_attribute_units(g, "epot", "J");
 }
 
 RelaxRecord read_relax_attributes(hid_t g) {
