@@ -12,7 +12,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   petsc-dev slepc-dev
   libgtest-dev libbenchmark-dev
-  python3 python3-h5py python3-matplotlib python3-numpy
+  python3 python3-h5py python3-matplotlib python3-numpy python3-xarray python3-h5netcdf
   lammps
 )
 

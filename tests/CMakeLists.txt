@@ -40,6 +40,8 @@ granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io nlohmann_json::nlohmann_json
 granwave_test_dir(physics LIBS granwave_workflows granwave_io granwave_analysis)
 
 add_subdirectory(crosscheck)
+# The Python package and granwave-plot.
+add_subdirectory(python)
 
 # MPI tests: one executable, run by ctest at 1, 2, 3 and 4 ranks.
 # Every MPI test has a TIMEOUT of max(60 s, 3x its time on this 2-core machine), so that a

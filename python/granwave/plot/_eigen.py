@@ -1,4 +1,4 @@
-"""Figures from a granwave eigen file (granwave eigen ... --out FILE.h5), used by granwave-plot.
+"""Figures of a granwave eigen file (granwave eigen ... --out FILE.h5) for granwave-plot.
 
   dos.png              density of states (histogram of the mode frequencies, or the DOS
                        estimate); with --compare a second eigen file side by side
