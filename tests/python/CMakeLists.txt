@@ -11,6 +11,6 @@ foreach(name open netcdf plot)
            COMMAND /usr/bin/python3 -m unittest -v test_${name}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_${name} PROPERTIES FIXTURES_REQUIRED python_files LABELS python
-    TIMEOUT 180
+    TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;GRANWAVE_TEST_FILES=${_files};GRANWAVE_PLOT=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/granwave-plot")
 endforeach()

@@ -1,6 +1,9 @@
 """granwave-plot on every kind: figures written (exit 0), or a message and exit 2; never
-a traceback."""
+a traceback. Most cases call granwave.plot.main in this process (an exception fails the
+test); the script itself (build/bin/granwave-plot, finding the package) runs twice."""
+import contextlib
 import glob
+import io
 import os
 import subprocess
 import sys
@@ -8,19 +11,37 @@ import unittest
 
 import h5py
 
+import granwave.plot
 from support import FileTest, path
 
 PLOT = os.environ.get("GRANWAVE_PLOT") or os.path.join(
     os.path.dirname(__file__), "..", "..", "drivers", "granwave-plot")
 
 
+class Script(FileTest):
+    def test_figures_and_refusal(self):
+        out = os.path.join(self.tmp, "figures")
+        result = subprocess.run([sys.executable, PLOT, path("lattice.h5"), "--out", out],
+                                capture_output=True, text=True)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("wrote", result.stdout)
+        self.assertTrue(os.path.exists(os.path.join(out, "lattice_branches.png")))
+        other = os.path.join(self.tmp, "other.h5")
+        with h5py.File(other, "w") as f:
+            f["x"] = [1.0]
+        result = subprocess.run([sys.executable, PLOT, other, "--out", out], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("not a granwave file", result.stderr)
+        self.assertNotIn("Traceback", result.stderr)
+
+
 class PlotEveryKind(FileTest):
     def plot(self, *args):
         out = os.path.join(self.tmp, "figures")
-        result = subprocess.run([sys.executable, PLOT, *args, "--out", out],
-                                capture_output=True, text=True)
-        self.assertNotIn("Traceback", result.stderr)
-        return result, out
+        stderr = io.StringIO()
+        with contextlib.redirect_stderr(stderr), contextlib.redirect_stdout(io.StringIO()):
+            status = granwave.plot.main([*args, "--out", out])
+        return subprocess.CompletedProcess(args, status, "", stderr.getvalue()), out
 
     def expect(self, name, figures, *extra):
         result, out = self.plot(path(name), *extra)
