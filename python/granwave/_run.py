@@ -106,6 +106,8 @@ def analysis_dataset(group, attrs=None):
                                         dataset_attrs(fs["frequency"], "Hz"))
         data["frequency_space_power"] = (("spectrum_frequency", "layer"), fs["power"][:],
                                          dataset_attrs(fs["power"]))
+        coords["layer"] = ("layer", np.arange(fs["power"].shape[1], dtype=np.int32),
+                           {"units": "1", "long_name": "layer index"})
     if "srt" in group:
         s = group["srt"]
         coords["srt_frequency"] = ("srt_frequency", s["frequency"][:],
@@ -126,4 +128,8 @@ def analysis_of_file(f, field=None):
     group = find_analysis_group(f, field)
     if group is None:
         return None
-    return analysis_dataset(group, {"source_file": f.filename})
+    ds = analysis_dataset(group, {"source_file": f.filename})
+    parts = group.name.split("/")  # /analysis/<field>/<tag> in an analysis file
+    if "field" not in ds.attrs and len(parts) >= 4:
+        ds.attrs["field"] = parts[2]
+    return ds
