@@ -2,6 +2,7 @@
 #include "granwave/io/hdf5_io.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5_hl.h>
 
 #include <filesystem>
 #include <fstream>
@@ -52,6 +53,47 @@ TEST_F(Hdf5LayoutTest, SignalsCarryUnitsAndFieldOrder) {
   EXPECT_EQ(maximum[0], H5S_UNLIMITED);
   EXPECT_EQ(h5::read_int64_attribute(file.get(), "complete"), 0);
   EXPECT_EQ(h5::read_int64_attribute(file.get(), "mpi_ranks"), 3);
+}
+
+// /signals/time and /signals/layer are dimension scales attached to every series (so that
+// netCDF readers name the axes), and stay attached when a reopened file grows.
+TEST_F(Hdf5LayoutTest, SignalsHaveDimensionScales) {
+  const std::string path = file("run.h5");
+  const SignalLayout layout = io_test::spec_layout(3);
+  { RunFileWriter writer(path, io_test::test_header(), layout); }
+  {
+    auto writer = RunFileWriter::reopen(path, 0, 0);
+    const std::size_t values = layout.layer_fields.size() * 3;
+    writer->append_sample(0.5, std::vector<double>(values, 1.0),
+                          std::vector<double>(layout.global_fields.size(), 2.0));
+    writer->finish();
+  }
+  const h5::ScopedErrorSilence silence;
+  h5::File file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  ASSERT_TRUE(file);
+  h5::Group signals = h5::open_group(file.get(), "signals");
+  const auto open = [](hid_t parent, const char* name) {
+    return h5::Dataset(H5Dopen2(parent, name, H5P_DEFAULT));
+  };
+  h5::Dataset time = open(signals.get(), "time"), layer = open(signals.get(), "layer");
+  EXPECT_GT(H5DSis_scale(time.get()), 0);
+  EXPECT_GT(H5DSis_scale(layer.get()), 0);
+  EXPECT_EQ(h5::read_dataset<std::int32_t>(signals.get(), "layer"),
+            (std::vector<std::int32_t>{0, 1, 2}));
+  for (const std::string& name : layout.layer_fields) {
+    h5::Dataset field = open(signals.get(), name.c_str());
+    EXPECT_GT(H5DSis_attached(field.get(), time.get(), 0), 0) << name;
+    EXPECT_GT(H5DSis_attached(field.get(), layer.get(), 1), 0) << name;
+    EXPECT_EQ(h5::read_string_attribute(field.get(), "coordinates"), "layer_z");
+    EXPECT_EQ(h5::dataset_dims(field.get()), (std::vector<hsize_t>{1, 3}));
+  }
+  h5::Dataset layer_z = open(signals.get(), "layer_z");
+  EXPECT_GT(H5DSis_attached(layer_z.get(), layer.get(), 0), 0);
+  h5::Group global = h5::open_group(signals.get(), "global");
+  for (const std::string& name : layout.global_fields) {
+    h5::Dataset series = open(global.get(), name.c_str());
+    EXPECT_GT(H5DSis_attached(series.get(), time.get(), 0), 0) << name;
+  }
 }
 
 TEST_F(Hdf5LayoutTest, ReaderDiscoversFieldsWithoutOrderAttribute) {
