@@ -25,6 +25,15 @@ def units_of(variable, default=""):
     return str(variable.attrs.get("units", default))
 
 
+def field_units(name):
+    """Units of a per-layer field from its name (as the run file's `units` attributes)."""
+    for prefix, units in (("u_", "m"), ("v_", "m/s"), ("w_", "rad/s"), ("sigma_", "Pa"),
+                          ("ekin", "J"), ("epot", "J")):
+        if name.startswith(prefix):
+            return units
+    return ""
+
+
 def log_image(values):
     """log10 of non-negative values, with zeros put 8 decades below the maximum."""
     values = np.nan_to_num(np.asarray(values, dtype=float))

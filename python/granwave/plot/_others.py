@@ -2,7 +2,7 @@
 master-equation solutions."""
 import numpy as np
 
-from ._common import edges_extent, label, log_image, parse_layers, plt, save, units_of
+from ._common import edges_extent, field_units, label, log_image, parse_layers, plt, save, units_of
 from ._run import default_layers
 
 
@@ -15,7 +15,7 @@ def plot_ensemble(ds, args, written):
     count = ds.sizes["layer"]
     layers = parse_layers(args.layers or default_layers(count), count)
     time_ms = ds["time"].values * 1e3
-    units = units_of(mean) or {"u": "m", "v": "m/s", "w": "rad/s"}.get(field[:1], "")
+    units = units_of(mean) or field_units(field)
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for layer in layers:
         z = float(ds["layer_z"][layer])
@@ -91,13 +91,13 @@ def plot_modes(ds, args, written):
         fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.5))
         im = ax.imshow(log_image(ds[mean].values[s].T), aspect="auto", origin="lower", cmap="viridis",
                        extent=[time_ms[0], time_ms[-1], bands[0] - 0.5, bands[-1] + 0.5])
-        fig.colorbar(im, ax=ax, label=f"log10 A($\\kappa$, t) [log10({units_of(ds[mean]) or 'field units'})]")
+        fig.colorbar(im, ax=ax, label=f"log10 A($\\kappa$, t) [log10({units_of(ds[mean]) or field_units(field)})]")
         ax.set_xlabel("time [ms]")
         ax.set_ylabel("mode number $\\kappa$")
         ax.set_title(f"set {tag}: mode amplitudes of {field}", fontsize=10)
         im = bx.imshow(log_image(ds[image].values[s].T), aspect="auto", origin="lower", cmap="viridis",
                        extent=[f_khz[0], f_khz[-1], bands[0] - 0.5, bands[-1] + 0.5])
-        fig.colorbar(im, ax=bx, label="log10 frequency-mode image")
+        fig.colorbar(im, ax=bx, label=f"log10 frequency-mode image [log10({field_units(field)} s)]")
         if "lattice_frequency" in ds:
             bx.plot(ds["lattice_frequency"].values / 1e3, bands, "w--", lw=0.8, label="lattice P branch")
             bx.legend(fontsize=8)
