@@ -8,6 +8,7 @@
 #include "granwave/app/cli_parse.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/io/file_error.hpp"
 
 namespace granwave {
 
@@ -109,6 +110,11 @@ int cli_main(int argc, char** argv, Communicator& communicator,
   } catch (const InputError& e) {
     status = kExitBadInput;
     what = "input error";
+    message = e.what();
+  } catch (const FileError& e) {
+    // A file that opens but holds what no writer produces is bad input too.
+    status = kExitBadInput;
+    what = "file error";
     message = e.what();
   } catch (const std::exception& e) {
     // The other ranks may be waiting in a collective for this one: end them all.

@@ -8,7 +8,9 @@
 #include <type_traits>
 #include <vector>
 
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/state_validation.hpp"
 #include "state_arrays.hpp"
 
 namespace granwave {
@@ -145,10 +147,10 @@ CheckpointRecord read_checkpoint(const std::string& path) {
   }
   const h5::Group group = h5::open_group(file.get(), kGroup);
   const hid_t g = group.get();
-  const std::string where = path + ":/" + kGroup;
+  const StateOrigin origin{path, std::string("/") + kGroup};
   if (h5::has_attribute(g, "format_version") &&
       h5::read_int64_attribute(g, "format_version") > kFormatVersion) {
-    throw std::runtime_error(where + ": written in a newer checkpoint format");
+    throw FileError(origin.file, origin.group, "written in a newer checkpoint format");
   }
 
   CheckpointRecord record;
@@ -157,7 +159,8 @@ CheckpointRecord read_checkpoint(const std::string& path) {
   record.samples_written = h5::read_int64_attribute(g, "samples_written");
   record.snapshots_written = h5::read_int64_attribute(g, "snapshots_written");
   record.entry_state_changes = h5::read_int64_attribute(g, "entry_state_changes");
-  read_state_arrays(g, where, record);
+  validate_checkpoint_scalars(record, origin);
+  read_state_arrays(g, origin, record);
   return record;
 }
 
@@ -172,10 +175,11 @@ void write_state_arrays(hid_t g, const CheckpointRecord& record) {
   });
 }
 
-void read_state_arrays(hid_t g, const std::string& where, CheckpointRecord& record) {
+void read_state_arrays(hid_t g, const StateOrigin& origin, CheckpointRecord& record) {
   const std::int64_t history_size = h5::read_int64_attribute(g, "history_size");
   if (history_size < 0 || history_size > std::numeric_limits<int>::max()) {
-    throw std::runtime_error(where + ": invalid history_size " + std::to_string(history_size));
+    throw FileError(origin.file, origin.group,
+                    "invalid history_size " + std::to_string(history_size));
   }
   record.history_size = static_cast<int>(history_size);
 
@@ -183,12 +187,17 @@ void read_state_arrays(hid_t g, const std::string& where, CheckpointRecord& reco
   const hsize_t entries = first_dim(g, "owner_id");
   for_each_array(record, [&](const char* name, auto& values, const Shape& shape) {
     using T = typename std::remove_cvref_t<decltype(values)>::value_type;
+    const H5T_class_t wanted = std::is_floating_point_v<T> ? H5T_FLOAT : H5T_INTEGER;
+    if (h5::dataset_type_class(g, name) != wanted)
+      throw FileError(origin.file, origin.group + "/" + name,
+                      std::is_floating_point_v<T> ? "is not a floating-point dataset"
+                                                  : "is not an integer dataset");
     std::vector<hsize_t> dims;
     values = h5::read_dataset<T>(g, name, &dims);
     const std::vector<hsize_t> expected = dims_of(shape, particles, entries);
     if (dims != expected) {
-      throw std::runtime_error(where + "/" + name + ": shape " + describe_dims(dims) +
-                               ", expected " + describe_dims(expected));
+      throw FileError(origin.file, origin.group + "/" + name,
+                      "shape " + describe_dims(dims) + ", expected " + describe_dims(expected));
     }
   });
 }

@@ -47,6 +47,15 @@ void remove_link_if_present(hid_t parent, const std::string& name) {
 
 }  // namespace
 
+H5T_class_t dataset_type_class(hid_t parent, const std::string& name) {
+  Dataset dataset(
+      check_id(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), parent, "open dataset '" + name + "'"));
+  Datatype type(check_id(H5Dget_type(dataset.get()), parent, "get the type of '" + name + "'"));
+  const H5T_class_t type_class = H5Tget_class(type.get());
+  if (type_class == H5T_NO_CLASS) throw_error_at(parent, "get the type class of '" + name + "'");
+  return type_class;
+}
+
 std::vector<hsize_t> dataset_dims(hid_t dataset) {
   Dataspace space(check_id(H5Dget_space(dataset), dataset, "get the dataspace"));
   const int rank = H5Sget_simple_extent_ndims(space.get());

@@ -4,7 +4,9 @@
 #include <span>
 #include <stdexcept>
 
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/state_validation.hpp"
 #include "relax_attributes.hpp"
 #include "staged_file.hpp"
 #include "state_arrays.hpp"
@@ -69,17 +71,18 @@ PackingFileRecord read_packing_file(const std::string& path) {
   const auto hi = h5::read_double_array_attribute(g, "box_hi");
   const auto periodic = h5::read_double_array_attribute(g, "periodic");
   if (lo.size() != 3 || hi.size() != 3 || periodic.size() != 3)
-    throw std::runtime_error(path + ":/packing: box_lo, box_hi and periodic need 3 values");
+    throw FileError(path, "/packing", "box_lo, box_hi and periodic need 3 values");
   for (int d = 0; d < 3; ++d) {
     record.box_lo[d] = lo[d];
     record.box_hi[d] = hi[d];
     record.periodic[d] = periodic[d] != 0.0;
   }
   record.layer_z = h5::read_dataset<double>(g, "layer_z");
-  if (static_cast<int>(record.layer_z.size()) != record.n_layers)
-    throw std::runtime_error(path + ":/packing/layer_z: length differs from n_layers");
   const h5::Group state = h5::open_group(g, "state");
-  read_state_arrays(state.get(), path + ":/packing/state", record.state);
+  const StateOrigin origin{path, "/packing/state"};
+  read_state_arrays(state.get(), origin, record.state);
+  validate_packing_geometry(record, path);
+  validate_state(record.state, origin, record.n_layers);
   const h5::Group relax = h5::open_group(root, "relax");
   record.relax = read_relax_attributes(relax.get());
   return record;

@@ -1,13 +1,28 @@
 // read_run_file: the run file back into memory (tests, analysis, restarts).
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
+#include "granwave/io/state_validation.hpp"
 #include "run_file_layout.hpp"
 
 namespace granwave {
 namespace {
+
+// A file and the group being read, for FileError.
+struct FileContext {
+  std::string file;
+  std::string group;
+};
+
+std::string describe_dims(const std::vector<hsize_t>& dims) {
+  std::string text = "[";
+  for (std::size_t k = 0; k < dims.size(); ++k) text += (k ? "," : "") + std::to_string(dims[k]);
+  return text + "]";
+}
 
 bool is_dataset(hid_t parent, const std::string& name) {
   h5::Object object(
@@ -84,24 +99,124 @@ ContactNetworkRecord read_contacts(hid_t group) {
   return contacts;
 }
 
-void read_signals(hid_t signals, RunFileContents& contents) {
-  if (h5::has_link(signals, "time")) contents.time = h5::read_dataset<double>(signals, "time");
+// A per-layer ([T, L]) or global ([T]) series; its length in rows goes to `rows`.
+std::vector<double> read_series(hid_t group, const std::string& name, std::size_t layers,
+                                const FileContext& where, std::vector<std::size_t>& rows) {
+  const std::string object = where.group + "/" + name;
+  if (h5::dataset_type_class(group, name) != H5T_FLOAT)
+    throw FileError(where.file, object, "is not a floating-point dataset");
+  std::vector<hsize_t> dims;
+  std::vector<double> values = h5::read_dataset<double>(group, name, &dims);
+  const bool per_layer = layers > 0;
+  if (dims.size() != (per_layer ? 2u : 1u) || (per_layer && dims[1] != layers))
+    throw FileError(where.file, object,
+                    "has shape " + describe_dims(dims) + ", expected " +
+                        (per_layer ? "[T, " + std::to_string(layers) + "] (one column per layer_z)"
+                                   : std::string("[T]")));
+  rows.push_back(dims[0]);
+  return values;
+}
+
+void check_time_axis(const std::vector<double>& time, const FileContext& where) {
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    if (!std::isfinite(time[k]))
+      throw FileError(where.file, where.group + "/time",
+                      "row " + std::to_string(k) + " is not finite");
+    if (k > 0 && !(time[k] > time[k - 1]))
+      throw FileError(where.file, where.group + "/time",
+                      "is not increasing (row " + std::to_string(k) + ")");
+  }
+}
+
+// Every series has as many rows as /signals/time. A run killed in the middle of a sample
+// (complete = 0) may have one more row in the series written first: all are cut to the
+// rows every series has.
+void match_rows(RunFileContents& c, const std::vector<std::size_t>& rows,
+                const FileContext& where) {
+  const std::size_t common = *std::min_element(rows.begin(), rows.end());
+  const std::size_t most = *std::max_element(rows.begin(), rows.end());
+  if (common == most) return;
+  if (c.complete)
+    throw FileError(where.file, where.group,
+                    "the series have different numbers of rows (" + std::to_string(common) +
+                        " to " + std::to_string(most) + ") in a file marked complete");
+  const std::size_t layers = c.layer_z.size();
+  c.time.resize(common);
+  for (auto& field : c.layer_data) field.resize(common * layers);
+  for (auto& field : c.global_data) field.resize(common);
+}
+
+void read_signals(hid_t signals, const std::string& path, RunFileContents& contents) {
+  const FileContext where{path, "/signals"};
+  std::vector<std::size_t> rows;
+  if (h5::has_link(signals, "time")) {
+    contents.time = read_series(signals, "time", 0, where, rows);
+    check_time_axis(contents.time, where);
+  } else {
+    rows.push_back(0);
+  }
   if (h5::has_link(signals, "layer_z")) {
     contents.layer_z = h5::read_dataset<double>(signals, "layer_z");
   }
   contents.layer_fields = field_names(signals, "layer_fields", 2);
   for (const std::string& name : contents.layer_fields) {
-    contents.layer_data.push_back(h5::read_dataset<double>(signals, name));
+    contents.layer_data.push_back(read_series(signals, name, contents.layer_z.size(), where, rows));
   }
-  if (!h5::has_link(signals, "global")) return;
-  h5::Group global = h5::open_group(signals, "global");
-  contents.global_fields =
-      h5::has_attribute(signals, "global_fields")
-          ? io_detail::split_field_names(h5::read_string_attribute(signals, "global_fields"))
-          : field_names(global.get(), "global_fields", 1);
-  for (const std::string& name : contents.global_fields) {
-    contents.global_data.push_back(h5::read_dataset<double>(global.get(), name));
+  if (h5::has_link(signals, "global")) {
+    h5::Group global = h5::open_group(signals, "global");
+    contents.global_fields =
+        h5::has_attribute(signals, "global_fields")
+            ? io_detail::split_field_names(h5::read_string_attribute(signals, "global_fields"))
+            : field_names(global.get(), "global_fields", 1);
+    const FileContext global_where{path, "/signals/global"};
+    for (const std::string& name : contents.global_fields) {
+      contents.global_data.push_back(read_series(global.get(), name, 0, global_where, rows));
+    }
   }
+  match_rows(contents, rows, where);
+}
+
+void require_length(std::size_t actual, std::size_t expected, const FileContext& where,
+                    const std::string& name, const std::string& rows) {
+  if (actual != expected)
+    throw FileError(where.file, where.group + "/" + name,
+                    "holds " + std::to_string(actual) + " values, expected " +
+                        std::to_string(expected) + " (" + rows + ")");
+}
+
+// /packing and /packing/contacts agree in length, every layer is one of the bar's and every
+// contact names two particles of /packing/id.
+void check_packing(const RunFileContents& c, const std::string& path) {
+  const FileContext where{path, "/packing"};
+  const PackingRecord& p = c.packing;
+  const std::size_t n = p.id.size();
+  const std::string per_particle = std::to_string(n) + " particles in /packing/id";
+  require_length(p.radius.size(), n, where, "radius", per_particle);
+  require_length(p.layer.size(), n, where, "layer", per_particle);
+  require_length(p.fixed.size(), n, where, "fixed", per_particle);
+  require_length(p.position0.size(), 3 * n, where, "position0", per_particle + ", 3 each");
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(std::isfinite(p.radius[k]) && p.radius[k] > 0.0))
+      throw FileError(path, "/packing/radius",
+                      "row " + std::to_string(k) + " is not a positive radius");
+    const bool known_layer =
+        p.layer[k] >= 0 &&
+        (c.layer_z.empty() || static_cast<std::size_t>(p.layer[k]) < c.layer_z.size());
+    if (!known_layer)
+      throw FileError(path, "/packing/layer",
+                      "row " + std::to_string(k) + " holds layer " + std::to_string(p.layer[k]) +
+                          ", which /signals/layer_z does not have");
+  }
+  const ContactNetworkRecord& e = c.contacts;
+  const std::size_t contacts = e.kn.size();
+  const FileContext network{path, "/packing/contacts"};
+  const std::string per_contact = std::to_string(contacts) + " contacts in kn";
+  require_length(e.pairs.size(), 2 * contacts, network, "pairs", per_contact + ", 2 each");
+  require_length(e.normal.size(), 3 * contacts, network, "normal", per_contact + ", 3 each");
+  require_length(e.branch.size(), 3 * contacts, network, "branch", per_contact + ", 3 each");
+  require_length(e.overlap.size(), contacts, network, "overlap", per_contact);
+  require_length(e.kt.size(), contacts, network, "kt", per_contact);
+  pair_indices(p.id, e.pairs, {path, "/packing"});
 }
 
 PerfRecord read_perf(hid_t group) {
@@ -137,8 +252,9 @@ RunFileContents read_run_file(const std::string& path) {
   }
   if (h5::has_link(root, "signals")) {
     h5::Group signals = h5::open_group(root, "signals");
-    read_signals(signals.get(), contents);
+    read_signals(signals.get(), path, contents);
   }
+  check_packing(contents, path);
   if (h5::has_link(root, "perf")) {
     h5::Group perf = h5::open_group(root, "perf");
     contents.perf = read_perf(perf.get());

@@ -7,14 +7,16 @@
 #include <string>
 
 #include "granwave/io/checkpoint.hpp"
+#include "granwave/io/state_validation.hpp"
 
 namespace granwave {
 
 // Writes history_size and every array into `group`; throws std::invalid_argument for
 // arrays of inconsistent lengths before writing anything.
 void write_state_arrays(hid_t group, const CheckpointRecord& record);
-// Reads them back into `record` (its scalars other than history_size are left alone);
-// `where` names the group in error messages.
-void read_state_arrays(hid_t group, const std::string& where, CheckpointRecord& record);
+// Reads them back into `record` (its scalars other than history_size are left alone),
+// checking types and shapes (FileError naming `origin`); the values are the caller's to
+// check (validate_state), since only it knows the bar's number of layers.
+void read_state_arrays(hid_t group, const StateOrigin& origin, CheckpointRecord& record);
 
 }  // namespace granwave

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "analysis_steps.hpp"
+#include "granwave/io/state_validation.hpp"
 
 namespace granwave {
 namespace {
@@ -82,10 +83,12 @@ AnalysisReport analyze_run(const RunFileContents& run, const std::string& file,
       layer_pair(settings.dispersion_layers, r.layers, file, "analysis.dispersion_layers", true);
 
   const PackingRecord& p = run.packing;
-  r.stiffness = bulk_stiffness(p.radius, p.layer, p.fixed, run.contacts.pairs, run.contacts.branch,
-                               run.contacts.kn, run.contacts.kt,
-                               (p.box_hi[0] - p.box_lo[0]) * (p.box_hi[1] - p.box_lo[1]),
-                               p.layer_spacing, facts.density);
+  // /packing/contacts/pairs names particles by id; the tensor wants array positions.
+  const std::vector<std::int64_t> pairs =
+      pair_indices(p.id, run.contacts.pairs, {file, "/packing"});
+  r.stiffness = bulk_stiffness(
+      p.radius, p.layer, p.fixed, pairs, run.contacts.branch, run.contacts.kn, run.contacts.kt,
+      (p.box_hi[0] - p.box_lo[0]) * (p.box_hi[1] - p.box_lo[1]), p.layer_spacing, facts.density);
 
   const MobileLayers mobile = mobile_layers(p, s.layers);
   const std::size_t front_at_end = front_at_far_end(s, run, r, mobile);

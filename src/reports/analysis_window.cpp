@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis_steps.hpp"
+#include "granwave/io/file_error.hpp"
 
 namespace granwave::analysis_steps {
 namespace {
@@ -54,6 +55,12 @@ Signals field_signals(const RunFileContents& run, const std::string& file,
   s.data = run.layer_data[static_cast<std::size_t>(it - run.layer_fields.begin())];
   s.samples = std::min(run.time.size(), s.layers ? s.data.size() / s.layers : 0);
   s.data.resize(s.samples * s.layers);
+  for (std::size_t k = 0; k < s.data.size(); ++k)
+    if (!std::isfinite(s.data[k]))
+      throw FileError(file, "/signals/" + field,
+                      "holds " + std::to_string(s.data[k]) + " at sample " +
+                          std::to_string(k / s.layers) + ", layer " + std::to_string(k % s.layers) +
+                          ": a run that blew up cannot be analysed");
   if (has_static_part(field) && s.samples > 0)
     for (std::size_t t = s.samples; t-- > 0;)
       for (std::size_t l = 0; l < s.layers; ++l) s.data[t * s.layers + l] -= s.data[l];

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "granwave/domain/layer_reducer.hpp"
+#include "granwave/io/state_validation.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/sources/sources.hpp"
 
@@ -153,6 +154,7 @@ CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
             "output.interval "
             "may change");
   CheckpointRecord saved = read_checkpoint(path);
+  check_checkpoint_against_run(saved, stored, path, packing_.n_layers);
   if (saved.step > time_step_.steps)
     throw input_.error("run.duration", "--resume: the checkpoint is already past run.duration");
   return saved;

@@ -66,7 +66,7 @@ PackingRecord sample_packing() {
   packing.id = {0, 1, 2, 7};
   packing.radius = {1.0e-3, 1.001e-3, 0.999e-3, 1.0e-3 / 3.0};
   for (int i = 0; i < 12; ++i) packing.position0.push_back(1.0e-4 * i - 3.3e-4);
-  packing.layer = {0, 0, 1, 199};
+  packing.layer = {0, 0, 1, 2};
   packing.fixed = {1, 0, 0, 1};
   packing.coordination_number = 11.75;
   packing.n_contacts = 47;
@@ -228,7 +228,7 @@ TEST_F(RunFileTest, RewritingPackingReplacesIt) {
   second.id = {5};
   second.radius = {2e-3};
   second.position0 = {1, 2, 3};
-  second.layer = {4};
+  second.layer = {0};
   second.fixed = {0};
   {
     RunFileWriter writer(path, io_test::test_header(), io_test::spec_layout(1));

@@ -71,6 +71,9 @@ template <class T>
 std::vector<T> read_dataset(hid_t parent, const std::string& name,
                             std::vector<hsize_t>* dims = nullptr);
 std::vector<hsize_t> dataset_dims(hid_t dataset);
+// The stored element class of dataset `name` (H5T_FLOAT, H5T_INTEGER, ...): read_dataset
+// converts between numeric types, so readers that must refuse an integer time axis ask.
+H5T_class_t dataset_type_class(hid_t parent, const std::string& name);
 
 // A double dataset that grows along its first (time) axis: shape [0] when row_length is 0,
 // else [0, row_length]; chunked with `chunk_rows` rows per chunk.

@@ -1,0 +1,47 @@
+#pragma once
+// Checks on what a reader loads before anything trusts it: no index, id or size read from
+// a file is used unchecked. Each check throws FileError naming the file and dataset.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "granwave/io/checkpoint.hpp"
+#include "granwave/io/packing_file.hpp"
+
+namespace granwave {
+
+// Where a state came from: the file and the group holding its arrays (e.g. "/checkpoint").
+struct StateOrigin {
+  std::string file;
+  std::string group;
+};
+
+// The values of a particle and contact-list state (the arrays of CheckpointRecord): ids
+// non-negative and unique; layers in [0, n_layers); flags 0 or 1; radius, mass and inertia
+// finite and positive; inverse mass and inertia positive for mobile particles and zero for
+// fixed ones; every vector finite; entries grouped by owner, owner and partner distinct
+// particles of the state; history finite.
+void validate_state(const CheckpointRecord& state, const StateOrigin& origin, int n_layers);
+
+// The scalars of a checkpoint: step, samples and snapshots non-negative, time finite and
+// non-negative.
+void validate_checkpoint_scalars(const CheckpointRecord& state, const StateOrigin& origin);
+
+// The bar of a packing file: at least one layer and one particle, a finite box with lo < hi,
+// a positive layer spacing, layer_z finite and increasing with one value per layer.
+void validate_packing_geometry(const PackingFileRecord& packing, const std::string& path);
+
+// A checkpoint read from run file `path` (whose contents are `run`): its state valid for a
+// bar of n_layers layers, its particles those of /packing/id, and no more samples or
+// snapshots claimed than the file holds.
+void check_checkpoint_against_run(const CheckpointRecord& checkpoint, const RunFileContents& run,
+                                  const std::string& path, int n_layers);
+
+// Pairs of particle ids (i, j), two per row, that must name particles of `ids` (any
+// order), each pair two distinct particles. Returns the pairs as indices into `ids`.
+std::vector<std::int64_t> pair_indices(std::span<const std::int64_t> ids,
+                                       std::span<const std::int64_t> pairs,
+                                       const StateOrigin& origin);
+
+}  // namespace granwave

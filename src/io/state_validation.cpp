@@ -1,0 +1,228 @@
+// Checks on loaded restart states and contact pairs (see granwave/io/state_validation.hpp).
+#include "granwave/io/state_validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
+#include "granwave/io/file_error.hpp"
+
+namespace granwave {
+namespace {
+
+[[noreturn]] void refuse(const StateOrigin& origin, const std::string& dataset,
+                         const std::string& problem) {
+  throw FileError(origin.file, origin.group + "/" + dataset, problem);
+}
+
+template <class T>
+std::string describe(T value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  return text.str();
+}
+
+// Row `row` of a dataset, for messages: "row 12" or "row 12 (particle id 40)".
+std::string at_row(std::size_t row) { return "row " + std::to_string(row); }
+
+void require_finite(std::span<const double> values, std::size_t width, const StateOrigin& origin,
+                    const std::string& dataset) {
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (!std::isfinite(values[k]))
+      refuse(origin, dataset, at_row(k / width) + " holds " + describe(values[k]));
+}
+
+void require_positive(std::span<const double> values, const StateOrigin& origin,
+                      const std::string& dataset) {
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (!(std::isfinite(values[k]) && values[k] > 0.0))
+      refuse(origin, dataset,
+             at_row(k) + " holds " + describe(values[k]) + "; it must be finite and positive");
+}
+
+void require_flags(std::span<const std::uint8_t> values, const StateOrigin& origin,
+                   const std::string& dataset) {
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (values[k] > 1)
+      refuse(origin, dataset,
+             at_row(k) + " holds " + std::to_string(values[k]) + "; it must be 0 or 1");
+}
+
+// Where each id sits in `ids`; refuses negative and repeated ids.
+std::unordered_map<std::int64_t, std::size_t> index_ids(std::span<const std::int64_t> ids,
+                                                        const StateOrigin& origin,
+                                                        const std::string& dataset) {
+  std::unordered_map<std::int64_t, std::size_t> where;
+  where.reserve(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (ids[k] < 0)
+      refuse(origin, dataset, at_row(k) + " holds the negative id " + describe(ids[k]));
+    const auto [it, fresh] = where.emplace(ids[k], k);
+    if (!fresh)
+      refuse(origin, dataset,
+             "id " + describe(ids[k]) + " appears twice (" + at_row(it->second) + " and " +
+                 at_row(k) + ")");
+  }
+  return where;
+}
+
+void validate_inverse(std::span<const double> inverse, std::span<const std::uint8_t> fixed,
+                      const StateOrigin& origin, const std::string& dataset) {
+  for (std::size_t k = 0; k < inverse.size(); ++k) {
+    const bool ok = fixed[k] ? inverse[k] == 0.0 : std::isfinite(inverse[k]) && inverse[k] > 0.0;
+    if (!ok)
+      refuse(origin, dataset,
+             at_row(k) + " holds " + describe(inverse[k]) +
+                 (fixed[k] ? "; a fixed particle has 0" : "; it must be finite and positive"));
+  }
+}
+
+void validate_particles(const CheckpointRecord& s, const StateOrigin& origin, int n_layers) {
+  index_ids(s.id, origin, "id");
+  for (std::size_t k = 0; k < s.layer.size(); ++k)
+    if (s.layer[k] < 0 || s.layer[k] >= n_layers)
+      refuse(origin, "layer",
+             at_row(k) + " holds layer " + std::to_string(s.layer[k]) +
+                 "; the bar has layers 0 to " + std::to_string(n_layers - 1));
+  require_flags(s.fixed, origin, "fixed");
+  require_positive(s.radius, origin, "radius");
+  require_positive(s.mass, origin, "mass");
+  require_positive(s.inertia, origin, "inertia");
+  validate_inverse(s.inv_mass, s.fixed, origin, "inv_mass");
+  validate_inverse(s.inv_inertia, s.fixed, origin, "inv_inertia");
+  const std::pair<const char*, const std::vector<double>*> vectors[] = {
+      {"position", &s.position},
+      {"velocity", &s.velocity},
+      {"angular_velocity", &s.angular_velocity},
+      {"force", &s.force},
+      {"torque", &s.torque},
+      {"position0", &s.position0},
+      {"rotation", &s.rotation}};
+  for (const auto& [name, values] : vectors) require_finite(*values, 3, origin, name);
+}
+
+void validate_entries(const CheckpointRecord& s, const StateOrigin& origin) {
+  std::unordered_map<std::int64_t, std::size_t> known;
+  known.reserve(s.id.size());
+  for (std::size_t k = 0; k < s.id.size(); ++k) known.emplace(s.id[k], k);
+  // The contact list is rebuilt owner by owner: an owner's entries must be contiguous.
+  std::unordered_map<std::int64_t, std::size_t> owner_seen;
+  for (std::size_t k = 0; k < s.owner_id.size(); ++k) {
+    const std::int64_t owner = s.owner_id[k], partner = s.partner_id[k];
+    if (!known.contains(owner))
+      refuse(origin, "owner_id",
+             at_row(k) + " names particle id " + describe(owner) + ", which the state lacks");
+    if (!known.contains(partner))
+      refuse(origin, "partner_id",
+             at_row(k) + " names particle id " + describe(partner) + ", which the state lacks");
+    if (owner == partner)
+      refuse(origin, "partner_id",
+             at_row(k) + " pairs particle id " + describe(owner) + " with itself");
+    const bool continues = k > 0 && s.owner_id[k - 1] == owner;
+    if (!continues && !owner_seen.emplace(owner, k).second)
+      refuse(origin, "owner_id",
+             "the entries of owner id " + describe(owner) + " are not contiguous (" +
+                 at_row(owner_seen[owner]) + " and " + at_row(k) + ")");
+  }
+  require_finite(s.shift, 3, origin, "shift");
+  require_flags(s.touching, origin, "touching");
+  require_finite(s.history, std::max(1, s.history_size), origin, "history");
+}
+
+}  // namespace
+
+void validate_state(const CheckpointRecord& state, const StateOrigin& origin, int n_layers) {
+  validate_particles(state, origin, n_layers);
+  validate_entries(state, origin);
+}
+
+void validate_checkpoint_scalars(const CheckpointRecord& s, const StateOrigin& origin) {
+  const std::pair<const char*, std::int64_t> counts[] = {
+      {"step", s.step},
+      {"samples_written", s.samples_written},
+      {"snapshots_written", s.snapshots_written},
+      {"entry_state_changes", s.entry_state_changes}};
+  for (const auto& [name, value] : counts)
+    if (value < 0)
+      throw FileError(origin.file, origin.group,
+                      std::string("attribute ") + name + " is negative (" + describe(value) + ")");
+  if (!(std::isfinite(s.time) && s.time >= 0.0))
+    throw FileError(
+        origin.file, origin.group,
+        "attribute time is " + describe(s.time) + "; it must be finite and non-negative");
+}
+
+void validate_packing_geometry(const PackingFileRecord& p, const std::string& path) {
+  if (p.n_layers < 1)
+    throw FileError(path, "/packing", "attribute n_layers is " + std::to_string(p.n_layers));
+  if (static_cast<int>(p.layer_z.size()) != p.n_layers)
+    throw FileError(path, "/packing/layer_z",
+                    "holds " + std::to_string(p.layer_z.size()) +
+                        " values for n_layers = " + std::to_string(p.n_layers));
+  if (p.state.id.empty()) throw FileError(path, "/packing/state/id", "holds no particles");
+  for (int d = 0; d < 3; ++d)
+    if (!(std::isfinite(p.box_lo[d]) && std::isfinite(p.box_hi[d]) && p.box_lo[d] < p.box_hi[d]))
+      throw FileError(path, "/packing",
+                      "box_lo/box_hi along axis " + std::to_string(d) + " are " +
+                          describe(p.box_lo[d]) + " and " + describe(p.box_hi[d]) +
+                          "; they must be finite with lo < hi");
+  if (!(std::isfinite(p.layer_spacing) && p.layer_spacing > 0.0))
+    throw FileError(path, "/packing", "attribute layer_spacing is " + describe(p.layer_spacing));
+  for (std::size_t k = 0; k < p.layer_z.size(); ++k)
+    if (!std::isfinite(p.layer_z[k]) || (k > 0 && !(p.layer_z[k] > p.layer_z[k - 1])))
+      throw FileError(path, "/packing/layer_z",
+                      "row " + std::to_string(k) + " (" + describe(p.layer_z[k]) +
+                          ") is not finite or not above the previous layer");
+}
+
+void check_checkpoint_against_run(const CheckpointRecord& c, const RunFileContents& run,
+                                  const std::string& path, int n_layers) {
+  const StateOrigin origin{path, "/checkpoint"};
+  validate_state(c, origin, n_layers);
+  if (!run.packing.id.empty()) {
+    std::vector<std::int64_t> saved(c.id.begin(), c.id.end());
+    std::vector<std::int64_t> initial(run.packing.id.begin(), run.packing.id.end());
+    std::sort(saved.begin(), saved.end());
+    std::sort(initial.begin(), initial.end());
+    if (saved != initial)
+      refuse(origin, "id",
+             "names other particles than /packing/id (" + std::to_string(saved.size()) + " and " +
+                 std::to_string(initial.size()) + " ids)");
+  }
+  if (static_cast<std::size_t>(c.samples_written) > run.time.size())
+    throw FileError(path, origin.group,
+                    "attribute samples_written = " + std::to_string(c.samples_written) +
+                        " exceeds the " + std::to_string(run.time.size()) +
+                        " rows of /signals/time");
+  if (c.snapshots_written > run.n_snapshots)
+    throw FileError(path, origin.group,
+                    "attribute snapshots_written = " + std::to_string(c.snapshots_written) +
+                        " exceeds the " + std::to_string(run.n_snapshots) +
+                        " snapshots in the file");
+}
+
+std::vector<std::int64_t> pair_indices(std::span<const std::int64_t> ids,
+                                       std::span<const std::int64_t> pairs,
+                                       const StateOrigin& origin) {
+  const auto where = index_ids(ids, origin, "id");
+  if (pairs.size() % 2 != 0) refuse(origin, "contacts/pairs", "needs two ids per row");
+  std::vector<std::int64_t> indices(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto it = where.find(pairs[k]);
+    if (it == where.end())
+      refuse(origin, "contacts/pairs",
+             at_row(k / 2) + " names particle id " + describe(pairs[k]) + ", which " +
+                 origin.group + "/id lacks");
+    indices[k] = static_cast<std::int64_t>(it->second);
+  }
+  for (std::size_t k = 0; k + 1 < pairs.size(); k += 2)
+    if (pairs[k] == pairs[k + 1])
+      refuse(origin, "contacts/pairs",
+             at_row(k / 2) + " pairs particle id " + describe(pairs[k]) + " with itself");
+  return indices;
+}
+
+}  // namespace granwave

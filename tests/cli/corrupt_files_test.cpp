@@ -1,0 +1,304 @@
+// Files that open but hold what no granwave writer produces: every reader refuses them with
+// exit 2, naming the file and the dataset, and never crashes or writes a complete output.
+// The damage is done with the HDF5 C API to copies of real files (issue 15, cases 3 and 4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "cli/cli_support.hpp"
+#include "granwave/io/hdf5_io.hpp"
+
+namespace granwave::cli_test {
+namespace {
+
+using Edit = std::function<void(hid_t file)>;
+
+// Opens `path` for writing and applies `edit`.
+void damage(const std::string& path, const Edit& edit) {
+  h5::ScopedErrorSilence silence;
+  h5::File f = h5::open_file(path, H5F_ACC_RDWR);
+  edit(f.get());
+}
+
+// Replaces dataset `name` of `group_path` with `change`(its values), keeping its shape.
+template <class T>
+Edit change_dataset(const std::string& group_path, const std::string& name,
+                    std::function<void(std::vector<T>&)> change) {
+  return [=](hid_t file) {
+    h5::Group g = h5::open_group(file, group_path.substr(0, group_path.find('/')));
+    std::string rest = group_path.find('/') == std::string::npos
+                           ? std::string()
+                           : group_path.substr(group_path.find('/') + 1);
+    h5::Group inner = rest.empty() ? std::move(g) : h5::open_group(g.get(), rest);
+    std::vector<hsize_t> dims;
+    std::vector<T> values = h5::read_dataset<T>(inner.get(), name, &dims);
+    change(values);
+    h5::write_dataset<T>(inner.get(), name, std::span<const T>(values), dims);
+  };
+}
+
+void expect_file_error(const Outcome& o, const std::string& file, const std::string& object) {
+  EXPECT_EQ(o.status, 2) << o;
+  EXPECT_TRUE(o.exited) << o;
+  EXPECT_TRUE(Contains(o.err, file + ":" + object)) << o;
+}
+
+std::string copy_of(const TempDir& dir, const std::string& from, const std::string& name) {
+  const std::string to = dir.path(name);
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  return to;
+}
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// ---- analyze on a damaged run file -----------------------------------------------------
+
+class DamagedRunFile : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    const std::string input = dir_->write("in.toml", reference_input());
+    run_ = dir_->path("run.h5");
+    const Outcome o =
+        run_granwave(*dir_, {"run", input, "--out", run_, "--set", "packing.layers=40", "--set",
+                             "run.duration=2.5e-4", "--set", "output.progress=false"});
+    ASSERT_EQ(o.status, 0) << o;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  Outcome analyze_damaged(const Edit& edit) {
+    const std::string copy = copy_of(*dir_, run_, "damaged.h5");
+    damage(copy, edit);
+    return run_granwave(*dir_, {"analyze", copy, "--set", "analysis.fit_layers=[5,30]"});
+  }
+  std::string damaged() const { return dir_->path("damaged.h5"); }
+
+  static TempDir* dir_;
+  static std::string run_;
+};
+TempDir* DamagedRunFile::dir_ = nullptr;
+std::string DamagedRunFile::run_;
+
+TEST_F(DamagedRunFile, UndamagedCopyIsAnalysed) {
+  EXPECT_EQ(analyze_damaged([](hid_t) {}).status, 0);
+}
+
+TEST_F(DamagedRunFile, ContactNamingAnUnknownParticle) {
+  const Outcome o = analyze_damaged(
+      change_dataset<std::int64_t>("packing/contacts", "pairs", [](auto& v) { v[7] = 1000000; }));
+  expect_file_error(o, damaged(), "/packing/contacts/pairs");
+  EXPECT_TRUE(Contains(o.err, "1000000")) << o;
+}
+
+TEST_F(DamagedRunFile, FieldOfTheWrongWidth) {
+  const Outcome o = analyze_damaged([](hid_t file) {
+    h5::Group s = h5::open_group(file, "signals");
+    std::vector<hsize_t> dims;
+    std::vector<double> v = h5::read_dataset<double>(s.get(), "v_z", &dims);
+    v.resize(dims[0] * (dims[1] - 1));
+    h5::write_dataset<double>(s.get(), "v_z", std::span<const double>(v), {dims[0], dims[1] - 1});
+  });
+  expect_file_error(o, damaged(), "/signals/v_z");
+}
+
+TEST_F(DamagedRunFile, IntegerTime) {
+  const Outcome o = analyze_damaged([](hid_t file) {
+    h5::Group s = h5::open_group(file, "signals");
+    std::vector<hsize_t> dims;
+    const std::vector<double> t = h5::read_dataset<double>(s.get(), "time", &dims);
+    const std::vector<std::int64_t> whole(t.size(), 1);
+    h5::write_dataset<std::int64_t>(s.get(), "time", std::span<const std::int64_t>(whole), dims);
+  });
+  expect_file_error(o, damaged(), "/signals/time");
+}
+
+TEST_F(DamagedRunFile, TimeRunningBackwards) {
+  const Outcome o = analyze_damaged(
+      change_dataset<double>("signals", "time", [](auto& v) { std::swap(v[3], v[4]); }));
+  expect_file_error(o, damaged(), "/signals/time");
+  EXPECT_TRUE(Contains(o.err, "not increasing")) << o;
+}
+
+TEST_F(DamagedRunFile, NotANumberInTheAnalysedField) {
+  const Outcome o =
+      analyze_damaged(change_dataset<double>("signals", "v_z", [](auto& v) { v[200] = kNaN; }));
+  expect_file_error(o, damaged(), "/signals/v_z");
+}
+
+TEST_F(DamagedRunFile, LayerBeyondTheBar) {
+  const Outcome o = analyze_damaged(
+      change_dataset<std::int32_t>("packing", "layer", [](auto& v) { v[0] += 1000; }));
+  expect_file_error(o, damaged(), "/packing/layer");
+}
+
+// ---- --resume from a damaged checkpoint --------------------------------------------------
+
+class DamagedCheckpoint : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    input_ = dir_.write("in.toml", reference_input());
+    out_ = dir_.path("run.h5");
+    const Outcome o = run_granwave(
+        dir_, with_common({"run", input_, "--out", out_, "--set", "run.duration=1e-4"}));
+    ASSERT_EQ(o.status, 0) << o;
+  }
+  std::vector<std::string> with_common(std::vector<std::string> args) const {
+    for (const char* s :
+         {"packing.layers=20", "output.checkpoint_every=5", "output.progress=false"}) {
+      args.push_back("--set");
+      args.push_back(s);
+    }
+    return args;
+  }
+  Outcome resume_damaged(const Edit& edit) {
+    damage(out_, edit);
+    return run_granwave(dir_, with_common({"run", input_, "--out", out_, "--set",
+                                           "run.duration=2e-4", "--resume"}));
+  }
+
+  TempDir dir_;
+  std::string input_, out_;
+};
+
+TEST_F(DamagedCheckpoint, UndamagedResumes) {
+  EXPECT_EQ(resume_damaged([](hid_t) {}).status, 0);
+}
+
+TEST_F(DamagedCheckpoint, AllIdsZero) {
+  const Outcome o = resume_damaged(change_dataset<std::int64_t>(
+      "checkpoint", "id", [](auto& v) { std::fill(v.begin(), v.end(), 0); }));
+  expect_file_error(o, out_, "/checkpoint/id");
+  // The refused resume leaves the first run's result as it was.
+  EXPECT_TRUE(claims_complete(out_));
+}
+
+TEST_F(DamagedCheckpoint, LayersShifted) {
+  const Outcome o = resume_damaged(change_dataset<std::int32_t>("checkpoint", "layer", [](auto& v) {
+    for (auto& l : v) l += 1000;
+  }));
+  expect_file_error(o, out_, "/checkpoint/layer");
+}
+
+TEST_F(DamagedCheckpoint, NegativeStep) {
+  const Outcome o = resume_damaged([](hid_t file) {
+    h5::Group g = h5::open_group(file, "checkpoint");
+    h5::write_int64_attribute(g.get(), "step", -10);
+  });
+  expect_file_error(o, out_, "/checkpoint");
+  EXPECT_TRUE(Contains(o.err, "step")) << o;
+}
+
+TEST_F(DamagedCheckpoint, NotANumberVelocity) {
+  const Outcome o = resume_damaged(
+      change_dataset<double>("checkpoint", "velocity", [](auto& v) { v[5] = kNaN; }));
+  expect_file_error(o, out_, "/checkpoint/velocity");
+}
+
+// ---- a run from a damaged packing file ---------------------------------------------------
+
+class DamagedPacking : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    input_ = dir_->write("in.toml", reference_input());
+    packing_ = dir_->path("packing.h5");
+    const Outcome o = run_granwave(*dir_, {"relax", input_, "--out", packing_, "--set",
+                                           "packing.layers=12", "--set", "output.progress=false"});
+    ASSERT_EQ(o.status, 0) << o;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  Outcome run_from_damaged(const Edit& edit) {
+    const std::string copy = copy_of(*dir_, packing_, "damaged.h5");
+    damage(copy, edit);
+    const std::string out = dir_->path("run.h5");
+    fs::remove(out);
+    const Outcome o =
+        run_granwave(*dir_, {"run", input_, "--out", out, "--set", "packing.type=file", "--set",
+                             "packing.path=" + copy, "--set", "relax.enabled=false", "--set",
+                             "run.duration=2e-5", "--set", "output.progress=false"});
+    EXPECT_FALSE(claims_complete(out));
+    return o;
+  }
+  std::string damaged() const { return dir_->path("damaged.h5"); }
+  static Edit state(const std::string& name, std::function<void(std::vector<double>&)> change) {
+    return change_dataset<double>("packing/state", name, std::move(change));
+  }
+
+  static TempDir* dir_;
+  static std::string input_, packing_;
+};
+TempDir* DamagedPacking::dir_ = nullptr;
+std::string DamagedPacking::input_, DamagedPacking::packing_;
+
+TEST_F(DamagedPacking, UndamagedRuns) {
+  const std::string out = dir_->path("run.h5");
+  const Outcome o =
+      run_granwave(*dir_, {"run", input_, "--out", out, "--set", "packing.type=file", "--set",
+                           "packing.path=" + packing_, "--set", "relax.enabled=false", "--set",
+                           "run.duration=2e-5", "--set", "output.progress=false"});
+  EXPECT_EQ(o.status, 0) << o;
+}
+
+TEST_F(DamagedPacking, EachDamageIsRefusedNamingTheDataset) {
+  struct Case {
+    std::string object;
+    Edit edit;
+  };
+  const std::vector<Case> cases = {
+      {"/packing/state/radius", state("radius", [](auto& v) { v[3] = kNaN; })},
+      {"/packing/state/radius", state("radius", [](auto& v) { v[3] = -v[3]; })},
+      {"/packing/state/position", state("position", [](auto& v) { v[4] = kNaN; })},
+      {"/packing/state/inv_mass", state("inv_mass",
+                                        [](auto& v) {
+                                          for (auto& x : v)
+                                            if (x > 0) x = std::numeric_limits<double>::infinity();
+                                        })},
+      {"/packing/state/id",
+       change_dataset<std::int64_t>("packing/state", "id",
+                                    [](auto& v) { std::fill(v.begin(), v.end(), 0); })},
+      {"/packing/state/layer",
+       change_dataset<std::int32_t>("packing/state", "layer", [](auto& v) { v[1] += 1000; })},
+      {"/packing/state/partner_id", change_dataset<std::int64_t>("packing/state", "partner_id",
+                                                                 [](auto& v) { v[0] = 99999999; })},
+      {"/packing",
+       [](hid_t file) {
+         h5::Group g = h5::open_group(file, "packing");
+         const std::vector<double> box{kNaN, 0.0, 0.0};
+         h5::write_double_array_attribute(g.get(), "box_lo", box);
+       }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.object);
+    expect_file_error(run_from_damaged(c.edit), damaged(), c.object);
+  }
+}
+
+TEST_F(DamagedPacking, NoParticles) {
+  const Outcome o = run_from_damaged([](hid_t file) {
+    h5::Group g = h5::open_group(file, "packing");
+    h5::Group s = h5::open_group(g.get(), "state");
+    for (const std::string& name : h5::link_names(s.get())) {
+      std::vector<hsize_t> dims;
+      h5::read_dataset<double>(s.get(), name, &dims);
+      dims[0] = 0;
+      if (name == "id" || name == "owner_id" || name == "partner_id")
+        h5::write_dataset<std::int64_t>(s.get(), name, {}, dims);
+      else if (name == "layer")
+        h5::write_dataset<std::int32_t>(s.get(), name, {}, dims);
+      else if (name == "fixed" || name == "touching")
+        h5::write_dataset<std::uint8_t>(s.get(), name, {}, dims);
+      else
+        h5::write_dataset<double>(s.get(), name, {}, dims);
+    }
+  });
+  expect_file_error(o, damaged(), "/packing/state/id");
+}
+
+}  // namespace
+}  // namespace granwave::cli_test
