@@ -54,6 +54,8 @@ int eigen(const CommonOptions& o, const Invocation& in) {
 
   PetscSession session(in.petsc_options);
   EigenFileRecord record = analyse_modes(input, packing, PETSC_COMM_WORLD);
+  // Every rank holds the same options, so all refuse alike before anything is written.
+  session.require_all_used();
   record.granwave_version = GRANWAVE_VERSION;
   if (!talk) return kExitOk;
   write_eigen_file(o.out, record);

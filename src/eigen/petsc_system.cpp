@@ -2,26 +2,62 @@
 
 #include <slepcsys.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
+#include "granwave/config/input.hpp"
+
 namespace granwave {
+
+namespace {
+
+// PETSc's own sentence for the latest error ("Input string banana has no numeric value"),
+// which the error code alone does not carry.
+std::string last_petsc_message;
+
+PetscErrorCode remember_message(MPI_Comm, int, const char*, const char*, PetscErrorCode code,
+                                PetscErrorType type, const char* message, void*) {
+  if (type == PETSC_ERROR_INITIAL) last_petsc_message = message ? message : "";
+  return code;
+}
+
+std::string describe(PetscErrorCode code) {
+  const char* text = nullptr;
+  PetscErrorMessage(code, &text, nullptr);
+  std::string out = text ? text : "unknown error";
+  if (!last_petsc_message.empty()) out += ": " + last_petsc_message;
+  return out + " (code " + std::to_string(code) + ")";
+}
+
+}  // namespace
 
 void petsc_check(PetscErrorCode code, const char* what) {
   if (code == 0) return;
-  const char* text = nullptr;
-  PetscErrorMessage(code, &text, nullptr);
-  throw std::runtime_error(std::string("PETSc/SLEPc: ") + what +
-                           " failed: " + (text ? text : "unknown error") + " (code " +
-                           std::to_string(code) + ")");
+  throw std::runtime_error(std::string("PETSc/SLEPc: ") + what + " failed: " + describe(code));
 }
 
+[[noreturn]] void throw_petsc_option_error(PetscErrorCode code) {
+  throw InputError("command line", 0, "", "a PETSc/SLEPc option was refused: " + describe(code));
+}
+
+namespace {
+
+// PETSc option names start with '-' and a letter; "-1e-3" is a value.
+bool is_option_name(const std::string& word) {
+  return word.size() > 1 && word[0] == '-' && std::isalpha(static_cast<unsigned char>(word[1]));
+}
+
+}  // namespace
+
 PetscSession::PetscSession(const std::vector<std::string>& options) {
+  for (const std::string& word : options)
+    if (is_option_name(word)) given_.push_back(word);
   petsc_check(SlepcInitialize(nullptr, nullptr, nullptr, nullptr), "SlepcInitialize");
   // Errors come back as codes that petsc_check turns into exceptions, with one message.
   if (!std::getenv("GRANWAVE_PETSC_TRACEBACK"))
-    petsc_check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
+    petsc_check(PetscPushErrorHandler(remember_message, nullptr), "PetscPushErrorHandler");
   std::string text;
   for (const std::string& o : options) text += (text.empty() ? "" : " ") + o;
   if (!text.empty()) petsc_check(PetscOptionsInsertString(nullptr, text.c_str()), "options");
@@ -30,6 +66,21 @@ PetscSession::PetscSession(const std::vector<std::string>& options) {
 PetscSession::~PetscSession() {
   if (!std::getenv("GRANWAVE_PETSC_TRACEBACK")) PetscPopErrorHandler();
   SlepcFinalize();
+}
+
+void PetscSession::require_all_used() const {
+  std::string unused;
+  for (const std::string& name : given_) {
+    PetscBool used = PETSC_FALSE;
+    petsc_check(PetscOptionsUsed(nullptr, name.c_str() + 1, &used), "PetscOptionsUsed");
+    if (!used) unused += (unused.empty() ? "" : ", ") + name;
+  }
+  if (!unused.empty())
+    throw InputError("command line", 0, "",
+                     "PETSc/SLEPc option(s) " + unused +
+                         " were not used: misspelt, or for a solver that eigen.method does not "
+                         "use (eigen.method = \"dos\" with the kpm estimator solves no "
+                         "eigenproblem)");
 }
 
 void set_default_option(const char* name, const char* value) {

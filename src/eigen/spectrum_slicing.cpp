@@ -56,7 +56,12 @@ std::vector<double> eigenpairs_in_interval(const DistributedSystem& system, doub
   KSP ksp = nullptr;
   petsc_check(STGetKSP(st, &ksp), "STGetKSP");
   use_mumps_cholesky(ksp);
-  petsc_check(EPSSetFromOptions(raw), "EPSSetFromOptions");
+  if (const PetscErrorCode code = EPSSetFromOptions(raw); code != 0) {
+    // A bad value in the PETSc options leaves the solver half-configured, and destroying
+    // it then crashes: it is left to the end of the process instead.
+    eps.release();
+    throw_petsc_option_error(code);
+  }
   petsc_check(EPSSolve(raw), "EPSSolve");
 
   PetscInt converged = 0;

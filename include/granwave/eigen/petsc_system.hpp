@@ -13,6 +13,9 @@ namespace granwave {
 
 // Throws std::runtime_error with PETSc's message when `code` is an error.
 void petsc_check(PetscErrorCode code, const char* what);
+// Throws InputError (bad input, exit 2) with PETSc's message for an error PETSc raised
+// while reading its options (a value that does not parse, an unknown type name).
+[[noreturn]] void throw_petsc_option_error(PetscErrorCode code);
 
 // SlepcInitialize/SlepcFinalize around a scope. MPI may already be running (the driver
 // under mpirun); then PETSc leaves it running. `options` are PETSc options as on a PETSc
@@ -22,8 +25,14 @@ class PetscSession {
  public:
   explicit PetscSession(const std::vector<std::string>& options = {});
   ~PetscSession();
+  // Throws InputError naming every option the user gave that no solver read (a misspelt
+  // option, or one for a solver this eigen.method does not use). Local: no collective.
+  void require_all_used() const;
   PetscSession(const PetscSession&) = delete;
   PetscSession& operator=(const PetscSession&) = delete;
+
+ private:
+  std::vector<std::string> given_;  // the option names the user gave, "-eps_tol", ...
 };
 
 // Sets a PETSc option unless the user already gave it.
