@@ -1,5 +1,6 @@
 // granwave: sound propagation in dry granular materials. See docs/user-guide.md.
 // Under mpirun the bar is split along z over the ranks; one process runs serially.
+#include <hdf5.h>
 #include <mpi.h>
 
 #include <cstdlib>
@@ -36,6 +37,9 @@ bool launched_by_mpi() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every file is closed by its owner before main returns. HDF5's own exit handler would
+  // close again whatever a failed write (a full disk) left half-closed, and crash there.
+  H5dont_atexit();
   if (!launched_by_mpi()) {
     granwave::SerialCommunicator serial;
     return granwave::cli_main(argc, argv, serial, kSubcommands);

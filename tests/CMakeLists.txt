@@ -92,6 +92,15 @@ set_tests_properties(crash_resume_bitwise_2_then_3_ranks PROPERTIES
   LABELS mpi TIMEOUT 150 PROCESSORS 3
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# Write failures injected through the file-size limit (as a full disk fails writes): every
+# writing subcommand exits 1 with the reason and leaves no file that claims completeness.
+add_test(NAME write_failure_exits_cleanly
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_failure.sh $<TARGET_FILE:granwave>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_failure)
+set_tests_properties(write_failure_exits_cleanly PROPERTIES
+  LABELS cli TIMEOUT 120 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # The eigen layer (PETSc/SLEPc): serial tests, then the same problems on 1-4 ranks.
 granwave_test_dir(eigen LIBS granwave_eigen)
 file(GLOB _eigen_mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eigen_mpi/*.cpp)
