@@ -19,6 +19,10 @@ void require_file(const CommonOptions& o, const char* subcommand, const char* wh
 void add_out(CLI::App& app, CommonOptions& o, const char* name, const std::string& description,
              const char* optional_default) {
   CLI::Option* out = app.add_option("-o,--out", o.out, description)->type_name(name);
+  // An empty name would silently mean "the default output" (or none): refuse it.
+  out->check([](const std::string& value) {
+    return value.empty() ? std::string("needs a file name, got an empty one") : std::string();
+  });
   if (optional_default == nullptr) {
     out->required();
   } else {

@@ -3,6 +3,7 @@
 #include "granwave/config/input.hpp"
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -27,12 +28,22 @@ std::string compose_message(const std::string& file, int line, const std::string
 
 toml::table parse_input_file(const std::string& path) {
   // Checked up front because toml++ reports an unopenable file without the OS's reason.
+  // Only a regular file: /dev/zero would read as an endless empty input and a FIFO would
+  // block forever, and neither can be the input a run file records.
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
+  const auto status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status)) {
     throw InputError(path, 0, "", "cannot open input file: it is a directory");
+  }
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw InputError(path, 0, "", "cannot open input file: it is not a regular file");
   }
   if (!std::ifstream(path)) {
     throw InputError(path, 0, "", std::string("cannot open input file: ") + std::strerror(errno));
+  }
+  constexpr std::uintmax_t kLargestInput = 16u << 20;  // a hand-written input is a few kB
+  if (std::filesystem::file_size(path, error) > kLargestInput) {
+    throw InputError(path, 0, "", "cannot read input file: larger than 16 MiB, not an input");
   }
   try {
     return toml::parse_file(path);

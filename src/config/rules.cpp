@@ -218,6 +218,14 @@ void validate(const Input& in, const Diagnostics& diag) {
   if (s.layer) {
     r.require("source.layer", *s.layer >= 0 && *s.layer <= p.layers - 1,
               "must lie in [0, " + std::to_string(p.layers - 1) + "]" + layers);
+    // A fixed layer never moves: a pulse there would be a silent no-op.
+    const bool excites_layer = s.type == "velocity_pulse" || s.type == "layer_shift";
+    const bool fixed = std::any_of(p.fixed_layers.begin(), p.fixed_layers.end(),
+                                   [&](int f) { return (f < 0 ? p.layers + f : f) == *s.layer; });
+    if (p.type == "fcc" && excites_layer)
+      r.require("source.layer", !fixed,
+                "layer " + std::to_string(*s.layer) +
+                    " is held fixed (packing.fixed_layers), so the source would move nothing");
   }
   if (s.type == "standing_wave") {
     r.need("source.modes", !s.modes.empty(),

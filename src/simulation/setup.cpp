@@ -1,7 +1,10 @@
 #include "granwave/simulation/setup.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
@@ -20,6 +23,38 @@ AnyContactLaw make_contact_law(const ContactInput& c) {
   const double lever = lever_overlap_share(lever_arm_named(c.lever_arm));
   return normal_law_of(c).make(c.parameters, lever);
 }
+
+namespace {
+
+// More steps than a run could take in a year at 3e7 steps per second: a mistyped duration.
+constexpr double kMostSteps = 1e15;
+
+// Peak resident memory per particle of a run, contacts, history, output buffers and the
+// whole-bar build every rank still does included (measured on a 1M-particle bar,
+// docs/performance.md "Memory").
+constexpr double kBytesPerParticle = 6.0e3;
+
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+// Refuses, before anything is allocated, a bar that cannot fit in this machine's memory.
+void check_memory(const Input& input) {
+  const PackingInput& p = input.packing;
+  const double particles = double(p.nx) * double(p.ny) * double(p.layers);
+  const double need = particles * kBytesPerParticle, have = physical_memory_bytes();
+  if (have <= 0.0 || need <= have) return;
+  std::ostringstream msg;
+  msg << "packing.nx x packing.ny x packing.layers = " << p.nx << " x " << p.ny << " x " << p.layers
+      << " = " << particles << " particles need about " << need / 1e9 << " GB on every rank ("
+      << kBytesPerParticle / 1e3 << " kB per particle), more than the " << have / 1e9
+      << " GB of this machine";
+  const std::string key = p.layers >= p.nx * std::int64_t{p.ny} ? "packing.layers" : "packing.nx";
+  throw input.error(key, msg.str());
+}
+
+}  // namespace
 
 TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
   // A Hertz contact with no overlap has no stiffness; use a thousandth of the radius.
@@ -51,7 +86,14 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
     out.steps_per_sample = std::max(1L, out.steps_per_sample);
     out.dt = interval / out.steps_per_sample;
   }
-  out.steps = std::lround(input.run.duration / out.dt);
+  const double steps = input.run.duration / out.dt;
+  if (!(steps < kMostSteps)) {
+    std::ostringstream msg;
+    msg << "run.duration = " << input.run.duration << " s would take " << steps
+        << " steps of dt = " << out.dt << " s, more than " << kMostSteps;
+    throw input.error("run.duration", msg.str());
+  }
+  out.steps = std::lround(steps);
   if (out.steps < 1) {
     std::ostringstream msg;
     msg << "run.duration = " << input.run.duration << " s is less than half a time step (" << out.dt
@@ -85,6 +127,7 @@ Packing build_packing(const Input& input) {
       throw input.error("packing.path", e.what());
     }
   }
+  check_memory(input);
   FccBarSpec spec;
   spec.nx = p.nx;
   spec.ny = p.ny;
