@@ -30,8 +30,8 @@ namespace {
 constexpr double kMostSteps = 1e15;
 
 // Peak resident memory per particle of a run, contacts, history, output buffers and the
-// whole-bar build every rank still does included (measured on a 1M-particle bar,
-// docs/performance.md "Memory").
+// whole-bar build every rank still does included: 5.8-6.5 kB measured on 100k and 400k
+// particles (docs/performance.md, "Memory per particle").
 constexpr double kBytesPerParticle = 6.0e3;
 
 double physical_memory_bytes() {
