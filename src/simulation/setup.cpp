@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,6 +55,39 @@ void check_memory(const Input& input) {
   throw input.error(key, msg.str());
 }
 
+// The fastest decay rate (1/s) among the dashpots and background damping, and its key. An
+// explicit step is stable only while rate x dt < 2 for every mode; in the FCC bar the mode
+// in which neighbours move against each other damps 4x faster than a single pair (measured:
+// gamma_n dt / m_ij = 0.5 blows up), and a tangential dashpot also turns the spheres, which
+// makes their relative motion 3.5x lighter. Torques are damped as gamma_br a^2 w.
+struct DampingRate {
+  double rate = 0.0;
+  const char* key = nullptr;
+};
+
+DampingRate fastest_damping(const Input& input, double smallest_mass) {
+  const double m = smallest_mass, pair_mass = 0.5 * smallest_mass, inertia_share = 0.4 * m;
+  DampingRate out;
+  const auto consider = [&](double rate, const char* key) {
+    if (rate > out.rate) out = {rate, key};
+  };
+  consider(4.0 * input.contact.parameters["gamma_n"] / pair_mass, "contact.gamma_n");
+  consider(4.0 * 3.5 * input.contact.parameters["gamma_t"] / pair_mass, "contact.gamma_t");
+  consider(input.background.gamma_b / m, "background.gamma_b");
+  consider(input.background.gamma_br / inertia_share, "background.gamma_br");
+  if (input.relax.enabled && input.relax.method == "damped") {
+    consider(input.relax.gamma_b / m, "relax.gamma_b");
+    if (input.relax.gamma_br) consider(*input.relax.gamma_br / inertia_share, "relax.gamma_br");
+  }
+  return out;
+}
+
+// rate x dt at most this: a quarter of the stability limit, the margin t_c/10 leaves the springs.
+constexpr double kDampingStepLimit = 0.5;
+// More steps per sample than this means a stiffness or damping far outside any granular
+// material (e.g. contact.kn = 1e300): refused rather than run for ever.
+constexpr double kMostStepsPerSample = 1e9;
+
 }  // namespace
 
 TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
@@ -63,27 +97,49 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
   TimeStepChoice out;
   out.contact_duration = contact_duration(normal_law_of(input.contact), input.contact.parameters,
                                           overlap, 0.5 * smallest_mass);
+  const DampingRate damping = fastest_damping(input, smallest_mass);
+  const double damping_dt = damping.rate > 0.0 ? kDampingStepLimit / damping.rate
+                                               : std::numeric_limits<double>::infinity();
   const double interval = input.output.interval;
   if (input.run.dt) {
     out.dt = *input.run.dt;
-    if (out.dt > out.contact_duration / 10.0 && !input.run.allow_large_dt) {
-      std::ostringstream msg;
+    std::ostringstream msg;
+    if (out.dt > out.contact_duration / 10.0) {
       msg << "dt = " << out.dt << " s exceeds t_c/10 = " << out.contact_duration / 10.0
-          << " s (t_c = contact duration); set run.allow_large_dt = true to force it";
-      throw input.error("run.dt", msg.str());
+          << " s (t_c = contact duration)";
+      if (!input.run.allow_large_dt)
+        throw input.error("run.dt", msg.str() + "; set run.allow_large_dt = true to force it");
+      out.warning = msg.str() + " (run.allow_large_dt = true): expect the energy not to be kept";
+    }
+    if (out.dt > damping_dt) {
+      msg.str("");
+      msg << "dt = " << out.dt << " s exceeds " << kDampingStepLimit << " / " << damping.rate
+          << " 1/s = " << damping_dt << " s: the damping of " << damping.key
+          << " would make the explicit step unstable; lower it or set run.dt smaller";
+      if (!input.run.allow_large_dt) throw input.error(damping.key, msg.str());
+      out.warning += (out.warning.empty() ? "" : "; ") + msg.str();
     }
     const double ratio = interval / out.dt;
     out.steps_per_sample = std::lround(ratio);
     if (out.steps_per_sample < 1 || std::abs(ratio - out.steps_per_sample) > 1e-6 * ratio) {
-      std::ostringstream msg;
+      msg.str("");
       msg << "output.interval = " << interval
           << " s is not a whole number of steps of dt = " << out.dt << " s";
       throw input.error("output.interval", msg.str());
     }
   } else {
-    out.steps_per_sample =
-        static_cast<long>(std::ceil(interval / (out.contact_duration / 50.0) - 1e-9));
-    out.steps_per_sample = std::max(1L, out.steps_per_sample);
+    const double target = std::min(out.contact_duration / 50.0, damping_dt);
+    const double per_sample = std::ceil(interval / target - 1e-9);
+    if (!(per_sample <= kMostStepsPerSample)) {
+      std::ostringstream msg;
+      msg << "the automatic time step (" << target << " s, from t_c = " << out.contact_duration
+          << " s" << (target == damping_dt ? std::string(" and ") + damping.key : std::string())
+          << ") needs " << per_sample << " steps per output.interval = " << interval
+          << " s, more than " << kMostStepsPerSample;
+      const char* stiffness = input.contact.normal == "linear" ? "contact.kn" : "contact.normal";
+      throw input.error(target < out.contact_duration / 50.0 ? damping.key : stiffness, msg.str());
+    }
+    out.steps_per_sample = std::max(1L, static_cast<long>(per_sample));
     out.dt = interval / out.steps_per_sample;
   }
   const double steps = input.run.duration / out.dt;

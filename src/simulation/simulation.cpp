@@ -1,6 +1,7 @@
 #include "granwave/simulation/simulation.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <utility>
 
@@ -38,6 +39,8 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
       time_step_(choose_time_step(input, smallest_mass(packing_.particles))),
       integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
       probe_(packing_.n_layers, layer_volume(packing_)) {
+  if (!time_step_.warning.empty() && communicator_.rank() == 0)
+    std::fprintf(stderr, "granwave: warning: %s\n", time_step_.warning.c_str());
   const ParticleStore& p = packing_.particles;
   const double max_radius = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   halo_width_ = 2.0 * max_radius + input_.neighbor.skin.value_or(0.1 * input_.packing.radius);

@@ -1,5 +1,7 @@
 #pragma once
 // Turning a validated Input into the engine's objects.
+#include <string>
+
 #include "granwave/config/input.hpp"
 #include "granwave/contact/laws.hpp"
 #include "granwave/contact/registry.hpp"
@@ -19,11 +21,13 @@ struct TimeStepChoice {
   double contact_duration = 0.0;
   long steps_per_sample = 1;
   long steps = 0;
+  std::string warning;  // set when run.allow_large_dt let a too-large dt through
 };
 
-// dt from the input, or t_c/50 rounded down so that it divides output.interval. Throws
-// InputError when dt > t_c/10 (unless run.allow_large_dt) or when output.interval is not
-// a whole number of steps.
+// dt from the input, or the smaller of t_c/50 and the damping limit, rounded down so that
+// it divides output.interval. Throws InputError when dt > t_c/10 or beyond the damping
+// limit (both unless run.allow_large_dt, then `warning` says so), when output.interval is
+// not a whole number of steps, or when the run would need absurdly many steps.
 TimeStepChoice choose_time_step(const Input& input, double smallest_mass);
 
 // Refuses (InputError) what the parser accepts but this version cannot run yet.
