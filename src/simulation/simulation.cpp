@@ -1,10 +1,12 @@
 #include "granwave/simulation/simulation.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <utility>
 
 #include "granwave/domain/layer_reducer.hpp"
+#include "granwave/io/state_validation.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/sources/sources.hpp"
 
@@ -37,6 +39,8 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
       time_step_(choose_time_step(input, smallest_mass(packing_.particles))),
       integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
       probe_(packing_.n_layers, layer_volume(packing_)) {
+  if (!time_step_.warning.empty() && communicator_.rank() == 0)
+    std::fprintf(stderr, "granwave: warning: %s\n", time_step_.warning.c_str());
   const ParticleStore& p = packing_.particles;
   const double max_radius = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   halo_width_ = 2.0 * max_radius + input_.neighbor.skin.value_or(0.1 * input_.packing.radius);
@@ -153,6 +157,7 @@ CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
             "output.interval "
             "may change");
   CheckpointRecord saved = read_checkpoint(path);
+  check_checkpoint_against_run(saved, stored, path, packing_.n_layers);
   if (saved.step > time_step_.steps)
     throw input_.error("run.duration", "--resume: the checkpoint is already past run.duration");
   return saved;
