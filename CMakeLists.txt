@@ -5,6 +5,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
+# PROJECT_IS_TOP_LEVEL needs CMake 3.21; false when a parent project add_subdirectory()s us.
+set(GRANWAVE_IS_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(GRANWAVE_IS_TOP_LEVEL ON)
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -25,11 +31,21 @@ if(GRANWAVE_NATIVE)
   add_compile_options(-march=native)
 endif()
 
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# build/bin holds the binary and the plotting tools together. Inside another project
+# (add_subdirectory, FetchContent) the parent's output directories win.
+if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+if(NOT CMAKE_ARCHIVE_OUTPUT_DIRECTORY)
+  set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+endif()
+if(NOT CMAKE_LIBRARY_OUTPUT_DIRECTORY)
+  set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+endif()
 
-option(GRANWAVE_BUILD_TESTS "Build the test suite" ON)
+# A project that embeds granwave gets the libraries, not our tests and benchmarks.
+option(GRANWAVE_BUILD_TESTS "Build the test suite" ${GRANWAVE_IS_TOP_LEVEL})
+option(GRANWAVE_INSTALL "Generate the install rules (cmake --install)" ON)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 set(HDF5_PREFER_PARALLEL TRUE)
@@ -60,10 +76,20 @@ find_package(nlohmann_json 3.9 REQUIRED)
 # GRANWAVE_VERSION, the git revision, build type and dependency versions, defined once.
 include(cmake/build_info.cmake)
 
-set(GRANWAVE_INCLUDE ${PROJECT_SOURCE_DIR}/include ${GRANWAVE_GENERATED_INCLUDE})
+# Where a layer's users find the headers: the source tree and the generated build_info.hpp
+# while building (here or in a parent project), include/ below the prefix once installed.
+set(GRANWAVE_INCLUDE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                     $<BUILD_INTERFACE:${GRANWAVE_GENERATED_INCLUDE}>
+                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 add_subdirectory(src)
 add_subdirectory(drivers)
+
+# cmake --install: the binary, plotting tools, headers, libraries, granwaveConfig.cmake
+# (granwave::granwave) and granwave.pc.
+if(GRANWAVE_INSTALL)
+  include(cmake/install.cmake)
+endif()
 
 if(GRANWAVE_BUILD_TESTS)
   enable_testing()
@@ -74,7 +100,11 @@ endif()
 
 # Benchmarks (docs/performance.md): built when Google Benchmark is there, never run by ctest.
 find_package(benchmark QUIET)
-option(GRANWAVE_BUILD_BENCHMARKS "Build the benchmarks" ${benchmark_FOUND})
+set(_benchmarks_default OFF)
+if(GRANWAVE_IS_TOP_LEVEL AND benchmark_FOUND)
+  set(_benchmarks_default ON)
+endif()
+option(GRANWAVE_BUILD_BENCHMARKS "Build the benchmarks" ${_benchmarks_default})
 if(GRANWAVE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

@@ -14,7 +14,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_kernels bench_kernels.cpp)
 target_link_libraries(bench_kernels PRIVATE granwave_simulation benchmark::benchmark)
-target_compile_definitions(bench_kernels PRIVATE GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(bench_kernels PRIVATE GRANWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_mpi_phases bench_mpi_phases.cpp)
 target_link_libraries(bench_mpi_phases PRIVATE granwave_simulation granwave_parallel MPI::MPI_CXX)

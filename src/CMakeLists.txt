@@ -3,6 +3,11 @@
 # analysis, config, lattice} -> {simulation, reports, eigen} -> workflows -> app -> drivers;
 # parallel (the MPI communicator) and parallel_io (parallel HDF5 file access) are the MPI
 # users besides eigen and the drivers.
+#
+# Each layer is granwave_<name> here and granwave::<name> for users (build tree, add_subdirectory
+# and installed package alike); granwave::granwave (below) links them all. The property
+# GRANWAVE_LAYERS keeps the declaration order, which is a dependency order (cmake/install.cmake
+# writes the pkg-config link line from it).
 function(granwave_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -15,6 +20,9 @@ function(granwave_layer name)
     target_include_directories(granwave_${name} INTERFACE ${GRANWAVE_INCLUDE})
     target_link_libraries(granwave_${name} INTERFACE ${L_DEPS})
   endif()
+  set_target_properties(granwave_${name} PROPERTIES EXPORT_NAME ${name})
+  add_library(granwave::${name} ALIAS granwave_${name})
+  set_property(GLOBAL APPEND PROPERTY GRANWAVE_LAYERS granwave_${name})
 endfunction()
 
 granwave_layer(core)
@@ -46,3 +54,12 @@ granwave_layer(workflows DEPS granwave_simulation granwave_reports granwave_anal
 # The command line: one file per subcommand.
 granwave_layer(app DEPS granwave_workflows granwave_simulation granwave_reports granwave_eigen
                CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Everything a program using the C++ API needs, as one target: granwave::granwave. (The
+# name granwave itself is the executable's.)
+get_property(_layers GLOBAL PROPERTY GRANWAVE_LAYERS)
+add_library(granwave_library INTERFACE)
+target_link_libraries(granwave_library INTERFACE ${_layers})
+target_compile_features(granwave_library INTERFACE cxx_std_20)
+set_target_properties(granwave_library PROPERTIES EXPORT_NAME granwave)
+add_library(granwave::granwave ALIAS granwave_library)

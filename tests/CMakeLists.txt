@@ -11,7 +11,7 @@ function(granwave_test_dir dir)
   target_link_libraries(test_${dir} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(test_${dir} PRIVATE
     GRANWAVE_BINARY="$<TARGET_FILE:granwave>"
-    GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    GRANWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(test_${dir} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(T_NEEDS_BINARY)
     add_dependencies(test_${dir} granwave)
@@ -47,7 +47,7 @@ add_subdirectory(crosscheck)
 file(GLOB _mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
 add_executable(test_parallel ${_mpi_tests})
 target_link_libraries(test_parallel PRIVATE granwave_simulation granwave_parallel GTest::gtest)
-target_compile_definitions(test_parallel PRIVATE GRANWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(test_parallel PRIVATE GRANWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(ranks 1 2 3 4)
   add_test(NAME mpi_determinism_${ranks}_ranks
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
@@ -61,7 +61,7 @@ endforeach()
 foreach(ranks 2 3 4)
   add_test(NAME run_file_bitwise_${ranks}_ranks
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/run_file_ranks.sh $<TARGET_FILE:granwave>
-                   ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml ${ranks}
+                   ${PROJECT_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml ${ranks}
                    ${CMAKE_CURRENT_BINARY_DIR}/run_file_ranks)
   set_tests_properties(run_file_bitwise_${ranks}_ranks PROPERTIES
     LABELS mpi TIMEOUT 60 PROCESSORS ${ranks} RESOURCE_LOCK run_file_ranks
@@ -75,7 +75,7 @@ foreach(pair "2;3" "4;1" "1;4" "3;2")
   list(GET pair 1 second)
   add_test(NAME resume_bitwise_${first}_then_${second}_ranks
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/resume_ranks.sh $<TARGET_FILE:granwave>
-                   ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml ${first} ${second}
+                   ${PROJECT_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml ${first} ${second}
                    ${CMAKE_CURRENT_BINARY_DIR}/resume_ranks_${first}_${second})
   set_tests_properties(resume_bitwise_${first}_then_${second}_ranks PROPERTIES
     LABELS mpi TIMEOUT 60 PROCESSORS 4
@@ -86,7 +86,7 @@ endforeach()
 # (46 s on 2 cores, 101 s with other jobs on them: 15000 steps of 200 layers, three times.)
 add_test(NAME crash_resume_bitwise_2_then_3_ranks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/crash_resume_ranks.sh $<TARGET_FILE:granwave>
-                 ${CMAKE_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml
+                 ${PROJECT_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/crash_resume_ranks)
 set_tests_properties(crash_resume_bitwise_2_then_3_ranks PROPERTIES
   LABELS mpi TIMEOUT 150 PROCESSORS 3
@@ -109,7 +109,7 @@ endforeach()
 # An ensemble's averages do not depend on how its ranks are grouped.
 add_test(NAME ensemble_same_for_any_group_size
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ensemble_ranks.sh $<TARGET_FILE:granwave>
-                 ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2.toml
+                 ${PROJECT_SOURCE_DIR}/inputs/poly_p_wave_da2.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/ensemble_ranks)
 set_tests_properties(ensemble_same_for_any_group_size PROPERTIES
   LABELS mpi TIMEOUT 60 PROCESSORS 2
@@ -118,7 +118,7 @@ set_tests_properties(ensemble_same_for_any_group_size PROPERTIES
 # The standing-wave job likewise (granwave modes).
 add_test(NAME modes_same_for_any_group_size
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/modes_ranks.sh $<TARGET_FILE:granwave>
-                 ${CMAKE_SOURCE_DIR}/inputs/standing_waves_poly.toml
+                 ${PROJECT_SOURCE_DIR}/inputs/standing_waves_poly.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/modes_ranks)
 set_tests_properties(modes_same_for_any_group_size PROPERTIES
   LABELS mpi TIMEOUT 60 PROCESSORS 2
@@ -127,7 +127,7 @@ set_tests_properties(modes_same_for_any_group_size PROPERTIES
 # Packing files: relaxed and loaded the same on any number of ranks.
 add_test(NAME packing_file_bitwise_2_ranks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/packing_file_ranks.sh $<TARGET_FILE:granwave>
-                 ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2_kt02.toml
+                 ${PROJECT_SOURCE_DIR}/inputs/poly_p_wave_da2_kt02.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/packing_file_ranks)
 set_tests_properties(packing_file_bitwise_2_ranks PROPERTIES
   LABELS mpi TIMEOUT 60 PROCESSORS 2
@@ -143,12 +143,15 @@ find_program(GRANWAVE_CLANG_FORMAT NAMES clang-format clang-format-14)
 find_package(Python3 COMPONENTS Interpreter)
 if(GRANWAVE_CLANG_FORMAT)
   add_test(NAME style_clang_format
-           COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format.sh ${CMAKE_SOURCE_DIR} ${GRANWAVE_CLANG_FORMAT})
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR} ${GRANWAVE_CLANG_FORMAT})
 else()
   add_test(NAME style_clang_format COMMAND ${CMAKE_COMMAND} -E echo
            "clang-format not found: bash scripts/install-deps.sh installs it")
   set_tests_properties(style_clang_format PROPERTIES WILL_FAIL TRUE)
 endif()
-add_test(NAME style_size_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layout.py
-         ${CMAKE_SOURCE_DIR})
+add_test(NAME style_size_rules COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layout.py
+         ${PROJECT_SOURCE_DIR})
 set_tests_properties(style_clang_format style_size_rules PROPERTIES LABELS style TIMEOUT 120)
+
+# Installing and embedding granwave as a C++ library (examples/consumer).
+add_subdirectory(install)

@@ -24,7 +24,7 @@ if(LAMMPS_EXECUTABLE AND DEBIAN_PYTHON)
   # springs are stored, which a LAMMPS data file could not carry (docs/crosscheck-lammps.md).
   # E_kin/E_pot < 1e-14 (about 1 s) leaves far less residual motion than the usual 1e-7.
   add_test(NAME crosscheck_lammps_poly_packing
-           COMMAND $<TARGET_FILE:granwave> relax ${CMAKE_SOURCE_DIR}/inputs/poly_p_wave_da2.toml
+           COMMAND $<TARGET_FILE:granwave> relax ${PROJECT_SOURCE_DIR}/inputs/poly_p_wave_da2.toml
                    --set relax.method=fire --set relax.ekin_epot_ratio=1e-14
                    --out ${CROSSCHECK_PACKING})
   set_tests_properties(crosscheck_lammps_poly_packing PROPERTIES

@@ -75,7 +75,7 @@ function(granwave_rank_matrix name)
   endforeach()
 endfunction()
 
-set(_inputs ${CMAKE_SOURCE_DIR}/inputs)
+set(_inputs ${PROJECT_SOURCE_DIR}/inputs)
 granwave_rank_matrix(rank_matrix_p INPUT ${_inputs}/fcc_p_wave.toml RANKS 1 2 3 4 5 6 7
                      TIMEOUT 60)
 granwave_rank_matrix(rank_matrix_p_jitter INPUT ${_inputs}/fcc_p_wave.toml RANKS 3 5 7
