@@ -101,7 +101,7 @@ int main() {
   std::printf("pulse arrived in order at %zu of layers 5..25\n", times.size());
   std::printf("first-lobe speed %.2f m/s (2a sqrt(kn/m) = %.2f m/s)\n", speed, expected);
   std::printf("wave energy drift %.2e of E_kin(0)\n", drift);
-  const bool ok = std::isfinite(speed) && std::fabs(speed / expected - 1.0) < 0.05 &&
+  const bool ok = std::isfinite(speed) && std::fabs(speed / expected - 1.0) < 0.02 &&
                   std::isfinite(drift) && drift < 1e-3;
   std::printf("%s\n", ok ? "OK" : "FAILED");
   return ok ? 0 : 1;
