@@ -11,10 +11,11 @@ install(TARGETS ${_granwave_layers} granwave_library EXPORT granwaveTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS granwave RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# granwave-plot imports granwave_plot_eigen from its own directory.
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/drivers/granwave-plot
-                 ${PROJECT_SOURCE_DIR}/drivers/granwave_plot_eigen.py
-        DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The plotting tools: granwave-plot and the Python modules beside it in drivers/ (which it
+# may import from its own directory).
+file(GLOB _granwave_plot_tools ${PROJECT_SOURCE_DIR}/drivers/granwave-plot*
+     ${PROJECT_SOURCE_DIR}/drivers/*.py)
+install(PROGRAMS ${_granwave_plot_tools} DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/granwave DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${GRANWAVE_GENERATED_INCLUDE}/granwave/build_info.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/granwave)

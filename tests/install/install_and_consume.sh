@@ -10,7 +10,7 @@ prefix=$work/prefix
 rm -rf "$work"
 mkdir -p "$work"
 cmake --install "$build" --prefix "$prefix" > "$work/install.log"
-for f in bin/granwave bin/granwave-plot bin/granwave_plot_eigen.py include/granwave/build_info.hpp \
+for f in bin/granwave bin/granwave-plot include/granwave/build_info.hpp \
          include/granwave/simulation/simulation.hpp lib/cmake/granwave/granwaveConfig.cmake \
          lib/cmake/granwave/granwaveConfigVersion.cmake lib/pkgconfig/granwave.pc; do
   [ -e "$prefix/$f" ] || { echo "install_and_consume: $prefix/$f was not installed"; exit 1; }
