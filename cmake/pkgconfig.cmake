@@ -20,6 +20,8 @@ endfunction()
 
 list(GET HDF5_C_INCLUDE_DIRS 0 _hdf5_include)
 _granwave_pc_module(_hdf5_module hdf5-openmpi "${_hdf5_include}")
+# The high-level library (dimension scales on /signals) has no module of its own.
+list(APPEND _pc_libs ${HDF5_HL_LIBRARIES})
 if(_hdf5_module)
   list(APPEND _pc_requires ${_hdf5_module})
 else()

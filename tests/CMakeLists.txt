@@ -98,7 +98,7 @@ set_tests_properties(crash_resume_bitwise_2_then_3_ranks PROPERTIES
 # writing subcommand exits 1 with the reason and leaves no file that claims completeness.
 add_test(NAME write_failure_exits_cleanly
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_failure.sh $<TARGET_FILE:granwave>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_failure)
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_failure)
 set_tests_properties(write_failure_exits_cleanly PROPERTIES
   LABELS cli TIMEOUT 120 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

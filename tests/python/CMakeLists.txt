@@ -3,7 +3,7 @@
 set(_files ${CMAKE_CURRENT_BINARY_DIR}/files)
 add_test(NAME python_make_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_files.sh $<TARGET_FILE:granwave>
-                 ${CMAKE_SOURCE_DIR} ${_files})
+                 ${PROJECT_SOURCE_DIR} ${_files})
 set_tests_properties(python_make_files PROPERTIES FIXTURES_SETUP python_files
                      LABELS python TIMEOUT 180)
 foreach(name open netcdf plot)
@@ -12,5 +12,5 @@ foreach(name open netcdf plot)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_${name} PROPERTIES FIXTURES_REQUIRED python_files LABELS python
     TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;GRANWAVE_TEST_FILES=${_files};GRANWAVE_PLOT=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/granwave-plot")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;GRANWAVE_TEST_FILES=${_files};GRANWAVE_PLOT=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/granwave-plot")
 endforeach()
