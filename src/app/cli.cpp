@@ -8,6 +8,7 @@
 #include "granwave/app/cli_parse.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/io/file_kind.hpp"
 
 namespace granwave {
 
@@ -107,6 +108,10 @@ int cli_main(int argc, char** argv, Communicator& communicator,
     what = "usage error";
     message = e.message;
   } catch (const InputError& e) {
+    status = kExitBadInput;
+    what = "input error";
+    message = e.what();
+  } catch (const FileKindError& e) {  // a file of another kind given where one is read
     status = kExitBadInput;
     what = "input error";
     message = e.what();

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 
 namespace granwave {
@@ -34,6 +35,7 @@ void write_eigen_file(const std::string& path, const EigenFileRecord& r) {
   h5::write_string_attribute(root, "granwave_version", r.granwave_version);
   h5::write_string_attribute(root, "input", r.input_toml);
   h5::write_int_attribute(root, "mpi_ranks", r.mpi_ranks);
+  write_file_kind(root, file_kind::eigen);
   h5::write_int_attribute(root, "complete", 0);
 
   h5::Group eigen = h5::open_or_create_group(root, "eigen");

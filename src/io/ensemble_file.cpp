@@ -5,10 +5,11 @@
 #include <stdexcept>
 
 #include "double_datasets.hpp"
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "realization_summaries.hpp"
 #include "relax_attributes.hpp"
-#include "staged_file.hpp"
 
 namespace granwave {
 namespace {
@@ -16,15 +17,12 @@ namespace {
 using io_detail::get;
 using io_detail::put;
 
-constexpr const char* kRealizationKind = "granwave_realization";
-constexpr const char* kEnsembleKind = "granwave_ensemble";
-
 }  // namespace
 
 void write_realization_file(const std::string& path, const RealizationRecord& r) {
   const hsize_t t = r.samples, l = r.layers, f = r.samples / 2 + 1;
   write_staged_file(path, [&](hid_t root) {
-    h5::write_string_attribute(root, "kind", kRealizationKind);
+    write_file_kind(root, file_kind::realization);
     h5::write_string_attribute(root, "input", r.input_toml);
     h5::write_string_attribute(root, "field", r.field);
     h5::write_int64_attribute(root, "index", r.summary.index);
@@ -50,9 +48,7 @@ RealizationRecord read_realization_file(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
-  if (!h5::has_attribute(root, "kind") ||
-      h5::read_string_attribute(root, "kind") != kRealizationKind)
-    throw std::runtime_error(path + ": not a granwave realization file");
+  require_file_kind(root, path, file_kind::realization, "`granwave ensemble`");
   RealizationRecord r;
   r.input_toml = h5::read_string_attribute(root, "input");
   r.field = h5::read_string_attribute(root, "field");
@@ -81,7 +77,7 @@ RealizationRecord read_realization_file(const std::string& path) {
 void write_ensemble_file(const std::string& path, const EnsembleRecord& e) {
   const hsize_t t = e.samples, l = e.layers, f = e.samples / 2 + 1;
   write_staged_file(path, [&](hid_t root) {
-    h5::write_string_attribute(root, "kind", kEnsembleKind);
+    write_file_kind(root, file_kind::ensemble);
     h5::write_string_attribute(root, "granwave_version", e.granwave_version);
     h5::write_string_attribute(root, "input", e.input_toml);
     h5::write_string_attribute(root, "field", e.field);

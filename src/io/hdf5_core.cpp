@@ -135,12 +135,24 @@ void check_status(herr_t status, hid_t location, const std::string& what) {
 
 File open_file(const std::string& path, unsigned flags) {
   PropertyList access(H5Pcreate(H5P_FILE_ACCESS));
-  if (!access || H5Pset_fapl_sec2(access.get()) < 0) {
+  // HDF5's file lock (shared for readers, so readers never block one another) is kept, but
+  // where the file system has none (a read-only archive, some network mounts) reading
+  // goes on without it.
+  if (!access || H5Pset_fapl_sec2(access.get()) < 0 ||
+      H5Pset_file_locking(access.get(), true, true) < 0) {
     throw_error(path, "set up the file access properties");
   }
   File file(H5Fopen(path.c_str(), flags, access.get()));
   if (!file) {
-    throw_error(path, flags == H5F_ACC_RDWR ? "open the file for writing" : "open the file");
+    const bool writing = flags == H5F_ACC_RDWR;
+    try {
+      throw_error(path, writing ? "open the file for writing" : "open the file");
+    } catch (const std::runtime_error& e) {
+      if (std::string_view(e.what()).find("lock") == std::string_view::npos) throw;
+      throw std::runtime_error(std::string(e.what()) + " (another program has it open" +
+                               (writing ? "" : " for writing") +
+                               ", e.g. h5py in mode 'r+' or 'a': close it there)");
+    }
   }
   return file;
 }

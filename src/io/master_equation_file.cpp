@@ -5,22 +5,19 @@
 #include <span>
 #include <stdexcept>
 
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
-#include "staged_file.hpp"
+#include "granwave/io/staged_file.hpp"
 
 namespace granwave {
 namespace {
-
-constexpr const char* kKind = "granwave_master_equation";
-constexpr int kFormatVersion = 1;
 
 void write_contents(hid_t root, const MasterEquationRecord& r) {
   const hsize_t samples = r.time.size(), bands = static_cast<hsize_t>(r.bands);
   if (r.tau.size() != samples || r.q.size() != samples * bands)
     throw std::invalid_argument("master-equation record: time, tau and q [samples x bands] " +
                                 std::string("do not match"));
-  h5::write_string_attribute(root, "kind", kKind);
-  h5::write_int_attribute(root, "format_version", kFormatVersion);
+  write_file_kind(root, file_kind::master_equation);
   h5::write_string_attribute(root, "granwave_version", r.granwave_version);
   h5::write_int_attribute(root, "complete", 0);
   {
@@ -49,11 +46,7 @@ MasterEquationRecord read_master_equation_file(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
-  if (!h5::has_attribute(root, "kind") || h5::read_string_attribute(root, "kind") != kKind)
-    throw std::runtime_error(path + ": not a granwave master-equation file (no kind = \"" +
-                             std::string(kKind) + "\")");
-  if (h5::read_int64_attribute(root, "format_version") > kFormatVersion)
-    throw std::runtime_error(path + ": written in a newer master-equation file format");
+  require_file_kind(root, path, file_kind::master_equation, "the master-equation reader");
   if (h5::read_int64_attribute(root, "complete") != 1)
     throw std::runtime_error(path + ": incomplete master-equation file");
   MasterEquationRecord r;

@@ -6,19 +6,17 @@
 #include <stdexcept>
 
 #include "double_datasets.hpp"
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "realization_summaries.hpp"
 #include "relax_attributes.hpp"
-#include "staged_file.hpp"
 
 namespace granwave {
 namespace {
 
 using io_detail::get;
 using io_detail::put;
-
-constexpr const char* kRealizationKind = "granwave_mode_realization";
-constexpr const char* kEnsembleKind = "granwave_modes";
 
 void put_ints(hid_t g, const char* name, const std::vector<int>& v) {
   const std::vector<std::int64_t> wide(v.begin(), v.end());
@@ -99,7 +97,7 @@ void write_rate_columns(hid_t g, const std::vector<ModeRates>& all, hsize_t band
 void write_mode_realization_file(const std::string& path, const ModeRealizationRecord& r) {
   const hsize_t e = r.early_time.size(), t = r.time.size(), b = r.bands, f = t / 2 + 1;
   write_staged_file(path, [&](hid_t root) {
-    h5::write_string_attribute(root, "kind", kRealizationKind);
+    write_file_kind(root, file_kind::mode_realization);
     h5::write_string_attribute(root, "input", r.input_toml);
     h5::write_string_attribute(root, "fields", joined(r.fields));
     h5::write_int64_attribute(root, "index", r.summary.index);
@@ -140,9 +138,7 @@ ModeRealizationRecord read_mode_realization_file(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
-  if (!h5::has_attribute(root, "kind") ||
-      h5::read_string_attribute(root, "kind") != kRealizationKind)
-    throw std::runtime_error(path + ": not a granwave mode realization file");
+  require_file_kind(root, path, file_kind::mode_realization, "`granwave modes`");
   ModeRealizationRecord r;
   r.input_toml = h5::read_string_attribute(root, "input");
   r.fields = split(h5::read_string_attribute(root, "fields"));
@@ -237,7 +233,7 @@ void write_linear_growth(hid_t modes, const LinearGrowthRecord& lg) {
 void write_mode_ensemble_file(const std::string& path, const ModeEnsembleRecord& m) {
   const hsize_t b = m.bands, f = m.frequency.size();
   write_staged_file(path, [&](hid_t root) {
-    h5::write_string_attribute(root, "kind", kEnsembleKind);
+    write_file_kind(root, file_kind::modes);
     h5::write_string_attribute(root, "granwave_version", m.granwave_version);
     h5::write_string_attribute(root, "input", m.input_toml);
     h5::write_int_attribute(root, "mpi_ranks", m.mpi_ranks);

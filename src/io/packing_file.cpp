@@ -4,22 +4,19 @@
 #include <span>
 #include <stdexcept>
 
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "relax_attributes.hpp"
-#include "staged_file.hpp"
 #include "state_arrays.hpp"
 
 namespace granwave {
 namespace {
 
-constexpr const char* kKind = "granwave_packing";
-constexpr int kFormatVersion = 1;
-
 void write_contents(hid_t root, const PackingFileRecord& record) {
   h5::write_string_attribute(root, "granwave_version", record.granwave_version);
   h5::write_string_attribute(root, "input", record.input_toml);
-  h5::write_string_attribute(root, "kind", kKind);
-  h5::write_int_attribute(root, "format_version", kFormatVersion);
+  write_file_kind(root, file_kind::packing);
   h5::write_int_attribute(root, "complete", 0);
   {
     const h5::Group packing = h5::open_or_create_group(root, "packing");
@@ -51,11 +48,7 @@ PackingFileRecord read_packing_file(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
-  if (!h5::has_attribute(root, "kind") || h5::read_string_attribute(root, "kind") != kKind)
-    throw std::runtime_error(path + ": not a granwave packing file (no kind = \"" +
-                             std::string(kKind) + "\")");
-  if (h5::read_int64_attribute(root, "format_version") > kFormatVersion)
-    throw std::runtime_error(path + ": written in a newer packing file format");
+  require_file_kind(root, path, file_kind::packing, "packing.type = \"file\"");
   if (h5::read_int64_attribute(root, "complete") != 1)
     throw std::runtime_error(path + ": incomplete packing file");
   PackingFileRecord record;

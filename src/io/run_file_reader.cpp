@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
 #include "run_file_layout.hpp"
@@ -119,6 +120,7 @@ RunFileContents read_run_file(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
+  require_file_kind(root, path, file_kind::run, "the run-file reader");
 
   RunFileContents contents;
   contents.complete = h5::read_int64_attribute(root, "complete") != 0;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
 #include "run_file_layout.hpp"
@@ -149,12 +150,14 @@ std::unique_ptr<RunFileWriter> RunFileWriter::reopen(const std::string& path,
   const hid_t root = impl.file.get();
   // Everything is checked before anything changes, so a refused reopen leaves the file as
   // it was.
+  require_file_kind(root, path, file_kind::run, "`granwave run --resume`");
   impl.open_signals(static_cast<hsize_t>(keep_samples));
   const std::vector<std::string> doomed = impl.find_snapshots(static_cast<int>(keep_snapshots));
 
   // First of the changes, so that a crash while the file is being cut back (or before the
   // continued run finishes) leaves it visibly incomplete.
   h5::write_int_attribute(root, "complete", 0);
+  if (!h5::has_attribute(root, "kind")) write_file_kind(root, file_kind::run);  // older build
   impl.flush();
   cut_series(impl.time.get(), impl.samples);
   for (const h5::Dataset& dataset : impl.layer_fields) cut_series(dataset.get(), impl.samples);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
 #include "run_file_layout.hpp"
@@ -123,6 +124,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& heade
   h5::write_string_attribute(root, "granwave_version", header.granwave_version);
   h5::write_string_attribute(root, "input", header.input_toml);
   h5::write_int_attribute(root, "mpi_ranks", header.mpi_ranks);
+  write_file_kind(root, file_kind::run);
   h5::write_int_attribute(root, "complete", 0);
   impl_->create_signals();
   impl_->flush();

@@ -1,4 +1,4 @@
-#include "staged_file.hpp"
+#include "granwave/io/staged_file.hpp"
 
 #include <cstdio>
 #include <filesystem>

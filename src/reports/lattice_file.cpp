@@ -4,7 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/staged_file.hpp"
 
 namespace granwave {
 
@@ -19,7 +21,7 @@ std::string joined_labels(const Dispersion& d) {
 void write_contents(hid_t file, const LatticeResult& r, const std::string& version) {
   h5::write_string_attribute(file, "granwave_version", version);
   h5::write_string_attribute(file, "input", r.input_toml);
-  h5::write_string_attribute(file, "kind", "lattice");
+  write_file_kind(file, file_kind::lattice);
   h5::write_int_attribute(file, "complete", 0);
   const h5::Group g = h5::open_or_create_group(file, "lattice");
   const Dispersion& d = r.dispersion;
@@ -48,26 +50,18 @@ void write_contents(hid_t file, const LatticeResult& r, const std::string& versi
 
 void write_lattice_file(const std::string& path, const LatticeResult& result,
                         const std::string& version) {
-  h5::ScopedErrorSilence quiet;
-  const std::string temporary = path + ".partial";
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  {
-    h5::File file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-    if (!file) h5::throw_error(temporary, "create the lattice file");
-    write_contents(file.get(), result, version);
-    h5::write_int_attribute(file.get(), "complete", 1);
-    if (file.close() < 0) h5::throw_error(temporary, "close the lattice file");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error)
-    throw std::runtime_error("cannot move " + temporary + " to " + path + ": " + error.message());
+  write_staged_file(path, [&](hid_t root) {
+    write_contents(root, result, version);
+    h5::write_int_attribute(root, "complete", 1);
+  });
 }
 
 LatticeResult read_lattice_file(const std::string& path) {
   h5::ScopedErrorSilence quiet;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+  require_file_kind(file.get(), path, file_kind::lattice, "the lattice-file reader");
   if (h5::read_int64_attribute(file.get(), "complete") != 1)
     throw std::runtime_error(path + ": lattice file is not complete");
   LatticeResult r;

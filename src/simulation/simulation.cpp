@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "granwave/domain/layer_reducer.hpp"
+#include "granwave/io/file_kind.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/sources/sources.hpp"
 
@@ -141,6 +142,11 @@ void Simulation::excite() {
 CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
   if (!std::filesystem::exists(path))
     throw input_.error("output.file", "--resume: there is no run file '" + path + "' to continue");
+  try {
+    require_file_kind(path, file_kind::run, "`granwave run --resume`");
+  } catch (const FileKindError& e) {
+    throw input_.error("output.file", e.what());
+  }
   if (!has_checkpoint(path))
     throw input_.error("output.file",
                        "--resume: '" + path + "' has no checkpoint (set output.checkpoint_every)");

@@ -1,5 +1,6 @@
 #pragma once
-// Files that appear whole or not at all: written under path + ".partial" and renamed into
+// Files that appear whole or not at all (packing, ensemble, modes, master-equation,
+// lattice and analysis files): written under path + ".partial" and renamed into
 // place once closed, so that a crash never leaves a file at `path` that looks complete.
 #include <functional>
 #include <string>
