@@ -11,6 +11,7 @@ largest DOS peaks which (p, q) family, polarisation and wavelength along z (in l
 puts its modes there.
 """
 import argparse
+import sys
 import tomllib
 
 import h5py
@@ -42,6 +43,12 @@ def main():
     ap.add_argument("--peaks", type=int, default=3)
     a = ap.parse_args()
     with h5py.File(a.file, "r") as f:
+        # Eigen files of older builds have no kind; /eigen marks them.
+        kind = f.attrs.get("kind", "granwave_eigen" if "eigen" in f else "")
+        if kind != "granwave_eigen":
+            print(f"eigen_peaks: {a.file} is not an eigen file (kind {kind or 'none'}); it "
+                  f"reads the files of `granwave eigen --out` (granwave_eigen)", file=sys.stderr)
+            sys.exit(2)
         cfg = tomllib.loads(f.attrs["input"])
         freq = f["eigen/frequency"][:]
         edges = f["eigen/dos/edges"][:]

@@ -18,12 +18,11 @@ granwave="$build/bin/granwave"
 figures="$root/docs/figures"
 mkdir -p "$work" "$figures"
 
-analysed() {  # run file, field -> a copy of the run file analysed for that field
-  local run="$1" field="$2" copy="${1%.h5}_$2.h5"
-  cp "$run" "$copy"
-  "$granwave" analyze "$copy" --set analysis.field="$field" --set analysis.window=1.5e-3 \
+analysed() {  # run file, field -> its analysis file, now holding that field's analysis
+  local run="$1" field="$2"
+  "$granwave" analyze "$run" --field "$field" --set analysis.window=1.5e-3 \
     --set 'analysis.dispersion_layers=[10,-11]' > /dev/null
-  echo "$copy"
+  echo "${run%.h5}.analysis.h5"
 }
 
 for ratio in 0.2 1; do

@@ -31,6 +31,7 @@ window, the t = 0 values subtracted, low mode numbers only).
 """
 import argparse
 import os
+import sys
 
 import h5py
 import matplotlib
@@ -44,6 +45,12 @@ def read_modes(path):
     """The mode file as a dict of numpy arrays, one entry per set keyed by its label."""
     out = {"sets": {}}
     with h5py.File(path, "r") as f:
+        kind = f.attrs.get("kind", "")
+        if kind != "granwave_modes":
+            print(f"plot_standing_waves: {path} is not a modes file (kind {kind or 'none'}); "
+                  f"it reads the files of `granwave modes --out` (granwave_modes)",
+                  file=sys.stderr)
+            sys.exit(2)
         m = f["modes"]
         for key in ("early_time", "time", "frequency", "mode_number", "wavelength",
                     "lattice_frequency"):

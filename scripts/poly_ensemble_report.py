@@ -6,12 +6,38 @@ with mean and spread, the transmitted band from the averaged frequency-space dia
 |F(f, z)|, and the low-frequency speed from the averaged dispersion image |F(f, k)|; with
 --figures DIR, writes both images as PNG (thesis Figs. 5.3 and 5.4).
 
-usage: /usr/bin/python3 scripts/poly_ensemble_report.py FILE.h5 [--figures DIR]
+usage: /usr/bin/python3 scripts/poly_ensemble_report.py FILE.h5 [--near L1] [--far L2]
+                                                         [--figures DIR]
+Without --near/--far the two layers come from the bar's length L as `granwave analyze`
+derives its layer ranges (docs/input-reference.md): near = round(L/20), far = round(3L/10),
+so 10 and 60 on the 200-layer bar.
 """
 import argparse
+import sys
 
 import h5py
 import numpy as np
+
+
+MINIMUM_LAYERS = 8  # as granwave analyze (kMinimumAnalysisLayers)
+
+
+def derived_layers(layers):
+    """The default near and far layers of a bar of `layers` layers (at least 3 apart,
+    never the source layer 1)."""
+    near = max(round(layers / 20), 2)
+    return near, max(round(3 * layers / 10), near + 2)
+
+
+def refuse(message):
+    """Bad input: the message on stderr, exit status 2 (as granwave's own tools)."""
+    print(message, file=sys.stderr)
+    sys.exit(2)
+
+
+def kind(f):
+    k = f.attrs.get("kind", "")
+    return k.decode() if isinstance(k, bytes) else str(k)
 
 
 def band_edge(freq, near, far, ratio):
@@ -70,14 +96,20 @@ def cutoff_weighted_ridge(freq, k, image, factor, f_lo, f_hi):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("file")
-    parser.add_argument("--near", type=int, default=10, help="near layer (10)")
-    parser.add_argument("--far", type=int, default=60, help="far layer (60)")
+    parser.add_argument("--near", type=int, default=None,
+                        help="near layer (default round(L/20) of the bar's L layers: 10 of 200)")
+    parser.add_argument("--far", type=int, default=None,
+                        help="far layer (default round(3L/10): 60 of 200)")
     parser.add_argument("--ratio", type=float, default=0.1,
                         help="far/near amplitude ratio that counts as transmitted (0.1)")
     parser.add_argument("--figures", help="directory for PNG figures")
     args = parser.parse_args()
 
     with h5py.File(args.file, "r") as f:
+        if kind(f) != "granwave_ensemble":
+            refuse(f"poly_ensemble_report: {args.file} is not an ensemble file (kind "
+                     f"{kind(f) or 'none'}); it reads the files of `granwave ensemble --out` "
+                     f"(granwave_ensemble)")
         e = f["ensemble"]
         r = e["realizations"]
         c, speed, clap = r["coordination_number"][:], r["speed"][:], r["clapping"][:]
@@ -92,6 +124,20 @@ def main():
         sd = np.std(x, ddof=1) if len(x) > 1 else 0.0
         print(f"  {name}: mean {np.mean(x):.4g}{unit}, std {sd:.3g}, "
               f"standard error {sd / np.sqrt(len(x)):.2g}, range {np.min(x):.4g} .. {np.max(x):.4g}")
+
+    layers = spec.shape[1]
+    if layers < MINIMUM_LAYERS:
+        refuse(f"poly_ensemble_report: {args.file}: the bar has {layers} layers, too short "
+               f"for --near/--far (at least {MINIMUM_LAYERS} needed)")
+    near_default, far_default = derived_layers(layers)
+    args.near = near_default if args.near is None else args.near
+    args.far = far_default if args.far is None else args.far
+    for name, layer in (("--near", args.near), ("--far", args.far)):
+        if not 0 <= layer < layers:
+            refuse(f"poly_ensemble_report: {name} {layer} is outside the bar's {layers} layers "
+                   f"(0 .. {layers - 1})")
+    if args.near >= args.far:
+        refuse(f"poly_ensemble_report: --near {args.near} must come before --far {args.far}")
 
     stats("coordination number", c)
     stats("first-lobe speed", speed, " m/s")

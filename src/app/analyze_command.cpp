@@ -1,17 +1,40 @@
-// `granwave analyze FILE.h5`: the analysis products of a run file, written to /analysis.
+// `granwave analyze FILE.h5 [--out A.h5]`: the analysis products of a run file, written to
+// a separate analysis file. The run file is only read.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/io/file_kind.hpp"
 #include "granwave/io/run_file.hpp"
 #include "granwave/reports/analysis_report.hpp"
 
 namespace granwave {
 
 namespace {
+
+// RUN.h5 -> RUN.analysis.h5, beside the run file.
+std::string default_analysis_file(const std::string& run_file) {
+  const std::string_view suffix = ".h5";
+  if (run_file.size() > suffix.size() && run_file.ends_with(suffix))
+    return run_file.substr(0, run_file.size() - suffix.size()) + ".analysis.h5";
+  return run_file + ".analysis.h5";
+}
+
+// The run file itself, under its own name, a symlink or a hard link to it.
+bool same_file(const std::string& run_file, const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::equivalent(run_file, out, error)) return true;
+  return fs::weakly_canonical(run_file, error) == fs::weakly_canonical(out, error);
+}
+
+void warn(const std::string& message) {
+  std::fprintf(stderr, "granwave analyze: warning: %s\n", message.c_str());
+}
 
 int analyze(const CommonOptions& o, Communicator& communicator) {
   require_file(o, "analyze", "a run file FILE.h5");
@@ -23,17 +46,29 @@ int analyze(const CommonOptions& o, Communicator& communicator) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(o.file, error))
     throw InputError(o.file, 0, "", "cannot open run file: no such file");
+  const std::string out = o.out.empty() ? default_analysis_file(o.file) : o.out;
+  if (same_file(o.file, out))
+    throw InputError(o.file, 0, "",
+                     "--out " + out + " is the run file itself; analyze never writes into the " +
+                         "run file: choose another --out");
+  require_file_kind(o.file, file_kind::run, "`granwave analyze`");
   const RunFileContents run = read_run_file(o.file);
   const AnalysisInput settings = load_analysis_settings(run.input_toml, o.file, overrides);
   if (o.verbose_on(0)) print_effective_input(run.input_toml);
   const AnalysisReport report =
       analyze_run(run, o.file, run_facts(run.input_toml, o.file), settings);
-  if (!run.complete)
-    std::fprintf(stderr, "granwave analyze: warning: %s is incomplete (complete = 0)\n",
-                 o.file.c_str());
-  write_analysis(o.file, report);
-  if (o.json) std::fputs(analysis_json(report).c_str(), stdout);
-  if (o.summary_on(0)) std::fputs(analysis_summary(report).c_str(), stdout);
+  if (!run.complete) warn(o.file + " is incomplete (complete = 0)");
+  for (const std::string& w : report.warnings) warn(w);
+  bool replaced_other_run = false;
+  const std::string group = write_analysis_file(out, {GRANWAVE_VERSION, o.file, run.input_toml},
+                                                report, &replaced_other_run);
+  if (replaced_other_run)
+    warn(out + " held the analyses of another run (a different input); started it afresh");
+  if (o.json) std::fputs(analysis_json(report, out, group).c_str(), stdout);
+  if (o.summary_on(0)) {
+    std::fputs(analysis_summary(report).c_str(), stdout);
+    std::printf("  written to %s, group %s\n", out.c_str(), group.c_str());
+  }
   return kExitOk;
 }
 
@@ -42,12 +77,14 @@ int analyze(const CommonOptions& o, Communicator& communicator) {
 SubcommandRun define_analyze(CLI::App& app) {
   app.description(
       "Time of flight, dispersion relation, frequency-space diagram, spectral ratio,\n"
-      "stiffness tensor and damping ratio of a run file (docs/analysis.md). Writes them\n"
-      "under /analysis in FILE.h5 (replacing an earlier analysis) and prints a summary.\n"
+      "stiffness tensor and damping ratio of a run file (docs/analysis.md). Reads FILE.h5\n"
+      "only; writes the products to the analysis file under /analysis/<field>/<settings>\n"
+      "(keeping the analyses of other fields and settings) and prints a summary.\n"
       "Settings come from the [analysis] table of the run's stored input, then --field\n"
-      "and --set.");
+      "and --set; unset layer ranges are derived from the bar's length.");
   auto o = std::make_shared<CommonOptions>();
-  add_file(app, *o, "FILE.h5", "the run file");
+  add_file(app, *o, "FILE.h5", "the run file (only read)");
+  add_out(app, *o, "A.h5", "the analysis file to add the products to", "FILE.analysis.h5");
   add_set(app, *o, "override an analysis.* key, e.g. --set analysis.srt_layers=[15,30]");
   add_json(app, *o, "print one JSON object (docs/analysis.md) instead of the summary");
   // No default of its own: without --field, analysis.field (or the run's source) decides.

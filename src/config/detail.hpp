@@ -21,9 +21,9 @@ using IntLists = std::vector<std::vector<int>>;  // read from an array of intege
 using Strings = std::vector<std::string>;
 
 // Where the value of one key lives in an Input.
-using Target =
-    std::variant<double*, int*, std::uint64_t*, bool*, std::string*, std::optional<double>*,
-                 std::optional<int>*, Vec3*, std::vector<int>*, Axes*, IntLists*, Strings*>;
+using Target = std::variant<double*, int*, std::uint64_t*, bool*, std::string*,
+                            std::optional<double>*, std::optional<int>*, Vec3*, std::vector<int>*,
+                            std::optional<std::vector<int>>*, Axes*, IntLists*, Strings*>;
 
 struct Field {
   std::string_view key;  // full dotted key

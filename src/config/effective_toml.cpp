@@ -48,6 +48,10 @@ struct ToNode {
     for (int x : *v) a.push_back(static_cast<std::int64_t>(x));
     put(std::move(a));
   }
+  // Unset: a default derived where it is used, so not recorded as if chosen.
+  void operator()(std::optional<std::vector<int>>* v) const {
+    if (*v) (*this)(&**v);
+  }
   void operator()(IntLists* v) const {
     toml::array a;
     for (const std::vector<int>& list : *v) {

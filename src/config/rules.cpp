@@ -253,10 +253,11 @@ void validate(const Input& in, const Diagnostics& diag) {
 void validate_analysis(const AnalysisInput& a, const Diagnostics& diag) {
   const Rules r(diag);
   // Layer ranges are checked against the run file's layer count by analyze itself.
-  r.require("analysis.fit_layers", a.fit_layers.size() == 2, "must list two layers [first, last]");
+  r.require("analysis.fit_layers", !a.fit_layers || a.fit_layers->size() == 2,
+            "must list two layers [first, last]");
   r.require("analysis.dispersion_layers", a.dispersion_layers.size() == 2,
             "must list two layers [first, last]");
-  r.require("analysis.srt_layers", a.srt_layers.size() == 2,
+  r.require("analysis.srt_layers", !a.srt_layers || a.srt_layers->size() == 2,
             "must list two receiver layers [near, far]");
   r.require("analysis.window", a.window >= 0, "must be >= 0 (0 = up to the reflection)");
   r.require("analysis.phi", a.phi > 0, "must be > 0");

@@ -52,6 +52,7 @@ class FieldReader {
       out->push_back(to_int(entry));
     }
   }
+  void operator()(std::optional<std::vector<int>>* out) const { (*this)(&out->emplace()); }
   void operator()(IntLists* out) const {
     out->clear();
     for (const toml::node& entry : array(node_, "an array of integer arrays")) {

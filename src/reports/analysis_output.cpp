@@ -1,17 +1,15 @@
-// The analysis report as /analysis in the run file, as the --json object and as text.
+// The analysis report as the groups of the analysis file, as the --json object and as text.
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "analysis_groups.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/reports/analysis_report.hpp"
 #include "granwave/reports/json_output.hpp"
 
 namespace granwave {
 namespace {
-
-constexpr const char* kGroup = "analysis";
-constexpr const char* kStaging = "analysis_new";
 
 void put(hid_t group, const std::string& name, const std::vector<double>& values, const char* units,
          std::vector<hsize_t> dims = {}) {
@@ -119,40 +117,30 @@ void write_stiffness(hid_t parent, const AnalysisReport& r) {
 
 }  // namespace
 
-void write_analysis(const std::string& path, const AnalysisReport& r) {
-  h5::ScopedErrorSilence silence;
-  h5::File file = h5::open_file(path, H5F_ACC_RDWR);
-  const hid_t root = file.get();
-  if (h5::has_link(root, kStaging))
-    h5::check_status(H5Ldelete(root, kStaging, H5P_DEFAULT), root, "delete /analysis_new");
-  {
-    h5::Group g = h5::open_or_create_group(root, kStaging);
-    h5::write_string_attribute(g.get(), "field", r.field);
-    h5::write_int64_attribute(g.get(), "window_samples",
-                              static_cast<std::int64_t>(r.window_samples));
-    put_attribute(g.get(), "window_end",
-                  static_cast<double>(r.window_samples - 1) * r.sample_interval);
-    h5::write_int_attribute(g.get(), "source_layer", r.source_layer);
-    h5::write_int_attribute(g.get(), "damping_receiver", r.damping_receiver);
-    put_attribute(g.get(), "damping_ratio", r.damping_ratio);
-    h5::write_int_attribute(g.get(), "run_complete", r.run_complete ? 1 : 0);
-    put_attribute(g.get(), "layer_spacing", r.layer_spacing);
-    put_attribute(g.get(), "sample_interval", r.sample_interval);
-    write_tof(g.get(), r);
-    write_dispersion(g.get(), r);
-    write_frequency_space(g.get(), r);
-    write_srt(g.get(), r);
-    write_stiffness(g.get(), r);
-  }
-  h5::check_status(H5Fflush(root, H5F_SCOPE_GLOBAL), root, "flush");
-  if (h5::has_link(root, kGroup))
-    h5::check_status(H5Ldelete(root, kGroup, H5P_DEFAULT), root, "delete /analysis");
-  h5::check_status(H5Lmove(root, kStaging, root, kGroup, H5P_DEFAULT, H5P_DEFAULT), root,
-                   "rename /analysis_new to /analysis");
-  h5::check_status(H5Fflush(root, H5F_SCOPE_GLOBAL), root, "flush");
+namespace analysis_groups {
+
+void write_products(hid_t g, const AnalysisReport& r) {
+  h5::write_string_attribute(g, "field", r.field);
+  h5::write_string_attribute(g, "settings", analysis_settings_text(r.settings));
+  h5::write_int64_attribute(g, "window_samples", static_cast<std::int64_t>(r.window_samples));
+  put_attribute(g, "window_end", static_cast<double>(r.window_samples - 1) * r.sample_interval);
+  h5::write_int_attribute(g, "source_layer", r.source_layer);
+  h5::write_int_attribute(g, "damping_receiver", r.damping_receiver);
+  put_attribute(g, "damping_ratio", r.damping_ratio);
+  h5::write_int_attribute(g, "run_complete", r.run_complete ? 1 : 0);
+  put_attribute(g, "layer_spacing", r.layer_spacing);
+  put_attribute(g, "sample_interval", r.sample_interval);
+  write_tof(g, r);
+  write_dispersion(g, r);
+  write_frequency_space(g, r);
+  write_srt(g, r);
+  write_stiffness(g, r);
 }
 
-std::string analysis_json(const AnalysisReport& r) {
+}  // namespace analysis_groups
+
+std::string analysis_json(const AnalysisReport& r, const std::string& analysis_file,
+                          const std::string& group) {
   const StiffnessReport& s = r.stiffness;
   JsonObject gaps = JsonObject::array();
   for (const auto& [low, high] : r.dispersion.gaps) gaps.push_back({low, high});
@@ -173,6 +161,8 @@ std::string analysis_json(const AnalysisReport& r) {
   }
   const JsonObject json = {
       {"file", r.file},
+      {"analysis_file", analysis_file},
+      {"analysis_group", group},
       {"field", r.field},
       {"run_complete", r.run_complete},
       {"window_end", static_cast<double>(r.window_samples - 1) * r.sample_interval},
@@ -203,7 +193,8 @@ std::string analysis_json(const AnalysisReport& r) {
         {"bulk_density", s.bulk_density},
         {"C", c}}},
       {"damping_ratio", r.damping_ratio},
-      {"damping_layers", {r.source_layer, r.damping_receiver}}};
+      {"damping_layers", {r.source_layer, r.damping_receiver}},
+      {"warnings", r.warnings}};
   return json_text(json) + "\n";
 }
 

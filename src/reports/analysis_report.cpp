@@ -26,6 +26,24 @@ std::array<int, 2> layer_pair(const std::vector<int>& pair, int layers, const st
   return out;
 }
 
+// The layer ranges as set, or derived from the bar's length where unset; checked.
+void resolve_layer_ranges(AnalysisReport& r, const std::string& file) {
+  AnalysisInput& a = r.settings;
+  r.fit_layers_derived = !a.fit_layers;
+  r.srt_layers_derived = !a.srt_layers;
+  if (r.layers < kMinimumAnalysisLayers || r.fit_layers_derived || r.srt_layers_derived) {
+    const DerivedLayers d = derived_analysis_layers(r.layers, r.source_layer, file);
+    if (!a.fit_layers) a.fit_layers = std::vector<int>(d.fit.begin(), d.fit.end());
+    if (!a.srt_layers) a.srt_layers = std::vector<int>(d.srt.begin(), d.srt.end());
+  }
+  r.fit_layers = layer_pair(*a.fit_layers, r.layers, file, "analysis.fit_layers", true);
+  r.srt_layers = layer_pair(*a.srt_layers, r.layers, file, "analysis.srt_layers", true);
+  if (r.fit_layers[1] - r.fit_layers[0] < 2)
+    throw InputError(file, 0, "analysis.fit_layers",
+                     "the speed fits need at least 3 layers, got " +
+                         std::to_string(r.fit_layers[0]) + ".." + std::to_string(r.fit_layers[1]));
+}
+
 std::string auto_field(const RunFacts& facts) {
   return std::string("v_") + static_cast<char>('x' + facts.source_axis);
 }
@@ -76,8 +94,7 @@ AnalysisReport analyze_run(const RunFileContents& run, const std::string& file,
       (run.time.back() - run.time.front()) / static_cast<double>(run.time.size() - 1);
   r.layer_spacing = run.packing.layer_spacing;
   r.source_layer = facts.source_layer;
-  r.fit_layers = layer_pair(settings.fit_layers, r.layers, file, "analysis.fit_layers", true);
-  r.srt_layers = layer_pair(settings.srt_layers, r.layers, file, "analysis.srt_layers", true);
+  resolve_layer_ranges(r, file);
   const std::array<int, 2> dispersion_layers =
       layer_pair(settings.dispersion_layers, r.layers, file, "analysis.dispersion_layers", true);
 
@@ -95,6 +112,7 @@ AnalysisReport analyze_run(const RunFileContents& run, const std::string& file,
   measure_frequency_space(s, r);
   measure_spectral_ratio(s, run, front_at_end, r);
   measure_damping(r);
+  check_speeds(r);
   return r;
 }
 

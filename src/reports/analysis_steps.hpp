@@ -47,3 +47,11 @@ void measure_spectral_ratio(const Signals& s, const RunFileContents& run, std::s
 void measure_damping(AnalysisReport& r);
 
 }  // namespace granwave::analysis_steps
+
+namespace granwave::analysis_steps {
+
+// The speeds of the report that came out unphysical (<= 0 or infinite), each as one
+// sentence naming the quantity and the likely cause. Sets r.warnings.
+void check_speeds(AnalysisReport& r);
+
+}  // namespace granwave::analysis_steps

@@ -1,5 +1,6 @@
-// `granwave analyze` from outside: a short run analysed, the /analysis group it writes, the
-// --json object (checked with Python's json module), and its bad-input handling.
+// `granwave analyze` from outside: a short run analysed with the defaults its length gives,
+// the analysis file it writes beside the run, the --json object (checked with Python's
+// json module), and its bad-input handling.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -21,46 +22,57 @@ std::string short_run(const TempDir& dir) {
   return out;
 }
 
-const std::vector<std::string> kShortBar = {"--set", "analysis.fit_layers=[5,30]"};
-
 std::vector<std::string> analyze(const std::string& file, std::vector<std::string> extra = {}) {
   std::vector<std::string> args{"analyze", file};
-  args.insert(args.end(), kShortBar.begin(), kShortBar.end());
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
 
-TEST(AnalyzeCli, WritesAnalysisGroupAndSummary) {
+TEST(AnalyzeCli, WritesTheAnalysisFileBesideTheRun) {
   const TempDir dir;
   const std::string file = short_run(dir);
   const Outcome o = run_granwave(dir, analyze(file));
   ASSERT_EQ(o.status, 0) << o;
   EXPECT_TRUE(Contains(o.out, "dispersion: omega0"));
-  EXPECT_TRUE(Contains(o.out, "layers 5..30"));
-  {
-    h5::ScopedErrorSilence silence;
-    h5::File f = h5::open_file(file, H5F_ACC_RDONLY);
-    ASSERT_TRUE(h5::has_link(f.get(), "analysis"));
-    EXPECT_FALSE(h5::has_link(f.get(), "analysis_new"));
-    h5::Group g = h5::open_group(f.get(), "analysis");
-    for (const char* name : {"tof", "dispersion", "frequency_space", "srt", "stiffness"})
-      EXPECT_TRUE(h5::has_link(g.get(), name)) << name;
-    h5::Group d = h5::open_group(g.get(), "dispersion");
-    std::vector<hsize_t> dims;
-    h5::read_dataset<double>(d.get(), "amplitude", &dims);
-    ASSERT_EQ(dims.size(), 2u);
-    EXPECT_EQ(dims[1], 40u);  // every layer
-    EXPECT_GT(h5::read_double_attribute(d.get(), "omega0"), 0.0);
-  }  // closed: HDF5 locks the file against the writer of the next analyze
-  // The run stays complete; a second analyze replaces the first.
-  EXPECT_TRUE(claims_complete(file));
-  EXPECT_EQ(run_granwave(dir, analyze(file)).status, 0);
+  EXPECT_TRUE(Contains(o.out, "layers 2..30"));  // derived from the 40 layers
+  EXPECT_TRUE(
+      Contains(o.out, "written to " + dir.path("run.analysis.h5") + ", group /analysis/v_z/"));
+  h5::ScopedErrorSilence silence;
+  const h5::File f = h5::open_file(dir.path("run.analysis.h5"), H5F_ACC_RDONLY);
+  EXPECT_EQ(h5::read_string_attribute(f.get(), "kind"), "granwave_analysis");
+  EXPECT_EQ(h5::read_int64_attribute(f.get(), "format_version"), 1);
+  EXPECT_EQ(h5::read_int64_attribute(f.get(), "complete"), 1);
+  EXPECT_EQ(h5::read_string_attribute(f.get(), "run_file"), file);
+  EXPECT_EQ(h5::read_string_attribute(f.get(), "input"), read_run_file(file).input_toml);
+  const h5::Group g = h5::open_group(f.get(), "analysis/v_z/latest");
+  for (const char* name : {"tof", "dispersion", "frequency_space", "srt", "stiffness"})
+    EXPECT_TRUE(h5::has_link(g.get(), name)) << name;
+  const h5::Group d = h5::open_group(g.get(), "dispersion");
+  std::vector<hsize_t> dims;
+  h5::read_dataset<double>(d.get(), "amplitude", &dims);
+  ASSERT_EQ(dims.size(), 2u);
+  EXPECT_EQ(dims[1], 40u);  // every layer
+  EXPECT_GT(h5::read_double_attribute(d.get(), "omega0"), 0.0);
+  const h5::Group tof = h5::open_group(g.get(), "tof");
+  EXPECT_EQ(h5::read_int64_attribute(tof.get(), "fit_first_layer"), 2);
+  EXPECT_EQ(h5::read_int64_attribute(tof.get(), "fit_last_layer"), 30);
+  EXPECT_TRUE(Contains(h5::read_string_attribute(g.get(), "settings"), "fit_layers = [2, 30]"));
+  EXPECT_FALSE(fs::exists(dir.path("run.analysis.h5.partial")));
+}
+
+TEST(AnalyzeCli, OutNamesTheAnalysisFile) {
+  const TempDir dir;
+  const std::string file = short_run(dir);
+  const Outcome o = run_granwave(dir, analyze(file, {"--out", dir.path("sub/a.h5")}));
+  ASSERT_EQ(o.status, 0) << o;
+  EXPECT_TRUE(fs::exists(dir.path("sub/a.h5")));
+  EXPECT_FALSE(fs::exists(dir.path("run.analysis.h5")));
 }
 
 TEST(AnalyzeCli, JsonHasTheDocumentedKeys) {
   const TempDir dir;
   const std::string file = short_run(dir);
-  const Outcome o = run_granwave(dir, analyze(file, {"--json"}));
+  const Outcome o = run_granwave(dir, analyze(file, {"--json", "-o", "a.h5"}));
   ASSERT_EQ(o.status, 0) << o;
   const std::string json = dir.write("out.json", o.out);
   const std::string check =
@@ -73,10 +85,15 @@ TEST(AnalyzeCli, JsonHasTheDocumentedKeys) {
       "C=d['stiffness']['C']; assert len(C)==3 and all(len(C[a][b][c])==3 "
       "for a in range(3) for b in range(3) for c in range(3));"
       "assert abs(C[2][2][2][2]/C[2][0][2][0]-2)<1e-6;"
+      "assert d['analysis_file']=='a.h5', d['analysis_file'];"
+      "assert d['analysis_group'].startswith('/analysis/v_z/'), d['analysis_group'];"
+      "assert d['warnings']==[], d['warnings'];"
+      "assert d['tof']['fit_layers']==[2,30], d['tof'];"
       "assert 150 < d['tof']['speed_peak'] < 260, d['tof']";
   const int status =
       std::system(("python3 -c " + shell_quote(check) + " " + shell_quote(json)).c_str());
   EXPECT_EQ(status, 0) << o.out;
+  EXPECT_TRUE(fs::exists(dir.path("a.h5")));
 }
 
 TEST(AnalyzeCli, BadAnalysisKeysAreInputErrors) {
@@ -86,6 +103,12 @@ TEST(AnalyzeCli, BadAnalysisKeysAreInputErrors) {
   EXPECT_EQ(o.status, 2) << o;
   EXPECT_TRUE(Contains(o.err, "key 'analysis.srt_layers'"));
   EXPECT_TRUE(Contains(o.err, "outside the bar's 40 layers"));
+  o = run_granwave(dir, analyze(file, {"--set", "analysis.fit_layers=[150,160]"}));
+  EXPECT_EQ(o.status, 2) << o;
+  EXPECT_TRUE(Contains(o.err, "key 'analysis.fit_layers'"));
+  o = run_granwave(dir, analyze(file, {"--set", "analysis.fit_layers=[5,6]"}));
+  EXPECT_EQ(o.status, 2) << o;
+  EXPECT_TRUE(Contains(o.err, "key 'analysis.fit_layers': the speed fits need at least 3 layers"));
   o = run_granwave(dir, analyze(file, {"--set", "analysis.phi=-1"}));
   EXPECT_EQ(o.status, 2) << o;
   EXPECT_TRUE(Contains(o.err, "key 'analysis.phi': must be > 0"));
@@ -101,11 +124,37 @@ TEST(AnalyzeCli, BadAnalysisKeysAreInputErrors) {
   o = run_granwave(dir, {"analyze"});
   EXPECT_EQ(o.status, 2) << o;
   EXPECT_TRUE(Contains(o.err, "analyze needs a run file"));
-  // None of these left a partial analysis behind.
-  h5::ScopedErrorSilence silence;
-  h5::File f = h5::open_file(file, H5F_ACC_RDONLY);
-  EXPECT_FALSE(h5::has_link(f.get(), "analysis"));
-  EXPECT_FALSE(h5::has_link(f.get(), "analysis_new"));
+  // None of these left an analysis file behind, whole or partial.
+  EXPECT_FALSE(fs::exists(dir.path("run.analysis.h5")));
+  EXPECT_FALSE(fs::exists(dir.path("run.analysis.h5.partial")));
+}
+
+TEST(AnalyzeCli, UnphysicalSpeedsAreWarnedAbout) {
+  // Three layers at the far end in a window that ends as the front gets there: the
+  // arrival-time fits come out several times faster than any wave in the bar.
+  const TempDir dir;
+  const std::string file = short_run(dir);
+  const Outcome o = run_granwave(dir, analyze(file, {"--set", "analysis.fit_layers=[36,38]"}));
+  ASSERT_EQ(o.status, 0) << o;
+  EXPECT_TRUE(Contains(o.err, "granwave analyze: warning: v_5 = ")) << o;
+  EXPECT_TRUE(Contains(o.err, "is not a physical speed")) << o;
+  EXPECT_TRUE(Contains(o.err, "the fit layers 36..38 (source layer 1, bar of 40 layers)")) << o;
+  EXPECT_TRUE(Contains(o.err, "(set analysis.fit_layers)")) << o;
+  // The defaults on the same file give none.
+  const Outcome sound = run_granwave(dir, analyze(file));
+  ASSERT_EQ(sound.status, 0) << sound;
+  EXPECT_FALSE(Contains(sound.err, "warning")) << sound;
+}
+
+TEST(AnalyzeCli, TooShortABarIsRefusedNamingTheKeyAndTheLength) {
+  const TempDir dir;
+  const std::string input = dir.write("in.toml", reference_input());
+  const std::string out = dir.path("short.h5");
+  ASSERT_EQ(run_granwave(dir, {"run", input, "--out", out, "--set", "packing.layers=6"}).status, 0);
+  const Outcome o = run_granwave(dir, analyze(out));
+  EXPECT_EQ(o.status, 2) << o;
+  EXPECT_TRUE(Contains(o.err, "key 'analysis.fit_layers': the bar has 6 layers, too short")) << o;
+  EXPECT_FALSE(fs::exists(dir.path("short.analysis.h5")));
 }
 
 TEST(AnalyzeCli, SettingsFromTheRunInput) {
@@ -121,13 +170,16 @@ TEST(AnalyzeCli, SettingsFromTheRunInput) {
   const Outcome o = run_granwave(dir, {"analyze", out});
   ASSERT_EQ(o.status, 0) << o;
   EXPECT_TRUE(Contains(o.out, "layers 6..25"));
+  EXPECT_TRUE(Contains(o.out, "layers 2/6"));  // srt_layers unset: derived
 }
 
 TEST(AnalyzeCli, Help) {
   const TempDir dir;
   const Outcome o = run_granwave(dir, {"analyze", "--help"});
   EXPECT_EQ(o.status, 0) << o;
-  EXPECT_TRUE(Contains(o.out, "usage: granwave analyze FILE.h5 [--set key=value]... [--json]"));
+  EXPECT_TRUE(Contains(o.out, "usage: granwave analyze FILE.h5")) << o;
+  EXPECT_TRUE(Contains(o.out, "--out")) << o;
+  EXPECT_TRUE(Contains(o.out, "FILE.analysis.h5")) << o;
 }
 
 }  // namespace

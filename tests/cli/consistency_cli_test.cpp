@@ -17,8 +17,7 @@ std::string source_input(const char* name) {
   return std::string(GRANWAVE_SOURCE_DIR) + "/inputs/" + name;
 }
 
-// The table of docs/user-guide.md "Flags of every subcommand" (analyze's --out comes with
-// its separate output file).
+// The table of docs/user-guide.md "Flags of every subcommand".
 struct Row {
   std::string name;
   std::vector<std::string> own;  // required arguments of its own, before the common flags
@@ -27,7 +26,7 @@ struct Row {
 
 const std::vector<Row> kTable = {
     {"run", {"missing.toml"}, true, true, true, false},
-    {"analyze", {"missing.h5"}, false, true, true, true},
+    {"analyze", {"missing.h5"}, true, true, true, true},
     {"lattice", {"missing.toml"}, true, true, true, false},
     {"relax", {"missing.toml"}, true, true, true, false},
     {"ensemble", {"missing.toml", "--realizations", "1"}, true, true, true, true},

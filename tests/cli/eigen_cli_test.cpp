@@ -30,6 +30,8 @@ TEST(EigenCli, JsonSummaryAndCompleteFile) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(dir.path("modes.h5"), H5F_ACC_RDONLY);
   EXPECT_EQ(h5::read_int64_attribute(file.get(), "complete"), 1);
+  EXPECT_EQ(h5::read_string_attribute(file.get(), "kind"), "granwave_eigen");
+  EXPECT_EQ(h5::read_int64_attribute(file.get(), "format_version"), 1);
   const h5::Group eigen = h5::open_group(file.get(), "eigen");
   std::vector<hsize_t> dims;
   const std::vector<double> f = h5::read_dataset<double>(eigen.get(), "frequency", &dims);
@@ -37,6 +39,13 @@ TEST(EigenCli, JsonSummaryAndCompleteFile) {
   // The highest Bloch frequency among the wave vectors the 4x4x4 periodic box allows,
   // sqrt(8 k/m) / 2 pi: 49.18 kHz for k = 1e5 N/m, a = 1 mm, rho = 2000.
   EXPECT_NEAR(f.back(), 49181.96, 0.05);
+  // An eigen file is no run file: analyze says so.
+  const Outcome analyzed = run_granwave(dir, {"analyze", "modes.h5"});
+  EXPECT_EQ(analyzed.status, 2) << analyzed;
+  EXPECT_TRUE(Contains(analyzed.err,
+                       "modes.h5 is an eigen file (kind granwave_eigen); "
+                       "`granwave analyze` reads run files (granwave_run)"))
+      << analyzed;
 }
 
 TEST(EigenCli, BadEigenInputIsRefusedWithoutOutput) {

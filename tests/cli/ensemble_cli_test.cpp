@@ -23,6 +23,15 @@ TEST(RelaxCli, SavesAPackingThatARunLoads) {
   EXPECT_TRUE(Contains(relaxed.out, "converged after")) << relaxed;
   EXPECT_TRUE(Contains(relaxed.out, "coordination number")) << relaxed;
   EXPECT_TRUE(std::filesystem::exists(packing));
+  {
+    const h5::ScopedErrorSilence silence;
+    const h5::File file = h5::open_file(packing, H5F_ACC_RDONLY);
+    EXPECT_EQ(h5::read_string_attribute(file.get(), "kind"), "granwave_packing");
+    EXPECT_EQ(h5::read_int64_attribute(file.get(), "format_version"), 1);
+  }
+  const Outcome analyzed = run_granwave(dir, {"analyze", packing});
+  EXPECT_EQ(analyzed.status, 2) << analyzed;
+  EXPECT_TRUE(Contains(analyzed.err, "is a packing file (kind granwave_packing)")) << analyzed;
   const Outcome run = run_granwave(
       dir, {"run", poly_input(), "--out", dir.path("run.h5"), "--set", "packing.type=file", "--set",
             "packing.path=" + packing, "--set", "relax.enabled=false", "--set", "run.duration=2e-5",
@@ -68,7 +77,24 @@ TEST(EnsembleCli, WritesTheEnsembleFile) {
     const h5::File file = h5::open_file(out, H5F_ACC_RDONLY);
     EXPECT_EQ(h5::read_int64_attribute(file.get(), "complete"), 1);
     EXPECT_EQ(h5::read_string_attribute(file.get(), "field"), "sigma_zz");
+    EXPECT_EQ(h5::read_string_attribute(file.get(), "kind"), "granwave_ensemble");
+    EXPECT_EQ(h5::read_int64_attribute(file.get(), "format_version"), 1);
   }
+  const Outcome analyzed = run_granwave(dir, {"analyze", out});
+  EXPECT_EQ(analyzed.status, 2) << analyzed;
+  EXPECT_TRUE(Contains(analyzed.err,
+                       "is an ensemble file (kind granwave_ensemble); "
+                       "`granwave analyze` reads run files"))
+      << analyzed;
+  // The report reads it, with its layer defaults derived from the 12-layer bar.
+  const std::string report = std::string(GRANWAVE_SOURCE_DIR) + "/scripts/poly_ensemble_report.py";
+  EXPECT_EQ(std::system(("/usr/bin/python3 " + shell_quote(report) + " " + shell_quote(out) + " >" +
+                         shell_quote(dir.path("report.txt")) + " 2>&1")
+                            .c_str()),
+            0)
+      << read_text(dir.path("report.txt"));
+  EXPECT_TRUE(Contains(read_text(dir.path("report.txt")), "|F| at layer 4 >= 0.1 x layer 2"))
+      << read_text(dir.path("report.txt"));
   EXPECT_TRUE(std::filesystem::exists(out + ".parts/realization_00001.h5"));
 }
 

@@ -9,8 +9,9 @@ namespace {
 TEST(AnalysisSettings, DefaultsWithoutATable) {
   const AnalysisInput a = load_analysis_settings("[run]\nduration = 1e-3\n", "run.h5", {});
   EXPECT_EQ(a.field, "auto");
-  EXPECT_EQ(a.fit_layers, (std::vector<int>{10, 150}));
-  EXPECT_EQ(a.srt_layers, (std::vector<int>{10, 30}));
+  // Derived from the run's layer count by analyze (analysis_layers_test in tests/reports).
+  EXPECT_FALSE(a.fit_layers.has_value());
+  EXPECT_FALSE(a.srt_layers.has_value());
   EXPECT_EQ(a.dispersion_layers, (std::vector<int>{0, -1}));
   EXPECT_EQ(a.phi, 4.0);
   EXPECT_EQ(a.cutoff_factor, 6.0);
@@ -25,6 +26,7 @@ TEST(AnalysisSettings, StoredTableThenOverrides) {
   EXPECT_EQ(a.field, "sigma_zz");
   EXPECT_EQ(a.phi, 3.0);
   EXPECT_EQ(a.srt_layers, (std::vector<int>{15, 30}));
+  EXPECT_FALSE(a.fit_layers.has_value());
 }
 
 TEST(AnalysisSettings, ErrorsNameTheKey) {

@@ -124,6 +124,22 @@ TEST(LoadInput, EmptyFileGivesTheHeaderDefaults) {
   EXPECT_FALSE(in.neighbor.skin.has_value());
   EXPECT_EQ(in.output.file, defaults.output.file);
   EXPECT_TRUE(in.output.progress);
+  // Derived from the bar's length by analyze: the stored input must not fix them.
+  EXPECT_FALSE(in.analysis.fit_layers.has_value());
+  EXPECT_FALSE(in.analysis.srt_layers.has_value());
+  EXPECT_EQ(in.toml_text.find("fit_layers"), std::string::npos) << in.toml_text;
+  EXPECT_EQ(in.toml_text.find("srt_layers"), std::string::npos) << in.toml_text;
+  EXPECT_NE(in.toml_text.find("dispersion_layers"), std::string::npos) << in.toml_text;
+}
+
+TEST(LoadInput, ExplicitAnalysisLayersAreStored) {
+  const TempDir dir;
+  const Input in =
+      load_input(dir.write("in.toml", "[analysis]\nfit_layers = [4, 30]\nsrt_layers = [4, 9]\n"));
+  ASSERT_TRUE(in.analysis.fit_layers.has_value());
+  EXPECT_EQ(*in.analysis.fit_layers, (std::vector<int>{4, 30}));
+  EXPECT_EQ(*in.analysis.srt_layers, (std::vector<int>{4, 9}));
+  EXPECT_NE(in.toml_text.find("fit_layers = [ 4, 30 ]"), std::string::npos) << in.toml_text;
 }
 
 TEST(LoadInput, IntegerIsAcceptedWhereAFloatIsExpected) {

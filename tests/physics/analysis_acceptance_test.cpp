@@ -63,6 +63,10 @@ TEST(AnalyzeReference, PWaveDispersionStiffnessAndSpectralRatio) {
   EXPECT_NEAR(c(2, 2, 2, 2) / c(2, 0, 2, 0), 2.0, 1e-6);
   EXPECT_NEAR(r.tof.speed.peak, v.vp_z, 0.02 * v.vp_z);
 
+  // The layer ranges derived from the 200-layer bar are the validation's.
+  EXPECT_TRUE(r.fit_layers_derived);
+  EXPECT_EQ(r.fit_layers[0], 10);
+  EXPECT_EQ(r.fit_layers[1], 150);
   // Spectral ratio of the lossless P wave (thesis Fig. 2.2).
   ASSERT_EQ(r.srt_layers[0], 10);
   ASSERT_EQ(r.srt_layers[1], 30);

@@ -142,15 +142,17 @@ struct ModesInput {
 // [analysis]: settings of `granwave analyze` (docs/analysis.md). Layer indices may be
 // negative, counting from the end (-1 = last layer).
 struct AnalysisInput {
-  std::string field = "auto";            // per-layer field; "auto": v_<axis of the source velocity>
-  std::vector<int> fit_layers{10, 150};  // first and last layer of the speed fits
-  double window = 0.0;                   // s; 0 = up to the reflection (auto)
-  std::vector<int> dispersion_layers{0, -1};  // first and last layer of the 2D transform
-  double phi = 4.0;                           // exponent of the ridge weight F^phi
-  double cutoff_factor = 6.0;                 // mean-wave-number cut-off / mean |F|
-  std::vector<int> srt_layers{10, 30};        // the two receivers of the spectral ratio
-  double noise_floor = 1.0e-2;                // usable SRT band: both |A| above this * max
-  double arrival_threshold = 0.1;             // first lobe: after |s| > this * max|s|
+  std::string field = "auto";  // per-layer field; "auto": v_<axis of the source velocity>
+  // First and last layer of the speed fits. Unset (as srt_layers): derived from the run's
+  // layer count by analyze (derived_fit_layers in granwave/reports/analysis_report.hpp).
+  std::optional<std::vector<int>> fit_layers;
+  double window = 0.0;                         // s; 0 = up to the reflection (auto)
+  std::vector<int> dispersion_layers{0, -1};   // first and last layer of the 2D transform
+  double phi = 4.0;                            // exponent of the ridge weight F^phi
+  double cutoff_factor = 6.0;                  // mean-wave-number cut-off / mean |F|
+  std::optional<std::vector<int>> srt_layers;  // the two receivers of the spectral ratio
+  double noise_floor = 1.0e-2;                 // usable SRT band: both |A| above this * max
+  double arrival_threshold = 0.1;              // first lobe: after |s| > this * max|s|
 };
 
 struct Input {

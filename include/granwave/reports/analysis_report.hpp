@@ -60,8 +60,9 @@ struct AnalysisReport {
   int layers = 0;
   int source_layer = 1;
   std::array<int, 2> fit_layers{}, srt_layers{};
+  bool fit_layers_derived = false, srt_layers_derived = false;  // from the bar's length
   std::size_t srt_samples = 0;
-  AnalysisInput settings;
+  AnalysisInput settings;  // with the layer ranges as used (derived ones filled in)
   TimeOfFlightReport tof;
   DispersionReport dispersion;
   FrequencySpaceReport frequency_space;
@@ -70,18 +71,56 @@ struct AnalysisReport {
   StiffnessReport stiffness;
   int damping_receiver = 0;
   double damping_ratio = 0.0;
+  std::vector<std::string> warnings;  // results that are not physical, and the likely cause
 };
 
+// The fewest layers a bar may have for analyze: the fits, the spectral ratio and the
+// dispersion transform need a few layers clear of the source.
+inline constexpr int kMinimumAnalysisLayers = 8;
+
+// analysis.fit_layers and analysis.srt_layers when [analysis] leaves them unset, from the
+// bar's `layers` (docs/input-reference.md): [round(L/20), round(3L/4)] and
+// [round(L/20), round(3L/20)], so [10, 150] and [10, 30] for the 200-layer bar, the first
+// layer kept past `source_layer` and each range at least 3 layers long. Throws InputError
+// naming `file`, the key and the bar's length when the bar is shorter than
+// kMinimumAnalysisLayers.
+struct DerivedLayers {
+  std::array<int, 2> fit{}, srt{};
+};
+DerivedLayers derived_analysis_layers(int layers, int source_layer, const std::string& file);
+
 // Throws InputError (naming `run.file` and the analysis key) for settings that do not fit
-// the run: a missing field, layers outside the bar, a window longer than the record.
+// the run: a missing field, layers outside the bar, a window longer than the record, a bar
+// too short. Results that come out unphysical (a speed <= 0) are listed in `warnings`.
 AnalysisReport analyze_run(const RunFileContents& run, const std::string& file,
                            const RunFacts& facts, const AnalysisInput& settings);
 
-// Writes `report` to /analysis of the run file (replacing an earlier one): staged in
-// /analysis_new, which is renamed only once complete.
-void write_analysis(const std::string& path, const AnalysisReport& report);
-// The --json object (docs/analysis.md) and the human summary.
-std::string analysis_json(const AnalysisReport& report);
+// The effective [analysis] settings other than the field, one `key = value` line each in a
+// fixed order (stored with the products), and the tag the products are filed under: eight
+// hex digits of a hash of that text, so the same settings always get the same tag.
+std::string analysis_settings_text(const AnalysisInput& settings);
+std::string analysis_tag(const AnalysisInput& settings);
+
+// Who made the analysis file and of which run (its root attributes).
+struct AnalysisFileHeader {
+  std::string granwave_version;  // of this analyze
+  std::string run_file;          // the run file's path as given
+  std::string run_input;         // the run's stored input
+};
+
+// Adds `report` to the analysis file `path` (docs/file-format.md "Analysis file") under
+// /analysis/<field>/<tag>, pointing /analysis/<field>/latest at it; the products of other
+// fields and settings already in the file are kept, those of the same field and settings
+// replaced. Staged: the new file is written beside `path` and renamed over it only when
+// complete. An existing `path` of another kind is refused (FileKindError); one that holds
+// the analyses of another run (a different stored input) is started afresh, which
+// `*replaced_other_run` reports. Returns the group written ("/analysis/v_z/1a2b3c4d").
+std::string write_analysis_file(const std::string& path, const AnalysisFileHeader& header,
+                                const AnalysisReport& report, bool* replaced_other_run);
+// The --json object (docs/analysis.md) and the human summary. `group` is what
+// write_analysis_file returned and `analysis_file` its path.
+std::string analysis_json(const AnalysisReport& report, const std::string& analysis_file,
+                          const std::string& group);
 std::string analysis_summary(const AnalysisReport& report);
 
 }  // namespace granwave
