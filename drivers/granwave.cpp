@@ -13,7 +13,7 @@ namespace {
 // Every subcommand of the command line; a new one is one line here.
 constexpr granwave::Subcommand kSubcommands[] = {
     {"run", "build, excite, integrate and record a wave run", granwave::define_run},
-    {"analyze", "time of flight, dispersion, spectral ratio, stiffness -> /analysis",
+    {"analyze", "time of flight, dispersion, spectral ratio, stiffness -> FILE.analysis.h5",
      granwave::define_analyze},
     {"lattice", "Bloch dispersion branches of the input's FCC lattice", granwave::define_lattice},
     {"relax", "relax a packing and save it for later runs", granwave::define_relax},

@@ -92,10 +92,11 @@ TEST(AnalyzeReference, SWaveDispersion) {
 }
 
 TEST(AnalyzeReference, SpectralRatioOfTheDampedPWave) {
-  // 100 layers for 1 ms: the reflection from the far end is not back at layer 30 yet.
+  // 100 layers for 1 ms: the reflection from the far end is not back at layer 30 yet. The
+  // receivers of the 200-layer bar, 10 and 30 (the 100-layer bar would derive 5 and 15).
   const AnalysisReport r =
       run_and_analyze("fcc_p_wave_damped.toml", {"packing.layers=100", "run.duration=1e-3"},
-                      {"analysis.fit_layers=[10,80]"});
+                      {"analysis.fit_layers=[10,80]", "analysis.srt_layers=[10,30]"});
   ASSERT_GT(r.srt.frequency.size(), 20u);
   std::printf("SRT damped P: band %.0f..%.0f Hz, mean 1/Q %.3f, Im k %.3g..%.3g rad/m\n",
               r.srt.frequency.front(), r.srt.frequency.back(), r.srt_inv_q_mean, r.srt.im_k.front(),

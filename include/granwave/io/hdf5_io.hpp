@@ -1,6 +1,6 @@
 #pragma once
-// Small checked helpers over the HDF5 C API, shared by the run-file writer and reader (and
-// usable by anything else that adds to a run file, e.g. /analysis). Every failure throws
+// Small checked helpers over the HDF5 C API, shared by the writers and readers of every
+// granwave file (run, analysis, packing, ...). Every failure throws
 // std::runtime_error naming the file, the object and what failed, plus HDF5's own innermost
 // message; callers hold a ScopedErrorSilence so HDF5 does not also print its stack.
 //

@@ -81,7 +81,7 @@ class RunFileWriter {
   // index >= `keep_snapshots` (rewriting the XDMF sidecar) and removes /perf. The writer then
   // carries on as if the first run had stopped right there: the next append_sample is row
   // keep_samples, the next snapshot is number keep_snapshots. The signal layout comes from
-  // the file. Everything else (root attributes, /packing, /checkpoint, /analysis) is kept.
+  // the file. Everything else (root attributes, /packing, /checkpoint) is kept.
   // Throws std::runtime_error naming the file if it has fewer samples or snapshots than
   // asked to keep, or is not a run file of this writer.
   static std::unique_ptr<RunFileWriter> reopen(const std::string& path, std::int64_t keep_samples,
