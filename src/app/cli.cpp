@@ -9,6 +9,7 @@
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/io/file_error.hpp"
+#include "granwave/io/file_kind.hpp"
 
 namespace granwave {
 
@@ -115,6 +116,10 @@ int cli_main(int argc, char** argv, Communicator& communicator,
     // A file that opens but holds what no writer produces is bad input too.
     status = kExitBadInput;
     what = "file error";
+    message = e.what();
+  } catch (const FileKindError& e) {  // a file of another kind given where one is read
+    status = kExitBadInput;
+    what = "input error";
     message = e.what();
   } catch (const std::exception& e) {
     // The other ranks may be waiting in a collective for this one: end them all.
