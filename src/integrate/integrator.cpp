@@ -46,17 +46,24 @@ Integrator::Integrator(AnyContactLaw law, BackgroundDamping damping, double dt, 
       contacts_(ContactList(history_size(law))),
       communicator_(communicator) {}
 
-void Integrator::refresh_neighbors(ParticleStore& particles, bool force_rebuild) {
-  const double moved2 = communicator_.max_all(neighbors_.max_displacement2(particles));
+PhaseTimer::Clock::time_point Integrator::refresh_neighbors(ParticleStore& particles,
+                                                            bool force_rebuild) {
+  auto t = PhaseTimer::now();
+  const double moved2_here = neighbors_.max_displacement2(particles);
+  t = timer_.charge(Phase::neighbor, t);
+  const double moved2 = communicator_.max_all(moved2_here);
+  // The reduction and the halo update are one phase: one clock read fewer per step.
   if (force_rebuild || neighbors_.stale(moved2)) {
     // Entries travel and are matched by ids: edit() hands the history back first.
     ContactList& list = contacts_.edit();
     communicator_.migrate_and_rebuild_halo(particles, list);
+    t = timer_.charge(Phase::communication, t);
     neighbors_.build(particles, box_, list, &communicator_.binning());
     contacts_.replan(particles);
-  } else {
-    communicator_.update_halo(particles);
+    return timer_.charge(Phase::neighbor, t);
   }
+  communicator_.update_halo(particles);
+  return timer_.charge(Phase::communication, t);
 }
 
 namespace {
@@ -107,8 +114,9 @@ void Integrator::resume(ParticleStore& particles, ContactList contacts, std::int
 void Integrator::step(ParticleStore& particles, ContactRecord* record) {
   kick(particles, 0.5 * dt_);
   drift(particles, dt_);
-  refresh_neighbors(particles, false);
+  const auto t = refresh_neighbors(particles, false);
   state_changes_ += compute_forces(law_, damping_, dt_, particles, contacts_, record).state_changes;
+  timer_.charge(Phase::force, t);
   kick(particles, 0.5 * dt_);
   ++steps_;
 }

@@ -4,6 +4,7 @@
 
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
+#include "perf_timing.hpp"
 #include "run_file_layout.hpp"
 
 namespace granwave {
@@ -110,6 +111,7 @@ PerfRecord read_perf(hid_t group) {
   perf.particles = h5::read_int64_attribute(group, "particles");
   perf.wall_seconds = h5::read_double_attribute(group, "wall_seconds");
   perf.particle_steps_per_second = h5::read_double_attribute(group, "particle_steps_per_second");
+  if (h5::has_link(group, "timing")) perf.timing = read_perf_timing(group);
   return perf;
 }
 

@@ -7,6 +7,7 @@
 
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
+#include "perf_timing.hpp"
 #include "run_file_layout.hpp"
 #include "run_file_writer_impl.hpp"
 #include "xdmf.hpp"
@@ -270,6 +271,7 @@ void RunFileWriter::write_perf(const PerfRecord& perf) {
   h5::write_double_attribute(group.get(), "wall_seconds", perf.wall_seconds);
   h5::write_double_attribute(group.get(), "particle_steps_per_second",
                              perf.particle_steps_per_second);
+  if (!perf.timing.empty()) write_perf_timing(group.get(), perf.timing);
   impl.flush();
 }
 

@@ -10,6 +10,7 @@
 #include "granwave/simulation/run_output.hpp"
 #include "granwave/simulation/sample_buffer.hpp"
 #include "granwave/simulation/simulation.hpp"
+#include "granwave/simulation/timing_breakdown.hpp"
 
 namespace granwave {
 namespace {
@@ -108,6 +109,8 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   if (!resume) recorder.record(0);
 
   const long steps = time_step_.steps, per_sample = time_step_.steps_per_sample;
+  PhaseTimer& timer = integrator_.timer();
+  timer.reset();
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -120,13 +123,17 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
            },
            [&](long s, bool recorded) {
              if (!recorded) return true;
+             const auto t = PhaseTimer::now();
              recorder.record(s / per_sample);
              // Counted from the start of this segment, so that rate and ETA hold after a
              // resume.
              if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
+             timer.charge(Phase::output, t);
              return true;
            }});
+  const auto last_write = PhaseTimer::now();
   recorder.write(true);
+  timer.charge(Phase::output, last_write);
   wall_seconds_ = elapsed();
   finish_run_file(output, std::max(0L, steps - first_step + 1), recorder.samples(),
                   recorder.snapshots());
@@ -143,6 +150,10 @@ void Simulation::finish_run_file(RunOutput& output, long steps_run, std::int64_t
   perf.particles = particles;
   perf.wall_seconds = wall_seconds_;
   perf.particle_steps_per_second = speed_;
+  // Every rank relaxed here or none did (relaxed_ follows the input alike everywhere).
+  perf.timing = timing_breakdown(communicator_, integrator_.timer().seconds(), wall_seconds_,
+                                 relaxed_ ? std::optional(relax_.wall_seconds) : std::nullopt);
+  timing_ = perf.timing;
   output.finish([&](RunFileWriter& writer) {
     if (final_state) write_checkpoint(writer, *final_state);
     writer.write_perf(perf);

@@ -12,6 +12,7 @@
 #include "granwave/domain/communicator.hpp"
 #include "granwave/integrate/contact_state.hpp"
 #include "granwave/integrate/force_pass.hpp"
+#include "granwave/integrate/phase_timer.hpp"
 #include "granwave/neighbor/neighbor_list.hpp"
 
 namespace granwave {
@@ -61,8 +62,13 @@ class Integrator {
   // force pass at the end of the step.
   void step(ParticleStore& particles, ContactRecord* record);
 
+  // Wall time of this rank's force passes, neighbour work and halo exchanges since the
+  // last reset; the caller charges its own phases (output) to it too.
+  PhaseTimer& timer() { return timer_; }
+
  private:
-  void refresh_neighbors(ParticleStore& particles, bool force_rebuild);
+  // Returns the clock read that ended its last phase (the force pass starts there).
+  PhaseTimer::Clock::time_point refresh_neighbors(ParticleStore& particles, bool force_rebuild);
 
   AnyContactLaw law_;
   BackgroundDamping damping_;
@@ -73,6 +79,7 @@ class Integrator {
   Communicator& communicator_;
   std::int64_t steps_ = 0;
   std::int64_t state_changes_ = 0;
+  PhaseTimer timer_;
 };
 
 }  // namespace granwave

@@ -61,11 +61,20 @@ struct SnapshotRecord {
   std::vector<double> radius;                                       // [N]
 };
 
+// One row of /perf/timing: a phase's wall time on the ranks (docs/file-format.md).
+struct PhaseTiming {
+  std::string phase;  // force, neighbor, communication, output, other, total, relax
+  double min_seconds = 0.0, avg_seconds = 0.0, max_seconds = 0.0;
+  double percent = 0.0;  // avg_seconds over the avg_seconds of "total"
+  bool operator==(const PhaseTiming&) const = default;
+};
+
 struct PerfRecord {
   std::int64_t steps = 0;
   std::int64_t particles = 0;
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
+  std::vector<PhaseTiming> timing;  // /perf/timing; none in files of older versions
 };
 
 class RunFileWriter {
