@@ -1,5 +1,7 @@
 // The complete effective input, defaults included, written back as TOML, so that a run
 // file says everything its run used even if defaults change in a later version.
+#include <charconv>
+#include <map>
 #include <sstream>
 
 #include "detail.hpp"
@@ -104,6 +106,61 @@ std::string trajectory_toml(const std::string& toml_text) {
   std::ostringstream text;
   text << root;
   return text.str();
+}
+
+}  // namespace granwave
+
+namespace granwave {
+namespace {
+
+// Every leaf of `table` by its dotted key, written as TOML.
+void flatten(const toml::table& table, const std::string& prefix,
+             std::map<std::string, std::string>& out) {
+  for (const auto& [key, node] : table) {
+    const std::string path =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    if (const toml::table* inner = node.as_table()) {
+      flatten(*inner, path, out);
+      continue;
+    }
+    if (const auto* number = node.as_floating_point()) {
+      // The shortest text that reads back as the same double (the stored input is written
+      // with all 17 digits).
+      char digits[32];
+      const auto end = std::to_chars(digits, digits + sizeof digits, number->get()).ptr;
+      out[path] = std::string(digits, end);
+      continue;
+    }
+    std::ostringstream text;
+    node.visit([&](const auto& value) { text << value; });
+    out[path] = text.str();
+  }
+}
+
+std::map<std::string, std::string> trajectory_leaves(const std::string& toml_text) {
+  std::map<std::string, std::string> leaves;
+  flatten(toml::parse(trajectory_toml(toml_text)), "", leaves);
+  return leaves;
+}
+
+}  // namespace
+
+std::vector<std::string> trajectory_differences(const std::string& stored_toml,
+                                                const std::string& toml_text) {
+  const auto before = trajectory_leaves(stored_toml), now = trajectory_leaves(toml_text);
+  std::vector<std::string> differences;
+  auto value_in = [](const std::map<std::string, std::string>& leaves, const std::string& key) {
+    const auto it = leaves.find(key);
+    return it == leaves.end() ? std::string("(not set)") : it->second;
+  };
+  std::map<std::string, bool> keys;
+  for (const auto& [key, value] : before) keys[key] = true;
+  for (const auto& [key, value] : now) keys[key] = true;
+  for (const auto& [key, unused] : keys) {
+    const std::string was = value_in(before, key), is = value_in(now, key);
+    if (was != is) differences.push_back(key + " = " + was + " in the file, " + is + " now");
+  }
+  return differences;
 }
 
 }  // namespace granwave

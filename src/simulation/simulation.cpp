@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "granwave/core/message_text.hpp"
 #include "granwave/domain/layer_reducer.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/sources/sources.hpp"
@@ -41,9 +42,8 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
   const double max_radius = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   halo_width_ = 2.0 * max_radius + input_.neighbor.skin.value_or(0.1 * input_.packing.radius);
   if (communicator_.size() > packing_.n_layers)
-    throw input_.error("packing.layers", "cannot split " + std::to_string(packing_.n_layers) +
-                                             " layers over " +
-                                             std::to_string(communicator_.size()) + " ranks");
+    throw input_.error("packing.layers", "cannot split " + count_text(packing_.n_layers, "layer") +
+                                             " over " + count_text(communicator_.size(), "rank"));
   if (input_.packing.type == "file") {
     load_packing_file(input_.packing.path);
     return;
@@ -145,13 +145,16 @@ CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
     throw input_.error("output.file",
                        "--resume: '" + path + "' has no checkpoint (set output.checkpoint_every)");
   const RunFileContents stored = read_run_file(path);
-  if (trajectory_toml(stored.input_toml) != trajectory_toml(input_.toml_text))
-    throw input_.error(
-        "output.file",
-        "--resume: '" + path +
-            "' was made from a different input; only run.duration and [output] other than "
-            "output.interval "
-            "may change");
+  if (trajectory_toml(stored.input_toml) != trajectory_toml(input_.toml_text)) {
+    std::string differences;
+    for (const std::string& d : trajectory_differences(stored.input_toml, input_.toml_text))
+      differences += (differences.empty() ? "" : "; ") + d;
+    throw input_.error("output.file",
+                       "--resume: the input differs from the run being resumed ('" + path +
+                           "'): " + differences +
+                           "; only run.duration and [output] other than output.interval may "
+                           "change");
+  }
   CheckpointRecord saved = read_checkpoint(path);
   if (saved.step > time_step_.steps)
     throw input_.error("run.duration", "--resume: the checkpoint is already past run.duration");

@@ -45,6 +45,18 @@ void expect_same_signals(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(x.n_snapshots, y.n_snapshots);
 }
 
+// The message of the InputError `work` throws ("" and a failure if none).
+template <class Work>
+std::string refusal_of(Work work) {
+  try {
+    work();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
 class Restart : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -107,7 +119,13 @@ TEST_F(Restart, RefusesAnotherTrajectory) {
                         .toml_text;
   SerialCommunicator comm;
   Simulation sim(other, comm);
-  EXPECT_THROW(sim.run(other.output.file, {}, true), InputError);
+  // The refusal names the key that differs, with the stored value and the new one.
+  const std::string refusal = refusal_of([&] { sim.run(other.output.file, {}, true); });
+  EXPECT_NE(refusal.find("the input differs from the run being resumed"), std::string::npos)
+      << refusal;
+  EXPECT_NE(refusal.find("contact.kt = "), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find(" in the file, 10000 now"), std::string::npos) << refusal;
+  EXPECT_EQ(refusal.find("packing.layers"), std::string::npos) << refusal;
   // The sampling interval fixes the default time step: it may not change either.
   Input resampled = short_frictional_run(dir_ / "a.h5", 2e-4);
   resampled.toml_text =
@@ -115,7 +133,9 @@ TEST_F(Restart, RefusesAnotherTrajectory) {
                  {"packing.layers=40", "output.interval=2e-6"})
           .toml_text;
   Simulation again(resampled, comm);
-  EXPECT_THROW(again.run(resampled.output.file, {}, true), InputError);
+  const std::string resampling = refusal_of([&] { again.run(resampled.output.file, {}, true); });
+  EXPECT_NE(resampling.find("output.interval = 1e-06 in the file, 2e-06 now"), std::string::npos)
+      << resampling;
   // A longer duration and other [output] keys are fine (the extension test runs one).
 }
 

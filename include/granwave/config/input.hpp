@@ -200,5 +200,9 @@ AnalysisInput load_analysis_settings(const std::string& stored_toml, const std::
 // output.interval (which also sets the default time step). Two runs whose texts agree here produce
 // the same bits, so one may continue the other.
 std::string trajectory_toml(const std::string& toml_text);
+// Where two inputs' trajectory_toml differ, key by key in key order, each as "contact.kn =
+// 1e+05 in the file, 2e+05 now" ("(not set)" for a key one of them lacks).
+std::vector<std::string> trajectory_differences(const std::string& stored_toml,
+                                                const std::string& toml_text);
 
 }  // namespace granwave
