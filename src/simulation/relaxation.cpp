@@ -19,7 +19,7 @@ constexpr long kCheckEvery = 50;
 const RelaxRecord& Simulation::relax() {
   if (relaxed_ || !input_.relax.enabled) return relax_;
   relaxed_ = true;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = relax_start_ = std::chrono::steady_clock::now();
   RelaxRecord outcome;
   outcome.method = input_.relax.method;
   outcome.converged = false;
@@ -31,16 +31,25 @@ const RelaxRecord& Simulation::relax() {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   relax_ = outcome;
   from_rest_ = true;
+  if (relax_progress_)
+    relax_progress_({outcome.steps, outcome.time, input_.relax.max_time, outcome.ratio,
+                     input_.relax.ekin_epot_ratio, outcome.wall_seconds, &relax_});
   return relax_;
 }
 
-bool Simulation::check_relaxed(RelaxRecord& outcome) {
+bool Simulation::check_relaxed(RelaxRecord& outcome, long step, double time) {
   const Sample& now = sample();
   outcome.ekin = now.global(kGlobalEkin);
   outcome.epot = now.global(kGlobalEpot);
   outcome.ratio = outcome.epot > 0.0 ? outcome.ekin / outcome.epot : 0.0;
   outcome.coordination_number = now.global(kCoordination);
   outcome.n_contacts = static_cast<std::int64_t>(now.global(kContacts));
+  if (relax_progress_) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - relax_start_).count();
+    relax_progress_(
+        {step, time, input_.relax.max_time, outcome.ratio, input_.relax.ekin_epot_ratio, wall});
+  }
   return outcome.ratio < input_.relax.ekin_epot_ratio;
 }
 
@@ -53,8 +62,9 @@ void Simulation::relax_damped(RelaxRecord& outcome) {
   const long max_steps = std::lround(input_.relax.max_time / integrator_.dt());
   outcome.steps = advance(1, max_steps,
                           {[&](long s) { return s % kCheckEvery == 0 || s == max_steps; },
-                           [&](long, bool checked) {
-                             outcome.converged = checked && check_relaxed(outcome);
+                           [&](long s, bool checked) {
+                             outcome.converged =
+                                 checked && check_relaxed(outcome, s, s * integrator_.dt());
                              return !outcome.converged;
                            }});
   outcome.time = outcome.steps * integrator_.dt();
@@ -78,8 +88,9 @@ void Simulation::relax_fire(RelaxRecord& outcome) {
                              elapsed += integrator_.dt();
                              return judge || last;
                            },
-                           [&](long, bool checked) {
-                             outcome.converged = checked && check_relaxed(outcome) && judge;
+                           [&](long s, bool checked) {
+                             outcome.converged =
+                                 checked && check_relaxed(outcome, s, elapsed) && judge;
                              if (outcome.converged || last) return false;
                              integrator_.set_dt(fire.update(p, communicator_, packing_.n_layers));
                              return true;

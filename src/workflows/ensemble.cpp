@@ -139,6 +139,7 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
     return RealizationDone{record.summary, detail};
   };
   work.after_realization = options.after_realization;
+  work.report = options.report;
   const EnsembleOutcome outcome = run_realizations(work, world);
   if (world.rank() == 0) {
     std::vector<RealizationRecord> all;

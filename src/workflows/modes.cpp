@@ -10,6 +10,7 @@
 #include "granwave/analysis/mode_spectra.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/core/message_text.hpp"
 #include "granwave/io/packing_file.hpp"
 #include "granwave/simulation/setup.hpp"
 #include "granwave/simulation/simulation.hpp"
@@ -59,7 +60,7 @@ void check_early_steps(const Input& in) {
   const long steps = choose_time_step(in, lightest).steps;
   if (in.modes.early_steps > steps)
     throw in.error("modes.early_steps",
-                   "must be <= the run's " + std::to_string(steps) + " steps (run.duration / dt)");
+                   "must be <= the run's " + count_text(steps, "step") + " (run.duration / dt)");
 }
 
 SetSignals record_set(const Input& in, const std::vector<int>& fields, Communicator& group) {
@@ -240,6 +241,7 @@ ModesOutcome run_modes(const ModesOptions& options, Communicator& world) {
     return RealizationDone{record.summary, std::to_string(record.sets.size()) + " sets"};
   };
   work.after_realization = options.after_realization;
+  work.report = options.report;
   ModesOutcome outcome;
   outcome.realizations = run_realizations(work, world);
   if (world.rank() != 0) return outcome;

@@ -7,6 +7,8 @@
 #include <span>
 #include <stdexcept>
 
+#include "granwave/core/message_text.hpp"
+
 namespace granwave {
 
 std::string realization_path(const std::string& out, int index) {
@@ -32,8 +34,7 @@ RealizationOutcome run_realizations(const RealizationWork& work, Communicator& w
   const int g = work.ranks_per_realization;
   if (g < 1 || world.size() % g != 0)
     throw std::invalid_argument("--ranks-per-realization " + std::to_string(g) +
-                                " does not divide the " + std::to_string(world.size()) +
-                                " ranks of the job");
+                                " does not divide the job's " + count_text(world.size(), "rank"));
   if (work.count < 1) throw std::invalid_argument("--realizations must be >= 1");
   const int groups = world.size() / g, color = world.rank() / g;
   std::unique_ptr<Communicator> group = world.split(color);
@@ -42,6 +43,9 @@ RealizationOutcome run_realizations(const RealizationWork& work, Communicator& w
     std::filesystem::create_directories(work.out + ".parts", error);
   }
   RealizationOutcome outcome;
+  const int share = (work.count - color + groups - 1) / groups;  // this group's realizations
+  const auto group_start = std::chrono::steady_clock::now();
+  double running = 0.0;  // seconds spent running realizations (not skipping them)
   for (int r = color; r < work.count; r += groups) {
     const std::string path = realization_path(work.out, r);
     // Done (a resumed job) as the group's rank 0 sees it: the group then runs it or not
@@ -55,12 +59,23 @@ RealizationOutcome run_realizations(const RealizationWork& work, Communicator& w
     const RealizationDone done = work.run(r, path, *group);
     ++outcome.ran;
     if (group->rank() != 0) continue;
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("granwave: realization %d of %d (seed %lld) done in %.3g s: C = %.4f, %s\n", r + 1,
-                work.count, static_cast<long long>(done.summary.seed), wall,
-                done.summary.relax.coordination_number, done.detail.c_str());
+    const auto now = std::chrono::steady_clock::now();
+    const double wall = std::chrono::duration<double>(now - start).count();
+    running += wall;
+    const int finished = outcome.ran + outcome.skipped;
+    const double eta = running / outcome.ran * (share - finished);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "granwave: realization %d of %d (seed %lld) done in %s: C = %.4f, %s; %d of %d "
+                  "here, elapsed %s, ETA %s",
+                  r + 1, work.count, static_cast<long long>(done.summary.seed),
+                  duration_text(wall).c_str(), done.summary.relax.coordination_number,
+                  done.detail.c_str(), finished, share,
+                  duration_text(std::chrono::duration<double>(now - group_start).count()).c_str(),
+                  duration_text(eta).c_str());
+    std::printf("%s\n", line);
     std::fflush(stdout);
+    if (work.report) work.report(line);
     if (work.after_realization) work.after_realization(r);
   }
   std::int64_t barrier = 0;  // every realization file is written before anyone reads them

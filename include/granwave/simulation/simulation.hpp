@@ -1,5 +1,6 @@
 #pragma once
 // One wave run: build the packing, relax if asked, excite, integrate and record.
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -43,6 +44,18 @@ class Simulation {
   // before anything else happens; a no-op (method "none") unless [relax] is enabled.
   const RelaxRecord& relax();
   const RelaxRecord& relax_record() const { return relax_; }
+  // What a relaxation says at each of its checks of E_kin/E_pot (every few dozen steps).
+  struct RelaxProgress {
+    long step = 0;
+    double time = 0.0, max_time = 0.0;     // simulated, and relax.max_time [s]
+    double ratio = 0.0, target = 0.0;      // E_kin/E_pot and relax.ekin_epot_ratio
+    double wall_seconds = 0.0;             // since the relaxation started, on this rank
+    const RelaxRecord* outcome = nullptr;  // once more at the end, with the outcome
+  };
+  // Called on every rank at every check (after the check's collectives) and at the end;
+  // it must not start collectives of its own, as it may print on rank 0 only.
+  using RelaxProgressFn = std::function<void(const RelaxProgress&)>;
+  void set_relax_progress(RelaxProgressFn report) { relax_progress_ = std::move(report); }
   // The current state as a packing file (collective; complete on rank 0 only).
   PackingFileRecord packing_file_record();
   // Signals at the current time (after prepare() or a recording step): this rank's home
@@ -83,6 +96,8 @@ class Simulation {
   double last_wall_seconds() const { return wall_seconds_; }
   // Particle-steps per second of the last run() (steps integrated there, all ranks).
   double last_speed() const { return speed_; }
+  // The timing breakdown of the last run() over the ranks (/perf/timing), on rank 0.
+  const std::vector<PhaseTiming>& last_timing() const { return timing_; }
 
   // Collective; complete on rank 0 only (ordered by ids), empty elsewhere.
   PackingRecord packing_record();
@@ -98,7 +113,7 @@ class Simulation {
   void relax_fire(RelaxRecord& outcome);
   // Takes a relaxation check sample into `outcome`; true once E_kin/E_pot is below the
   // threshold.
-  bool check_relaxed(RelaxRecord& outcome);
+  bool check_relaxed(RelaxRecord& outcome, long step, double time);
   std::vector<double> layer_mean_z(const ParticleStore::Column& z) const;
   CheckpointRecord resume_checkpoint(const std::string& path) const;
   // run()'s file: created after prepare(), and marked complete with /perf at the end.
@@ -116,8 +131,11 @@ class Simulation {
   std::vector<double> layer_z_;
   double wall_seconds_ = 0.0;
   double speed_ = 0.0;
+  std::vector<PhaseTiming> timing_;
   double halo_width_ = 0.0;
   RelaxRecord relax_;
+  RelaxProgressFn relax_progress_;
+  std::chrono::steady_clock::time_point relax_start_;
   bool relaxed_ = false;    // relax() ran (it runs once)
   bool from_rest_ = false;  // drop residual velocities before the source
 };

@@ -25,6 +25,8 @@ struct EnsembleOptions {
   std::string field = "v_z";  // the layer signal to transform (any of layer_field_names())
   // Called on each group's rank 0 after a realization file is written (tests stop here).
   std::function<void(int index)> after_realization;
+  // Gets each realization's progress line too (RealizationWork::report). May be empty.
+  std::function<void(const std::string& line)> report;
 };
 
 using EnsembleOutcome = RealizationOutcome;

@@ -27,6 +27,8 @@ struct ModesOptions {
   std::string out;
   // Called on each group's rank 0 after a realization file is written (tests stop here).
   std::function<void(int index)> after_realization;
+  // Gets each realization's progress line too (RealizationWork::report). May be empty.
+  std::function<void(const std::string& line)> report;
 };
 
 struct ModesOutcome {

@@ -20,7 +20,9 @@ struct RealizationOutcome {
 };
 
 // The progress line of a finished realization, printed by its group's rank 0:
-// "granwave: realization R of N (seed S) done in W s: C = c, DETAIL".
+// "granwave: realization R of N (seed S) done in W s: C = c, DETAIL; K of M here, elapsed
+// E, ETA T" (K of the M realizations of this group; the groups run equal shares side by
+// side, so T is the job's ETA to within one realization).
 struct RealizationDone {
   RealizationSummary summary;
   std::string detail;
@@ -40,6 +42,8 @@ struct RealizationWork {
   // Called on the group's rank 0 after realization r's file is written (tests kill the
   // job here). May be empty.
   std::function<void(int r)> after_realization;
+  // Also gets each progress line (on the group's rank 0, e.g. for the log). May be empty.
+  std::function<void(const std::string& line)> report;
 };
 
 // Collective over `world`; returns once every realization file exists. Throws
