@@ -28,6 +28,8 @@ std::string main_help(std::span<const Subcommand> subcommands) {
   return help;
 }
 
+}  // namespace
+
 std::string version_text() {
   namespace b = build_info;
   return std::string("granwave ") + b::kVersion + " (git " + b::kGitRevision + ")\n" +
@@ -35,6 +37,8 @@ std::string version_text() {
          b::kHdf5Version + ", PETSc " + b::kPetscVersion + ", SLEPc " + b::kSlepcVersion +
          ", FFTW " + b::kFftwVersion + ", " + b::kMpiVersion + "\n";
 }
+
+namespace {
 
 const Subcommand* find_subcommand(std::span<const Subcommand> subcommands,
                                   const std::string& name) {
@@ -45,6 +49,26 @@ const Subcommand* find_subcommand(std::span<const Subcommand> subcommands,
   const std::string suggestion = closest_name(name, names);
   throw UsageError{"unknown subcommand '" + name + "'" +
                    (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?")};
+}
+
+// The words of argv, each quoted for a POSIX shell where it would not read back alike.
+std::string command_line(int argc, char** argv) {
+  std::string line;
+  for (int k = 0; k < argc; ++k) {
+    const std::string word = k == 0 ? "granwave" : argv[k];
+    const bool plain = !word.empty() && word.find_first_not_of(
+                                            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                            "0123456789_-+=.,/:@%") == std::string::npos;
+    if (k > 0) line += ' ';
+    if (plain) {
+      line += word;
+      continue;
+    }
+    line += '\'';
+    for (char c : word) line += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += '\'';
+  }
+  return line;
 }
 
 // How long a rank that met a bad input waits for the others to end too: they read the
@@ -83,7 +107,7 @@ int dispatch(int argc, char** argv, Communicator& communicator,
   DefinedSubcommand d = define_subcommand(s);
   usage = subcommand_usage(*d.app, s.petsc_options) + "`granwave " + name +
           " --help` describes every option.\n";
-  Invocation invocation{communicator, {}};
+  Invocation invocation{communicator, {}, command_line(argc, argv)};
   if (s.petsc_options) invocation.petsc_options = take_petsc_options(words);
   if (!parse_subcommand(*d.app, name, words)) {
     if (talk) std::fputs(subcommand_help(*d.app).c_str(), stdout);

@@ -53,6 +53,19 @@ void add_verbosity(CLI::App& app, CommonOptions& o, const std::string& verbose) 
   quiet->excludes(loud);
 }
 
+void add_log(CLI::App& app, CommonOptions& o) {
+  app.add_option_function<std::string>(
+         "--log",
+         [&o](const std::string& path) {
+           o.log = path;
+           o.log_given = true;
+         },
+         "write the log (command line, build, effective input, time step,\n"
+         "progress, timing breakdown) to FILE; `--log none` writes none\n"
+         "(default: the output file with .h5 replaced by .log)")
+      ->type_name("FILE");
+}
+
 int parse_positive_int(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const long value = std::strtol(text.c_str(), &end, 10);

@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/run_log.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/core/message_text.hpp"
 #include "granwave/eigen/eigen_analysis.hpp"
 #include "granwave/eigen/petsc_system.hpp"
 #include "granwave/reports/json_output.hpp"
@@ -22,16 +24,20 @@ namespace {
 // The packing as the wave run would excite it: built (or loaded), then relaxed with
 // temporary damping if [relax] asks. Every rank relaxes the same whole packing serially,
 // so all hold the same bits without any exchange.
-Packing eigen_packing(const Input& input) {
+Packing eigen_packing(const Input& input, const CommonOptions& o, RunLog& log, int rank) {
   if (!input.relax.enabled) return build_packing(input);
   SerialCommunicator serial;
   Simulation simulation(input, serial);
+  simulation.set_relax_progress(relax_progress(o, log, rank));
   const RelaxRecord& outcome = simulation.relax();  // no excitation: not part of the network
-  if (!outcome.converged)
-    std::fprintf(stderr,
-                 "granwave eigen: warning: relaxation stopped at relax.max_time with "
-                 "E_kin/E_pot = %.3g\n",
-                 outcome.ratio);
+  if (!outcome.converged && rank == 0) {
+    char warning[160];
+    std::snprintf(warning, sizeof warning,
+                  "warning: relaxation stopped at relax.max_time with E_kin/E_pot = %.3g",
+                  outcome.ratio);
+    std::fprintf(stderr, "granwave eigen: %s\n", warning);
+    log.write(warning);
+  }
   return simulation.packing();
 }
 
@@ -49,8 +55,10 @@ int eigen(const CommonOptions& o, const Invocation& in) {
   require_file(o, "eigen", "an INPUT.toml");
   const Input input = load_input(o.file, o.overrides);
   const bool talk = in.communicator.rank() == 0;
+  RunLog log(log_path(o, o.out), in.communicator);
+  log.write_header(in, input.toml_text);
   if (o.verbose_on(in.communicator.rank())) print_effective_input(input.toml_text);
-  const Packing packing = eigen_packing(input);
+  const Packing packing = eigen_packing(input, o, log, in.communicator.rank());
 
   PetscSession session(in.petsc_options);
   EigenFileRecord record = analyse_modes(input, packing, PETSC_COMM_WORLD);
@@ -59,11 +67,13 @@ int eigen(const CommonOptions& o, const Invocation& in) {
   write_eigen_file(o.out, record);
   const EigenSummary summary = summarise(record);
   if (o.json) print_eigen_json(o.out, summary, record.wall_seconds);
-  if (o.summary_on(0))
-    std::printf("granwave: wrote %s (%lld DOFs, %lld modes, %.6g .. %.6g Hz, %.3g s)\n",
-                o.out.c_str(), static_cast<long long>(summary.n_dofs),
-                static_cast<long long>(summary.n_modes), summary.f_min_hz, summary.f_max_hz,
+  char wrote[512];
+  std::snprintf(wrote, sizeof wrote, "wrote %s (%s, %s, %.6g .. %.6g Hz, %.3g s)", o.out.c_str(),
+                count_text(summary.n_dofs, "DOF").c_str(),
+                count_text(summary.n_modes, "mode").c_str(), summary.f_min_hz, summary.f_max_hz,
                 record.wall_seconds);
+  log.write(wrote);
+  if (o.summary_on(0)) std::printf("granwave: %s\n", wrote);
   return kExitOk;
 }
 
@@ -87,6 +97,7 @@ SubcommandRun define_eigen(CLI::App& app) {
            "print file, n_dofs, n_modes, f_min_hz, f_max_hz, dos_peaks_hz and\n"
            "wall_seconds as one JSON object instead of the summary");
   add_verbosity(app, *o, "also print the effective input first");
+  add_log(app, *o);
   return [o](const Invocation& in) { return eigen(*o, in); };
 }
 

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "granwave/app/realization_command.hpp"
+#include "granwave/core/message_text.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/workflows/ensemble.hpp"
 
@@ -11,9 +12,12 @@ namespace granwave {
 
 namespace {
 
-int ensemble(const RealizationArguments& a, Communicator& communicator) {
+int ensemble(const RealizationArguments& a, const Invocation& in) {
+  Communicator& communicator = in.communicator;
   EnsembleOptions options;
-  realization_plan(a, communicator, "ensemble").fill(options);
+  RealizationPlan plan = realization_plan(a, communicator, "ensemble");
+  const std::unique_ptr<RunLog> log = open_log(a, plan, in);
+  plan.fill(options);
   options.field = a.common.field;
   const EnsembleOutcome outcome = [&] {
     const StdoutDiversion diversion(realization_lines(a.common));
@@ -25,9 +29,12 @@ int ensemble(const RealizationArguments& a, Communicator& communicator) {
                           {"realizations", options.realizations},
                           {"ran", outcome.ran},
                           {"skipped", outcome.skipped}});
-  if (a.common.summary_on(communicator.rank()))
-    std::printf("granwave: wrote %s (%d realizations; this group ran %d, skipped %d)\n",
-                options.out.c_str(), options.realizations, outcome.ran, outcome.skipped);
+  const std::string wrote = "wrote " + options.out + " (" +
+                            count_text(options.realizations, "realization") + "; this group ran " +
+                            std::to_string(outcome.ran) + ", skipped " +
+                            std::to_string(outcome.skipped) + ")";
+  if (communicator.rank() == 0) log->write(wrote);
+  if (a.common.summary_on(communicator.rank())) std::printf("granwave: %s\n", wrote.c_str());
   return kExitOk;
 }
 
@@ -51,7 +58,7 @@ SubcommandRun define_ensemble(CLI::App& app) {
            "instead of the summary");
   add_field(app, a->common, "v_z", "layer signal to analyse, e.g. sigma_zz");
   add_verbosity(app, a->common, "also print the effective input first");
-  return [a](const Invocation& in) { return ensemble(*a, in.communicator); };
+  return [a](const Invocation& in) { return ensemble(*a, in); };
 }
 
 }  // namespace granwave

@@ -15,6 +15,7 @@
 #include "granwave/app/cli.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/core/message_text.hpp"
 #include "granwave/io/master_equation_file.hpp"
 #include "granwave/reports/json_output.hpp"
 
@@ -205,10 +206,11 @@ void print_master_equation_json(const MasterEquationRecord& r, const Summary& s,
 }
 
 void print_summary(const MasterEquationRecord& r, const Summary& s) {
-  std::printf("granwave master-equation: B = %lld bands, c_hat = %g s^-2, modes %s (%s)\n",
-              static_cast<long long>(r.bands), r.c_hat, mode_list(r.modes, ",").c_str(),
-              r.method.c_str());
-  std::printf("  t = 0 .. %g s in %zu samples (tau = t^2)\n", r.time.back(), r.time.size());
+  std::printf("granwave master-equation: B = %s, c_hat = %g s^-2, modes %s (%s)\n",
+              count_text(static_cast<long long>(r.bands), "band").c_str(), r.c_hat,
+              mode_list(r.modes, ",").c_str(), r.method.c_str());
+  std::printf("  t = 0 .. %g s in %s (tau = t^2)\n", r.time.back(),
+              count_text(static_cast<long long>(r.time.size()), "sample").c_str());
   if (std::isnan(s.half_time))
     std::printf("  the inserted modes keep more than half the energy up to t = %g s\n",
                 r.time.back());

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "granwave/app/realization_command.hpp"
+#include "granwave/core/message_text.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/workflows/modes.hpp"
 
@@ -22,11 +23,10 @@ std::pair<double, double> c_hat_spread(const std::vector<double>& per) {
 }
 
 void print_summary(const ModeEnsembleRecord& m) {
-  std::printf(
-      "granwave: %zu sets, %zu packings; early-time fits over samples %d..%d "
-      "(t = %.3g .. %.3g s)\n",
-      m.sets.size(), m.realizations.size(), m.fit_first, m.fit_last, m.early_time.at(m.fit_first),
-      m.early_time.at(m.fit_last));
+  std::printf("granwave: %s, %s; early-time fits over samples %d..%d (t = %.3g .. %.3g s)\n",
+              count_text(static_cast<long long>(m.sets.size()), "set").c_str(),
+              count_text(static_cast<long long>(m.realizations.size()), "packing").c_str(),
+              m.fit_first, m.fit_last, m.early_time.at(m.fit_first), m.early_time.at(m.fit_last));
   std::printf("  kappa   b^i [s^-2]   sum_j b^i_j   c^i [s^-2]    b^i unscaled\n");
   for (const ModeSetAverage& a : m.sets)
     if (a.has_rates)
@@ -37,8 +37,10 @@ void print_summary(const ModeEnsembleRecord& m) {
   const auto [mean, spread] = c_hat_spread(lg.c_hat_per_realization);
   std::printf("granwave: c_hat = %.4e +- %.2e s^-2 (averaged spectra, fit standard error)\n",
               lg.c_hat, lg.c_hat_stderr);
-  std::printf("granwave: c_hat per packing: mean %.4e, standard deviation %.2e s^-2 over %zu\n",
-              mean, spread, lg.c_hat_per_realization.size());
+  std::printf(
+      "granwave: c_hat per packing: mean %.4e, standard deviation %.2e s^-2 over %s\n", mean,
+      spread,
+      count_text(static_cast<long long>(lg.c_hat_per_realization.size()), "packing").c_str());
 }
 
 void print_modes_json(const ModesOptions& options, const ModesOutcome& outcome) {
@@ -65,19 +67,25 @@ void print_modes_json(const ModesOptions& options, const ModesOutcome& outcome) 
   print_json(json);
 }
 
-int modes(const RealizationArguments& a, Communicator& communicator) {
+int modes(const RealizationArguments& a, const Invocation& in) {
+  Communicator& communicator = in.communicator;
   ModesOptions options;
-  realization_plan(a, communicator, "modes").fill(options);
+  RealizationPlan plan = realization_plan(a, communicator, "modes");
+  const std::unique_ptr<RunLog> log = open_log(a, plan, in);
+  plan.fill(options);
   const ModesOutcome outcome = [&] {
     const StdoutDiversion diversion(realization_lines(a.common));
     return run_modes(options, communicator);
   }();
   if (communicator.rank() == 0 && a.common.json) print_modes_json(options, outcome);
+  const std::string wrote = "wrote " + options.out + " (" +
+                            count_text(options.realizations, "packing") + "; this group ran " +
+                            std::to_string(outcome.realizations.ran) + ", skipped " +
+                            std::to_string(outcome.realizations.skipped) + ")";
+  if (communicator.rank() == 0) log->write(wrote);
   if (a.common.summary_on(communicator.rank())) {
     print_summary(outcome.record);
-    std::printf("granwave: wrote %s (%d packings; this group ran %d, skipped %d)\n",
-                options.out.c_str(), options.realizations, outcome.realizations.ran,
-                outcome.realizations.skipped);
+    std::printf("granwave: %s\n", wrote.c_str());
   }
   return kExitOk;
 }
@@ -104,7 +112,7 @@ SubcommandRun define_modes(CLI::App& app) {
            "print file, counts, the rates of the mono-chromatic sets and c_hat as one\n"
            "JSON object instead of the summary");
   add_verbosity(app, a->common, "also print the effective input first");
-  return [a](const Invocation& in) { return modes(*a, in.communicator); };
+  return [a](const Invocation& in) { return modes(*a, in); };
 }
 
 }  // namespace granwave

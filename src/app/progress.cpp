@@ -3,22 +3,41 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <string>
+
+#include "granwave/app/run_log.hpp"
+#include "granwave/core/message_text.hpp"
+
 namespace granwave {
 
-ProgressLine::ProgressLine(std::FILE* out, double min_interval_seconds)
-    : out_(out), min_interval_(min_interval_seconds), tty_(isatty(fileno(out)) != 0) {}
+ProgressLine::ProgressLine(std::FILE* out, RunLog* log, double min_interval_seconds,
+                           double log_interval_seconds)
+    : out_(out),
+      log_(log),
+      min_interval_(min_interval_seconds),
+      log_interval_(log_interval_seconds),
+      tty_(out != nullptr && isatty(fileno(out)) != 0) {}
 
 void ProgressLine::update(long step, long steps, double wall, long particles) {
   const bool last = step >= steps;
-  if (!last && wall - last_print_ < min_interval_) return;
-  last_print_ = wall;
+  const bool print = out_ != nullptr && (last || wall - last_print_ >= min_interval_);
+  const bool log = log_ != nullptr && (last || wall - last_log_ >= log_interval_);
+  if (!print && !log) return;
   const double fraction = steps > 0 ? double(step) / double(steps) : 1.0;
   const double eta = fraction > 0.0 ? wall * (1.0 - fraction) / fraction : 0.0;
   const double rate = wall > 0.0 ? double(step) * double(particles) / wall : 0.0;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "step %ld/%ld (%5.1f%%)  elapsed %.1f s  ETA %s  %.3g particle-steps/s", step,
+                steps, 100.0 * fraction, wall, duration_text(eta).c_str(), rate);
+  if (log) {
+    log_->write(std::string("run: ") + text);
+    last_log_ = wall;
+  }
+  if (!print) return;
+  last_print_ = wall;
   // On a terminal the line is redrawn in place; in a job log each update is a line.
-  std::fprintf(out_,
-               "%sstep %ld/%ld (%5.1f%%)  elapsed %.1f s  ETA %.1f s  %.3g particle-steps/s%s",
-               tty_ ? "\r" : "", step, steps, 100.0 * fraction, wall, eta, rate, tty_ ? "" : "\n");
+  std::fprintf(out_, "%s%s%s", tty_ ? "\r" : "", text, tty_ ? "" : "\n");
   std::fflush(out_);
   printed_ = true;
 }

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "granwave/config/input.hpp"
+#include "granwave/core/message_text.hpp"
 
 namespace granwave {
 
@@ -18,6 +19,7 @@ void add_realization_arguments(CLI::App& app, RealizationArguments& a, const cha
       ->type_name("g");
   add_out(app, a.common, "FILE.h5", out_description);
   add_set(app, a.common, "override any input key by its dotted path; repeatable");
+  add_log(app, a.common);
 }
 
 RealizationPlan realization_plan(const RealizationArguments& a, const Communicator& world,
@@ -33,12 +35,18 @@ RealizationPlan realization_plan(const RealizationArguments& a, const Communicat
       parse_positive_int("--ranks-per-realization", a.ranks_per_realization);
   if (world.size() % plan.ranks_per_realization != 0)
     throw UsageError{"--ranks-per-realization " + std::to_string(plan.ranks_per_realization) +
-                     " does not divide the " + std::to_string(world.size()) + " ranks of the job"};
-  if (a.common.verbosity == Verbosity::verbose) {
-    const Input input = load_input(plan.input_file, plan.overrides);
-    if (world.rank() == 0) print_effective_input(input.toml_text);
-  }
+                     " does not divide the job's " + count_text(world.size(), "rank")};
+  plan.toml_text = load_input(plan.input_file, plan.overrides).toml_text;
+  if (a.common.verbose_on(world.rank())) print_effective_input(plan.toml_text);
   return plan;
+}
+
+std::unique_ptr<RunLog> open_log(const RealizationArguments& a, RealizationPlan& plan,
+                                 const Invocation& in) {
+  auto log = std::make_unique<RunLog>(log_path(a.common, plan.out), in.communicator);
+  log->write_header(in, plan.toml_text);
+  if (log->on()) plan.report = [sink = log.get()](const std::string& line) { sink->write(line); };
+  return log;
 }
 
 // Where the workflow's per-realization lines go (see StdoutDiversion).

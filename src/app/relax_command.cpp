@@ -4,7 +4,9 @@
 #include <memory>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/run_log.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/core/message_text.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/simulation.hpp"
 
@@ -27,26 +29,33 @@ void print_relax_json(const CommonOptions& o, const RelaxRecord& r) {
 
 void print_relax_summary(const CommonOptions& o, const RelaxRecord& r) {
   std::printf(
-      "granwave: relaxed (%s) %s after %lld steps (%.6g s simulated, %.3g s wall): "
+      "granwave: relaxed (%s) %s after %s (%.6g s simulated, %.3g s wall): "
       "E_kin/E_pot = %.3g\n",
       r.method.c_str(), r.converged ? "converged" : "NOT converged",
-      static_cast<long long>(r.steps), r.time, r.wall_seconds, r.ratio);
-  std::printf("granwave: coordination number %.6f (%lld contacts), E_pot = %.6g J\n",
-              r.coordination_number, static_cast<long long>(r.n_contacts), r.epot);
+      count_text(r.steps, "step").c_str(), r.time, r.wall_seconds, r.ratio);
+  std::printf("granwave: coordination number %.6f (%s), E_pot = %.6g J\n", r.coordination_number,
+              count_text(r.n_contacts, "contact").c_str(), r.epot);
   std::printf("granwave: wrote %s\n", o.out.c_str());
 }
 
-int relax(const CommonOptions& o, Communicator& communicator) {
+int relax(const CommonOptions& o, const Invocation& in) {
   require_file(o, "relax", "an INPUT.toml");
+  Communicator& communicator = in.communicator;
   std::vector<std::string> overrides = o.overrides;
   overrides.insert(overrides.begin(), "relax.enabled=true");
   const Input input = load_input(o.file, overrides);
-  if (o.verbose_on(communicator.rank())) print_effective_input(input.toml_text);
+  const int rank = communicator.rank();
+  RunLog log(log_path(o, o.out), communicator);
+  log.write_header(in, input.toml_text);
+  if (o.verbose_on(rank)) print_effective_input(input.toml_text);
   Simulation simulation(input, communicator);
+  announce(o, log, rank, time_step_text(input, simulation.time_step()));
+  simulation.set_relax_progress(relax_progress(o, log, rank));
   const RelaxRecord& outcome = simulation.relax();
   const PackingFileRecord record = simulation.packing_file_record();
-  if (communicator.rank() == 0) {
+  if (rank == 0) {
     write_packing_file(o.out, record);
+    log.write("wrote " + o.out);
     if (o.json) print_relax_json(o, outcome);
     if (o.summary_on(0)) print_relax_summary(o, outcome);
   }
@@ -68,7 +77,8 @@ SubcommandRun define_relax(CLI::App& app) {
   add_set(app, *o, "override any input key by its dotted path; repeatable");
   add_json(app, *o, "print the relaxation outcome as one JSON object instead of the summary");
   add_verbosity(app, *o, "also print the effective input first");
-  return [o](const Invocation& in) { return relax(*o, in.communicator); };
+  add_log(app, *o);
+  return [o](const Invocation& in) { return relax(*o, in); };
 }
 
 }  // namespace granwave

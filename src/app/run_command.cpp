@@ -5,9 +5,12 @@
 
 #include "granwave/app/cli.hpp"
 #include "granwave/app/progress.hpp"
+#include "granwave/app/run_log.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/core/message_text.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/simulation.hpp"
+#include "granwave/simulation/timing_breakdown.hpp"
 
 namespace granwave {
 
@@ -18,8 +21,35 @@ struct RunOptions {
   bool resume = false;
 };
 
-int run_wave(const RunOptions& o, Communicator& communicator) {
+// The log's and the terminal's account of the finished run, on rank 0.
+void report_run(const RunOptions& o, RunLog& log, const Input& input, Simulation& simulation,
+                long particles, int ranks) {
+  const auto& ts = simulation.time_step();
+  const long samples = ts.steps / ts.steps_per_sample + 1;
+  const std::string table = timing_table(simulation.last_timing(), ranks);
+  log.write(table);
+  if (o.common.json)
+    print_json(JsonObject{{"file", input.output.file},
+                          {"samples", samples},
+                          {"particles", particles},
+                          {"steps", ts.steps},
+                          {"dt", ts.dt},
+                          {"particle_steps_per_second", simulation.last_speed()}});
+  char wrote[512];
+  std::snprintf(wrote, sizeof wrote, "wrote %s (%s, %s, %s of %.4g s)", input.output.file.c_str(),
+                count_text(samples, "sample").c_str(), count_text(particles, "particle").c_str(),
+                count_text(ts.steps, "step").c_str(), ts.dt);
+  char speed[64];
+  std::snprintf(speed, sizeof speed, "%.4g particle-steps per second", simulation.last_speed());
+  log.write(std::string(wrote) + "\n" + speed);
+  if (!o.common.summary_on(0)) return;
+  std::printf("%s", table.c_str());
+  std::printf("granwave: %s\ngranwave: %s\n", wrote, speed);
+}
+
+int run_wave(const RunOptions& o, const Invocation& in) {
   require_file(o.common, "run", "an INPUT.toml");
+  Communicator& communicator = in.communicator;
   std::vector<std::string> overrides = o.common.overrides;
   // The name goes into the stored input, and TOML text is UTF-8.
   if (!is_utf8(o.common.out))
@@ -27,34 +57,23 @@ int run_wave(const RunOptions& o, Communicator& communicator) {
   if (!o.common.out.empty()) overrides.push_back("output.file=" + toml_string(o.common.out));
   const Input input = load_input(o.common.file, overrides);
   const int rank = communicator.rank();
+  RunLog log(log_path(o.common, input.output.file), communicator, o.resume);
+  log.write_header(in, input.toml_text);
   if (o.common.verbose_on(rank)) print_effective_input(input.toml_text);
   Simulation simulation(input, communicator);
-  const auto& ts = simulation.time_step();
-  if (o.common.verbose_on(rank))
-    std::fprintf(stderr, "granwave: dt = %.6g s, %ld steps, %ld steps per sample\n", ts.dt,
-                 ts.steps, ts.steps_per_sample);
-  ProgressLine line(stderr);
+  announce(o.common, log, rank, time_step_text(input, simulation.time_step()));
+  simulation.set_relax_progress(relax_progress(o.common, log, rank));
+  const bool show = input.output.progress && o.common.verbosity != Verbosity::quiet;
+  ProgressLine line(show ? stderr : nullptr, log.on() ? &log : nullptr);
   const long particles = static_cast<long>(simulation.particle_count());
   Simulation::ProgressFn progress;
-  if (rank == 0 && input.output.progress && o.common.verbosity != Verbosity::quiet)
+  if (rank == 0 && line.any())
     progress = [&](long step, long steps, double wall) {
       line.update(step, steps, wall, particles);
     };
   simulation.run(input.output.file, progress, o.resume);
   line.finish();
-  const long samples = ts.steps / ts.steps_per_sample + 1;
-  if (rank == 0 && o.common.json)
-    print_json(JsonObject{{"file", input.output.file},
-                          {"samples", samples},
-                          {"particles", particles},
-                          {"steps", ts.steps},
-                          {"dt", ts.dt},
-                          {"particle_steps_per_second", simulation.last_speed()}});
-  if (o.common.summary_on(rank)) {
-    std::printf("granwave: wrote %s (%ld samples, %ld particles, %ld steps of %.4g s)\n",
-                input.output.file.c_str(), samples, particles, ts.steps, ts.dt);
-    std::printf("granwave: %.4g particle-steps per second\n", simulation.last_speed());
-  }
+  if (rank == 0) report_run(o, log, input, simulation, particles, communicator.size());
   return kExitOk;
 }
 
@@ -78,8 +97,9 @@ SubcommandRun define_run(CLI::App& app) {
                "continue the run file from its last checkpoint (written every\n"
                "output.checkpoint_every samples) up to run.duration; the input\n"
                "may differ only in run.duration and [output]");
-  add_verbosity(app, o->common, "also print the effective input and the time step first");
-  return [o](const Invocation& in) { return run_wave(*o, in.communicator); };
+  add_verbosity(app, o->common, "also print the effective input first");
+  add_log(app, o->common);
+  return [o](const Invocation& in) { return run_wave(*o, in); };
 }
 
 }  // namespace granwave

@@ -22,22 +22,23 @@ std::string source_input(const char* name) {
 struct Row {
   std::string name;
   std::vector<std::string> own;  // required arguments of its own, before the common flags
-  bool out, set, json, field;
+  bool out, set, json, field, log;
 };
 
 const std::vector<Row> kTable = {
-    {"run", {"missing.toml"}, true, true, true, false},
-    {"analyze", {"missing.h5"}, false, true, true, true},
-    {"lattice", {"missing.toml"}, true, true, true, false},
-    {"relax", {"missing.toml"}, true, true, true, false},
-    {"ensemble", {"missing.toml", "--realizations", "1"}, true, true, true, true},
-    {"eigen", {"missing.toml"}, true, true, true, false},
-    {"modes", {"missing.toml", "--realizations", "1"}, true, true, true, false},
+    {"run", {"missing.toml"}, true, true, true, false, true},
+    {"analyze", {"missing.h5"}, false, true, true, true, false},
+    {"lattice", {"missing.toml"}, true, true, true, false, false},
+    {"relax", {"missing.toml"}, true, true, true, false, true},
+    {"ensemble", {"missing.toml", "--realizations", "1"}, true, true, true, true, true},
+    {"eigen", {"missing.toml"}, true, true, true, false, true},
+    {"modes", {"missing.toml", "--realizations", "1"}, true, true, true, false, true},
     {"master-equation",
      {"--modes", "1", "--bands", "3", "--samples", "2"},
      true,
      true,
      true,
+     false,
      false},
 };
 
@@ -51,6 +52,7 @@ std::vector<std::string> with_flags(const Row& row, const std::string& verbosity
                                                                     : "run.duration=1e-5"});
   if (row.json) args.push_back("--json");
   if (row.field) args.insert(args.end(), {"--field", "v_z"});
+  if (row.log) args.insert(args.end(), {"--log", "out.log"});
   args.push_back(verbosity);
   return args;
 }
@@ -77,6 +79,7 @@ TEST(CliConsistency, FlagsOutsideTheRowAreRefused) {
     std::vector<std::vector<std::string>> refused;
     if (!row.out) refused.push_back({"--out", "x.h5"});
     if (!row.field) refused.push_back({"--field", "v_z"});
+    if (!row.log) refused.push_back({"--log", "x.log"});
     for (const auto& flag : refused) {
       std::vector<std::string> args{row.name};
       args.insert(args.end(), row.own.begin(), row.own.end());
@@ -121,11 +124,12 @@ TEST(CliConsistency, HelpComesFromTheSameDefinitions) {
     EXPECT_EQ(help.status, 0) << help;
     EXPECT_EQ(help.out, flag.out);
     EXPECT_TRUE(Contains(help.out, "usage: granwave " + row.name)) << help;
-    for (const char* option : {"--out", "--set", "--json", "--field"}) {
-      const bool listed = std::string(option) == "--out"    ? row.out
-                          : std::string(option) == "--set"  ? row.set
-                          : std::string(option) == "--json" ? row.json
-                                                            : row.field;
+    for (const char* option : {"--out", "--set", "--json", "--field", "--log"}) {
+      const bool listed = std::string(option) == "--out"     ? row.out
+                          : std::string(option) == "--set"   ? row.set
+                          : std::string(option) == "--json"  ? row.json
+                          : std::string(option) == "--field" ? row.field
+                                                             : row.log;
       EXPECT_EQ(Contains(help.out, option), listed) << row.name << " " << option;
     }
   }

@@ -27,6 +27,7 @@ struct UsageError {
 struct Invocation {
   Communicator& communicator;
   std::vector<std::string> petsc_options;  // passed through untouched (eigen only)
+  std::string command_line;                // as typed (words quoted where needed), for logs
 };
 
 using SubcommandRun = std::function<int(const Invocation&)>;
@@ -58,6 +59,8 @@ struct CommonOptions {
   bool json = false;                   // --json: one JSON object on stdout, nothing else
   std::string field;                   // --field NAME
   Verbosity verbosity = Verbosity::normal;
+  std::string log;         // --log FILE ("none" or "": no log)
+  bool log_given = false;  // else the default beside the output (log_path)
 
   // Whether rank `rank` prints the human summary (not with --quiet or --json).
   bool summary_on(int rank) const { return rank == 0 && !json && verbosity != Verbosity::quiet; }
@@ -77,6 +80,8 @@ void add_field(CLI::App& app, CommonOptions& o, const char* default_field,
                const std::string& description);
 // `-q, --quiet` and `-v, --verbose` (exclusive); `verbose` says what -v adds.
 void add_verbosity(CLI::App& app, CommonOptions& o, const std::string& verbose);
+// `--log FILE`: the log of the work (granwave/app/run_log.hpp), by default beside --out.
+void add_log(CLI::App& app, CommonOptions& o);
 
 // The value of a count option such as --realizations: an integer in [1, 1000000], else a
 // UsageError naming the option.
@@ -84,6 +89,9 @@ int parse_positive_int(const std::string& option, const std::string& text);
 
 // Whether `text` is valid UTF-8 (a file name that can go into TOML or JSON unchanged).
 bool is_utf8(const std::string& text);
+
+// What `granwave --version` prints: version, git revision, build type, SIMD, libraries.
+std::string version_text();
 
 // Prints the effective input (after --set) on stderr for --verbose.
 void print_effective_input(const std::string& toml_text);

@@ -1,20 +1,26 @@
 #pragma once
-// A progress line with ETA, for rank 0 of long runs.
+// A progress line with ETA, for rank 0 of long runs (on stderr and in the log).
 #include <cstdio>
 
 namespace granwave {
 
+class RunLog;
+
 class ProgressLine {
  public:
-  explicit ProgressLine(std::FILE* out, double min_interval_seconds = 2.0);
-  // Prints at most every min_interval seconds (and at the end).
+  // `out` (may be null: no line) gets a line at most every min_interval seconds, the log
+  // (may be null) at most every log_interval seconds; both get the last step.
+  explicit ProgressLine(std::FILE* out, RunLog* log = nullptr, double min_interval_seconds = 2.0,
+                        double log_interval_seconds = 10.0);
+  bool any() const { return out_ != nullptr || log_ != nullptr; }
   void update(long step, long steps, double wall_seconds, long particles);
   void finish();
 
  private:
   std::FILE* out_;
-  double min_interval_;
-  double last_print_ = -1e30;
+  RunLog* log_;
+  double min_interval_, log_interval_;
+  double last_print_ = -1e30, last_log_ = -1e30;
   bool tty_;
   bool printed_ = false;
 };

@@ -2,11 +2,14 @@
 // The command line of the subcommands that spread seeded realizations over groups of
 // ranks (ensemble, modes): INPUT.toml, --realizations R, --ranks-per-realization g,
 // the required --out, --set, --json and the verbosity flags, read the same way by both.
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "granwave/app/cli.hpp"
 #include "granwave/app/progress.hpp"
+#include "granwave/app/run_log.hpp"
 
 namespace granwave {
 
@@ -28,6 +31,8 @@ struct RealizationPlan {
   std::string out;
   int realizations = 0;
   int ranks_per_realization = 1;
+  std::string toml_text;  // the effective input (of realization 0's seed)
+  std::function<void(const std::string& line)> report;  // into the log; set by open_log
 
   template <class WorkflowOptions>
   void fill(WorkflowOptions& w) const {
@@ -36,13 +41,19 @@ struct RealizationPlan {
     w.out = out;
     w.realizations = realizations;
     w.ranks_per_realization = ranks_per_realization;
+    w.report = report;
   }
 };
 
-// UsageError for a missing input or a bad count; with --verbose, prints the effective
-// input on rank 0 (an input error then shows before any realization starts).
+// UsageError for a missing input or a bad count; reads the input (an input error then
+// shows before any realization starts) and with --verbose prints it on rank 0.
 RealizationPlan realization_plan(const RealizationArguments& a, const Communicator& world,
                                  const char* name);
+
+// The job's log (--log, by default beside --out) with its head, and the plan's
+// realization lines routed into it (collective, as RunLog).
+std::unique_ptr<RunLog> open_log(const RealizationArguments& a, RealizationPlan& plan,
+                                 const Invocation& in);
 
 // Where the workflow's per-realization lines go (see StdoutDiversion).
 StdoutDiversion::To realization_lines(const CommonOptions& o);
