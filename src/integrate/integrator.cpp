@@ -50,20 +50,20 @@ PhaseTimer::Clock::time_point Integrator::refresh_neighbors(ParticleStore& parti
                                                             bool force_rebuild) {
   auto t = PhaseTimer::now();
   const double moved2_here = neighbors_.max_displacement2(particles);
-  t = timer_.charge(Phase::neighbor, t);
+  t = timer_.charge(LoopPhase::neighbor, t);
   const double moved2 = communicator_.max_all(moved2_here);
   // The reduction and the halo update are one phase: one clock read fewer per step.
   if (force_rebuild || neighbors_.stale(moved2)) {
     // Entries travel and are matched by ids: edit() hands the history back first.
     ContactList& list = contacts_.edit();
     communicator_.migrate_and_rebuild_halo(particles, list);
-    t = timer_.charge(Phase::communication, t);
+    t = timer_.charge(LoopPhase::communication, t);
     neighbors_.build(particles, box_, list, &communicator_.binning());
     contacts_.replan(particles);
-    return timer_.charge(Phase::neighbor, t);
+    return timer_.charge(LoopPhase::neighbor, t);
   }
   communicator_.update_halo(particles);
-  return timer_.charge(Phase::communication, t);
+  return timer_.charge(LoopPhase::communication, t);
 }
 
 namespace {
@@ -116,7 +116,7 @@ void Integrator::step(ParticleStore& particles, ContactRecord* record) {
   drift(particles, dt_);
   const auto t = refresh_neighbors(particles, false);
   state_changes_ += compute_forces(law_, damping_, dt_, particles, contacts_, record).state_changes;
-  timer_.charge(Phase::force, t);
+  timer_.charge(LoopPhase::force, t);
   kick(particles, 0.5 * dt_);
   ++steps_;
 }

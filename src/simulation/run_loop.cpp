@@ -128,12 +128,12 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
              // Counted from the start of this segment, so that rate and ETA hold after a
              // resume.
              if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
-             timer.charge(Phase::output, t);
+             timer.charge(LoopPhase::output, t);
              return true;
            }});
   const auto last_write = PhaseTimer::now();
   recorder.write(true);
-  timer.charge(Phase::output, last_write);
+  timer.charge(LoopPhase::output, last_write);
   wall_seconds_ = elapsed();
   finish_run_file(output, std::max(0L, steps - first_step + 1), recorder.samples(),
                   recorder.snapshots());

@@ -6,10 +6,10 @@
 namespace granwave {
 
 std::vector<PhaseTiming> timing_breakdown(Communicator& communicator,
-                                          const std::array<double, kPhaseCount>& phases,
+                                          const std::array<double, kLoopPhaseCount>& phases,
                                           double total_seconds,
                                           std::optional<double> relax_seconds) {
-  std::vector<std::string> names(kPhaseNames.begin(), kPhaseNames.end());
+  std::vector<std::string> names(kLoopPhaseNames.begin(), kLoopPhaseNames.end());
   std::vector<double> mine(phases.begin(), phases.end());
   double charged = 0.0;
   for (double s : phases) charged += s;
@@ -37,7 +37,7 @@ std::vector<PhaseTiming> timing_breakdown(Communicator& communicator,
     }
     row.avg_seconds = sum / double(ranks);
   }
-  const double total = rows[kPhaseCount + 1].avg_seconds;
+  const double total = rows[kLoopPhaseCount + 1].avg_seconds;
   for (PhaseTiming& row : rows) row.percent = total > 0.0 ? 100.0 * row.avg_seconds / total : 0.0;
   return rows;
 }

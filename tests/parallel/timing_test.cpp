@@ -61,7 +61,7 @@ TEST(TimingBreakdown, RunFileRowsAgreeWithEachOther) {
     EXPECT_LE(rows[k].min_seconds, rows[k].avg_seconds) << rows[k].phase;
     EXPECT_LE(rows[k].avg_seconds, rows[k].max_seconds) << rows[k].phase;
     EXPECT_GE(rows[k].min_seconds, 0.0) << rows[k].phase;
-    if (k < kPhaseCount) measured += rows[k].avg_seconds;
+    if (k < kLoopPhaseCount) measured += rows[k].avg_seconds;
   }
   const PhaseTiming& total = rows[5];
   EXPECT_EQ(total.phase, "total");

@@ -10,11 +10,11 @@
 
 namespace granwave {
 
-enum class Phase : std::size_t { force, neighbor, communication, output };
-inline constexpr std::size_t kPhaseCount = 4;
-// The names stored in /perf/timing/phase, in Phase order.
-inline constexpr std::array<const char*, kPhaseCount> kPhaseNames = {"force", "neighbor",
-                                                                     "communication", "output"};
+enum class LoopPhase : std::size_t { force, neighbor, communication, output };
+inline constexpr std::size_t kLoopPhaseCount = 4;
+// The names stored in /perf/timing/phase, in LoopPhase order.
+inline constexpr std::array<const char*, kLoopPhaseCount> kLoopPhaseNames = {
+    "force", "neighbor", "communication", "output"};
 
 class PhaseTimer {
  public:
@@ -23,16 +23,16 @@ class PhaseTimer {
   static Clock::time_point now() { return Clock::now(); }
   // Charges the time since `since` to `phase`; returns the clock read, which starts the
   // next phase.
-  Clock::time_point charge(Phase phase, Clock::time_point since) {
+  Clock::time_point charge(LoopPhase phase, Clock::time_point since) {
     const Clock::time_point t = Clock::now();
     seconds_[static_cast<std::size_t>(phase)] += std::chrono::duration<double>(t - since).count();
     return t;
   }
   void reset() { seconds_ = {}; }
-  const std::array<double, kPhaseCount>& seconds() const { return seconds_; }
+  const std::array<double, kLoopPhaseCount>& seconds() const { return seconds_; }
 
  private:
-  std::array<double, kPhaseCount> seconds_{};
+  std::array<double, kLoopPhaseCount> seconds_{};
 };
 
 }  // namespace granwave

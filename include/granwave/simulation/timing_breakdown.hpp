@@ -17,7 +17,7 @@ namespace granwave {
 // Collective (every rank calls it, with relax_seconds given on all or none); complete on
 // rank 0, empty elsewhere.
 std::vector<PhaseTiming> timing_breakdown(Communicator& communicator,
-                                          const std::array<double, kPhaseCount>& phases,
+                                          const std::array<double, kLoopPhaseCount>& phases,
                                           double total_seconds,
                                           std::optional<double> relax_seconds);
 
