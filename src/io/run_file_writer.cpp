@@ -8,6 +8,7 @@
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
+#include "perf_timing.hpp"
 #include "run_file_layout.hpp"
 #include "run_file_writer_impl.hpp"
 #include "xdmf.hpp"
@@ -236,6 +237,7 @@ void RunFileWriter::write_perf(const PerfRecord& perf) {
                              perf.particle_steps_per_second);
   write_attribute_units(group.get(), "wall_seconds", "s");
   write_attribute_units(group.get(), "particle_steps_per_second", "1/s");
+  if (!perf.timing.empty()) write_perf_timing(group.get(), perf.timing);
   impl.flush();
 }
 
