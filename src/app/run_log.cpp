@@ -1,5 +1,6 @@
 #include "granwave/app/run_log.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -20,6 +21,22 @@ std::string log_path(const CommonOptions& o, const std::string& out) {
   return out + ".log";
 }
 
+namespace {
+
+// Whether `path` is the file this process's stdout or stderr already writes to.
+bool is_standard_stream(const std::string& path) {
+  struct stat file {};
+  if (::stat(path.c_str(), &file) != 0) return false;
+  for (int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+    struct stat stream {};
+    if (::fstat(fd, &stream) == 0 && stream.st_dev == file.st_dev && stream.st_ino == file.st_ino)
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 RunLog::RunLog(const std::string& path, Communicator& communicator, bool append) {
   if (path.empty()) return;
   path_ = path;
@@ -28,11 +45,19 @@ RunLog::RunLog(const std::string& path, Communicator& communicator, bool append)
     std::error_code ignored;  // a missing folder shows as the open's failure
     const auto parent = std::filesystem::path(path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
-    file_ = std::fopen(path.c_str(), append ? "a" : "w");
-    if (file_ == nullptr) failure = std::strerror(errno);
+    if (is_standard_stream(path)) {
+      // `granwave run in.toml > out.log` with the default log out.log: the shell's stream
+      // already fills that file, and a second writer from offset 0 would garble both.
+      std::fprintf(stderr, "granwave: note: no separate log, %s is where the output goes\n",
+                   path.c_str());
+      silent_ = true;
+    } else {
+      file_ = std::fopen(path.c_str(), append ? "a" : "w");
+      if (file_ == nullptr) failure = std::strerror(errno);
+    }
   }
   // Decided by rank 0's outcome, so that every rank stops here alike.
-  if (!decided_by_root(communicator, file_ != nullptr))
+  if (!decided_by_root(communicator, file_ != nullptr || silent_))
     throw UsageError{"--log: cannot write the log '" + path + "'" +
                      (failure.empty() ? "" : ": " + failure)};
   if (append && file_ != nullptr)
@@ -44,7 +69,7 @@ RunLog::~RunLog() {
 }
 
 void RunLog::write(const std::string& text) {
-  if (path_.empty()) return;
+  if (path_.empty() || silent_) return;
   if (file_ == nullptr) file_ = std::fopen(path_.c_str(), "a");
   if (file_ == nullptr) return;  // a group's rank 0 that cannot append: its lines are on stdout
   std::string line = text;

@@ -4,6 +4,7 @@
 // before the run; stage progress of ensembles; counts in the singular where there is one.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -173,6 +174,29 @@ TEST(StageProgress, RelaxLogsItsOutcome) {
   EXPECT_TRUE(Contains(log, "dt = ")) << log;
   EXPECT_TRUE(Contains(log, "relax (damped): converged after ")) << log;
   EXPECT_TRUE(Contains(log, "wrote " + packing)) << log;
+}
+
+// `granwave run in.toml --out r.h5 > r.log 2>&1`: the shell already writes r.log, so no
+// second writer garbles it; every line of the run is there once.
+TEST(RunLog, OutputRedirectedToTheDefaultLogIsNotGarbled) {
+  const TempDir dir;
+  const std::string input = dir.write("in.toml", reference_input());
+  std::string command = "cd ";  // appended piecewise: GCC 12's -Wrestrict false positive
+  command += shell_quote(dir.root().string());
+  command += " && ";
+  command += shell_quote(GRANWAVE_BINARY);
+  for (const std::string& a : short_run(input, "r.h5")) {
+    command += ' ';
+    command += shell_quote(a);
+  }
+  command += " > r.log 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string log = read_text(dir.path("r.log"));
+  EXPECT_TRUE(Contains(log, "note: no separate log")) << log;
+  const std::size_t wrote = log.find("granwave: wrote r.h5");
+  ASSERT_NE(wrote, std::string::npos) << log;
+  EXPECT_EQ(log.find("granwave: wrote r.h5", wrote + 1), std::string::npos) << log;
+  EXPECT_EQ(log.find('\0'), std::string::npos) << "NUL bytes: two writers overlapped";
 }
 
 }  // namespace

@@ -41,6 +41,7 @@ class RunLog {
  private:
   std::string path_;
   std::FILE* file_ = nullptr;
+  bool silent_ = false;  // rank 0: the log would be the file stdout or stderr writes to
 };
 
 // A message for the user (the time step, a warning): on stdout with the summary, on
