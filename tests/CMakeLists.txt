@@ -85,13 +85,13 @@ foreach(pair "2;3" "4;1" "1;4" "3;2")
 endforeach()
 
 # Killed on 2 ranks past 40 %, resumed on 3: a readable incomplete file, then the same bits.
-# (46 s on 2 cores, 101 s with other jobs on them: 15000 steps of 200 layers, three times.)
+# (46 s on 2 cores, 101-180 s with other jobs on them: 15000 steps of 200 layers, three times.)
 add_test(NAME crash_resume_bitwise_2_then_3_ranks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/crash_resume_ranks.sh $<TARGET_FILE:granwave>
                  ${PROJECT_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/crash_resume_ranks)
 set_tests_properties(crash_resume_bitwise_2_then_3_ranks PROPERTIES
-  LABELS mpi TIMEOUT 150 PROCESSORS 3
+  LABELS mpi TIMEOUT 300 PROCESSORS 3
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Write failures injected through the file-size limit (as a full disk fails writes): every

@@ -7,8 +7,8 @@
 
 #include "granwave/core/message_text.hpp"
 #include "granwave/domain/layer_reducer.hpp"
-#include "granwave/io/state_validation.hpp"
 #include "granwave/io/file_kind.hpp"
+#include "granwave/io/state_validation.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/sources/sources.hpp"
 

@@ -71,12 +71,15 @@ class AnalysisProducts(FileTest):
         sibling = granwave.default_analysis_path(run)
         self.assertTrue(sibling.endswith("run.analysis.h5"))
         source = granwave.open_analysis(path("analysed.h5"))
-        with h5py.File(path("analysed.h5"), "r") as src, h5py.File(sibling, "w") as f:
+        # analyze writes its products beside the run (analysed.analysis.h5); runs analysed
+        # by older builds hold them in the run file.
+        products = granwave.default_analysis_path(path("analysed.h5"))
+        if not os.path.exists(products):
+            products = path("analysed.h5")
+        with h5py.File(products, "r") as src, h5py.File(sibling, "w") as f:
             f.attrs["kind"] = "granwave_analysis"
             group = f.require_group("analysis/v_z")
-            old = src["analysis"] if "tof" in src["analysis"] else None
-            if old is None:  # an analyze that already writes analysis files
-                old = src[granwave._common.find_analysis_group(src).name]
+            old = src[granwave._common.find_analysis_group(src, "v_z").name]
             src.copy(old, group, name="0123abcd")
             group["latest"] = h5py.SoftLink(group.name + "/0123abcd")
         a = granwave.open_analysis(run)

@@ -55,12 +55,13 @@ class PlotEveryKind(FileTest):
         result = self.expect("run.h5", ["signals_v_z.png", "spacetime_v_z.png", "energy.png"])
         self.assertIn("granwave analyze", result.stderr)
 
-    def test_run_with_in_file_analysis(self):
+    def test_run_with_its_analysis_file(self):
+        # analysed.h5 was analysed: its products are in analysed.analysis.h5 beside it.
         self.expect("analysed.h5", ["srt_v_z.png", "dispersion_v_z.png", "frequency_space_v_z.png",
                                     "speed_distance_v_z.png"])
 
     def test_run_with_analysis_option(self):
-        self.expect("run.h5", ["srt_v_z.png"], "--analysis", path("analysed.h5"))
+        self.expect("run.h5", ["srt_v_z.png"], "--analysis", path("analysed.analysis.h5"))
 
     def test_other_kinds(self):
         self.expect("ensemble.h5", ["ensemble_signals_v_z.png", "ensemble_dispersion_v_z.png"])
