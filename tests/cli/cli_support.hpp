@@ -230,6 +230,15 @@ inline std::string located(const std::string& file, int line, const std::string&
   return where;
 }
 
+// The reference input as a 4x4x4 bar periodic along all three axes, no fixed layers, with
+// `eigen_table` as its [eigen] table: 192 DOFs, solved in about a second.
+inline std::string periodic_eigen_bar(const std::string& eigen_table) {
+  std::string text = with_line(reference_input(), "layers = 200", "layers = 4");
+  text = with_line(text, "periodic = [\"x\", \"y\"]", "periodic = [\"x\", \"y\", \"z\"]");
+  text = with_line(text, "fixed_layers = [0, -1]", "fixed_layers = []");
+  return text + "\n[eigen]\n" + eigen_table;
+}
+
 // Asserts the common contract of a bad-input run: exit status 2, a message that starts with
 // `granwave: input error: FILE[:LINE]: key 'KEY': `, and no complete output file.
 #define EXPECT_INPUT_ERROR(outcome, dir, out, file, line, key)          \

@@ -11,16 +11,9 @@
 namespace granwave::cli_test {
 namespace {
 
-std::string small_bar(const std::string& eigen_table) {
-  std::string text = with_line(reference_input(), "layers = 200", "layers = 4");
-  text = with_line(text, "periodic = [\"x\", \"y\"]", "periodic = [\"x\", \"y\", \"z\"]");
-  text = with_line(text, "fixed_layers = [0, -1]", "fixed_layers = []");
-  return text + "\n[eigen]\n" + eigen_table;
-}
-
 TEST(EigenCli, JsonSummaryAndCompleteFile) {
   const TempDir dir;
-  const std::string input = dir.write("in.toml", small_bar("method = \"all\"\n"));
+  const std::string input = dir.write("in.toml", periodic_eigen_bar("method = \"all\"\n"));
   const Outcome o =
       run_granwave(dir, {"eigen", input, "--out", "modes.h5", "--json", "-eps_tol", "1e-12"});
   ASSERT_EQ(o.status, 0) << o;
@@ -50,7 +43,7 @@ TEST(EigenCli, JsonSummaryAndCompleteFile) {
 
 TEST(EigenCli, BadEigenInputIsRefusedWithoutOutput) {
   const TempDir dir;
-  const std::string input = dir.write("in.toml", small_bar("method = \"interval\"\n"));
+  const std::string input = dir.write("in.toml", periodic_eigen_bar("method = \"interval\"\n"));
   const Outcome o = run_granwave(dir, {"eigen", input, "--out", "modes.h5"});
   EXPECT_EQ(o.status, 2) << o;
   EXPECT_TRUE(Contains(o.err, "eigen.f_max")) << o;

@@ -11,16 +11,10 @@
 namespace granwave::cli_test {
 namespace {
 
-std::string periodic_bar(const std::string& method) {
-  std::string text = with_line(reference_input(), "layers = 200", "layers = 4");
-  text = with_line(text, "periodic = [\"x\", \"y\"]", "periodic = [\"x\", \"y\", \"z\"]");
-  text = with_line(text, "fixed_layers = [0, -1]", "fixed_layers = []");
-  return text + "\n[eigen]\nmethod = \"" + method + "\"\n";
-}
-
 Outcome eigen_with(const TempDir& dir, const std::string& method,
                    const std::vector<std::string>& petsc) {
-  const std::string input = dir.write("in.toml", periodic_bar(method));
+  const std::string input =
+      dir.write("in.toml", periodic_eigen_bar("method = \"" + method + "\"\n"));
   std::vector<std::string> args{"eigen", input, "--out", dir.path("modes.h5")};
   args.insert(args.end(), petsc.begin(), petsc.end());
   return run_granwave(dir, args);
