@@ -25,7 +25,7 @@ std::string describe(T value) {
   return text.str();
 }
 
-// Row `row` of a dataset, for messages: "row 12" or "row 12 (particle id 40)".
+// Row `row` of a dataset, for messages.
 std::string at_row(std::size_t row) { return "row " + std::to_string(row); }
 
 void require_finite(std::span<const double> values, std::size_t width, const StateOrigin& origin,
@@ -80,8 +80,11 @@ void validate_inverse(std::span<const double> inverse, std::span<const std::uint
   }
 }
 
-void validate_particles(const CheckpointRecord& s, const StateOrigin& origin, int n_layers) {
-  index_ids(s.id, origin, "id");
+// Returns where each particle id sits, for the contact entries' checks.
+std::unordered_map<std::int64_t, std::size_t> validate_particles(const CheckpointRecord& s,
+                                                                 const StateOrigin& origin,
+                                                                 int n_layers) {
+  auto where = index_ids(s.id, origin, "id");
   for (std::size_t k = 0; k < s.layer.size(); ++k)
     if (s.layer[k] < 0 || s.layer[k] >= n_layers)
       refuse(origin, "layer",
@@ -102,12 +105,11 @@ void validate_particles(const CheckpointRecord& s, const StateOrigin& origin, in
       {"position0", &s.position0},
       {"rotation", &s.rotation}};
   for (const auto& [name, values] : vectors) require_finite(*values, 3, origin, name);
+  return where;
 }
 
-void validate_entries(const CheckpointRecord& s, const StateOrigin& origin) {
-  std::unordered_map<std::int64_t, std::size_t> known;
-  known.reserve(s.id.size());
-  for (std::size_t k = 0; k < s.id.size(); ++k) known.emplace(s.id[k], k);
+void validate_entries(const CheckpointRecord& s, const StateOrigin& origin,
+                      const std::unordered_map<std::int64_t, std::size_t>& known) {
   // The contact list is rebuilt owner by owner: an owner's entries must be contiguous.
   std::unordered_map<std::int64_t, std::size_t> owner_seen;
   for (std::size_t k = 0; k < s.owner_id.size(); ++k) {
@@ -135,8 +137,7 @@ void validate_entries(const CheckpointRecord& s, const StateOrigin& origin) {
 }  // namespace
 
 void validate_state(const CheckpointRecord& state, const StateOrigin& origin, int n_layers) {
-  validate_particles(state, origin, n_layers);
-  validate_entries(state, origin);
+  validate_entries(state, origin, validate_particles(state, origin, n_layers));
 }
 
 void validate_checkpoint_scalars(const CheckpointRecord& s, const StateOrigin& origin) {

@@ -230,6 +230,11 @@ inline std::string located(const std::string& file, int line, const std::string&
   return where;
 }
 
+// The shipped weakly polydisperse P-wave input (Da = 2 delta), by its path in the source tree.
+inline std::string poly_input() {
+  return std::string(GRANWAVE_SOURCE_DIR) + "/inputs/poly_p_wave_da2.toml";
+}
+
 // The reference input as a 4x4x4 bar periodic along all three axes, no fixed layers, with
 // `eigen_table` as its [eigen] table: 192 DOFs, solved in about a second.
 inline std::string periodic_eigen_bar(const std::string& eigen_table) {

@@ -10,10 +10,6 @@
 namespace granwave::cli_test {
 namespace {
 
-std::string poly_input() {
-  return std::string(GRANWAVE_SOURCE_DIR) + "/inputs/poly_p_wave_da2.toml";
-}
-
 TEST(RelaxCli, SavesAPackingThatARunLoads) {
   const TempDir dir;
   const std::string packing = dir.path("packing.h5");

@@ -17,10 +17,6 @@ std::vector<std::string> short_run(const std::string& input, const std::string& 
   return {"run", input, "--out", out, "--set", "packing.layers=30", "--set", "run.duration=2e-5"};
 }
 
-std::string poly_input() {
-  return std::string(GRANWAVE_SOURCE_DIR) + "/inputs/poly_p_wave_da2.toml";
-}
-
 TEST(RunLog, BesideTheOutputWithInputTimeStepAndTimings) {
   const TempDir dir;
   const std::string input = dir.write("in.toml", reference_input());
