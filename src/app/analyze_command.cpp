@@ -39,13 +39,18 @@ void warn(const std::string& message) {
 int analyze(const CommonOptions& o, Communicator& communicator) {
   require_file(o, "analyze", "a run file FILE.h5");
   std::vector<std::string> overrides = o.overrides;
-  if (!o.field.empty()) overrides.push_back("analysis.field=" + toml_string(o.field));
+  if (!o.field.empty())
+    overrides.push_back(
+        override_with_origin("analysis.field=" + toml_string(o.field), "--field " + o.field));
   // The analysis is serial and small: rank 0 does it all. The other ranks have nothing to
   // wait for (and must not block, so that an error on rank 0 cannot hang them).
   if (communicator.rank() != 0) return kExitOk;
   std::error_code error;
-  if (!std::filesystem::is_regular_file(o.file, error))
+  const auto status = std::filesystem::status(o.file, error);
+  if (!std::filesystem::exists(status))
     throw InputError(o.file, 0, "", "cannot open run file: no such file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(o.file, 0, "", "cannot open run file: not a regular file");
   const std::string out = o.out.empty() ? default_analysis_file(o.file) : o.out;
   if (same_file(o.file, out))
     throw InputError(o.file, 0, "",

@@ -54,7 +54,9 @@ int run_wave(const RunOptions& o, const Invocation& in) {
   // The name goes into the stored input, and TOML text is UTF-8.
   if (!is_utf8(o.common.out))
     throw UsageError{"--out: the run file's name must be UTF-8 (it is stored in the input)"};
-  if (!o.common.out.empty()) overrides.push_back("output.file=" + toml_string(o.common.out));
+  if (!o.common.out.empty())
+    overrides.push_back(
+        override_with_origin("output.file=" + toml_string(o.common.out), "--out " + o.common.out));
   const Input input = load_input(o.common.file, overrides);
   const int rank = communicator.rank();
   RunLog log(log_path(o.common, input.output.file), communicator, o.resume);

@@ -41,8 +41,9 @@ const std::vector<std::string>& contact_law_key_names();
 // The complete input, defaults included, as TOML (the run file's `input` attribute).
 std::string effective_toml(const Input& in);
 
-// For every dotted key set or created by a --set, the override text as the user typed it.
-// Errors about such keys point at the command line instead of a line of the file.
+// For every dotted key set or created by an override, where it came from as the user would
+// recognise it ("--set k=v", "--out FILE"). Errors about such keys point there instead of at
+// a line of the file.
 using OverrideOrigins = std::map<std::string, std::string, std::less<>>;
 
 // Applies one "dotted.key=value" override to `root`, creating intermediate tables.

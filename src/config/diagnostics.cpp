@@ -30,7 +30,7 @@ int Diagnostics::line_of(std::string_view key, const toml::node& node) const {
 void Diagnostics::fail(std::string_view key, const std::string& problem, const toml::node* node,
                        std::string_view locate_by) const {
   if (const std::string* text = override_for(key)) {
-    throw InputError(file_, 0, std::string(key), problem + " (from --set " + *text + ")");
+    throw InputError(file_, 0, std::string(key), problem + " (from " + *text + ")");
   }
   if (node == nullptr) node = find(key);
   if (node == nullptr && !locate_by.empty()) node = find(locate_by);

@@ -64,7 +64,7 @@ InputError::InputError(std::string file, int line, std::string key, const std::s
 InputError Input::error(const std::string& key, const std::string& problem) const {
   const auto it = key_lines.find(key);
   const auto set = key_overrides.find(key);
-  const std::string where = set == key_overrides.end() ? "" : " (from --set " + set->second + ")";
+  const std::string where = set == key_overrides.end() ? "" : " (from " + set->second + ")";
   return InputError(source_file, it == key_lines.end() ? 0 : it->second, key, problem + where);
 }
 

@@ -38,6 +38,10 @@ toml::table parse_value(const std::string& value) {
   return as_string;
 }
 
+// Separates an override's assignment from the origin override_with_origin gave it (a
+// control character no one types into a --set).
+constexpr char kOriginMark = '\x1f';
+
 // Forgets the origins of `key` and everything below it: the new value replaces them all.
 void forget_below(OverrideOrigins& origins, const std::string& key) {
   for (auto it = origins.lower_bound(key); it != origins.end();) {
@@ -53,8 +57,11 @@ void forget_below(OverrideOrigins& origins, const std::string& key) {
 
 }  // namespace
 
-void apply_override(toml::table& root, const std::string& text, const std::string& file,
+void apply_override(toml::table& root, const std::string& tagged, const std::string& file,
                     OverrideOrigins& origins) {
+  const auto mark = tagged.find(kOriginMark);
+  const std::string text = tagged.substr(0, mark);
+  const std::string origin = mark == std::string::npos ? "--set " + text : tagged.substr(mark + 1);
   const auto equals = text.find('=');
   if (equals == std::string::npos) {
     throw InputError(file, 0, "", "--set " + text + ": expected key=value");
@@ -63,7 +70,7 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
   const std::vector<std::string> parts = split_key(key);
   for (const std::string& part : parts) {
     if (part.empty()) {
-      throw InputError(file, 0, key, "malformed dotted key (from --set " + text + ")");
+      throw InputError(file, 0, key, "malformed dotted key (from " + origin + ")");
     }
   }
   // The canonical spelling, so origins match the keys validation asks about.
@@ -74,10 +81,10 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
     toml::node* child = table->get(parts[i]);
     if (child == nullptr) {
       child = table->insert(parts[i], toml::table{}).first->second.as_table();
-      origins.emplace(path, text);
+      origins.emplace(path, origin);
     } else if (!child->is_table()) {
       throw InputError(file, 0, path,
-                       "is " + describe(*child) + ", not a table (from --set " + text + ")");
+                       "is " + describe(*child) + ", not a table (from " + origin + ")");
     }
     table = child->as_table();
   }
@@ -87,12 +94,16 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
   parsed.get("v")->visit(
       [&](auto& value) { table->insert_or_assign(parts.back(), std::move(value)); });
   forget_below(origins, path);
-  origins[path] = text;
+  origins[path] = origin;
 }
 
 }  // namespace granwave::config_detail
 
 namespace granwave {
+
+std::string override_with_origin(const std::string& assignment, const std::string& origin) {
+  return assignment + config_detail::kOriginMark + origin;
+}
 
 std::string toml_string(const std::string& s) {
   std::string out = "\"";

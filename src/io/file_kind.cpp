@@ -1,7 +1,13 @@
 // File kinds (see granwave/io/file_kind.hpp).
 #include "granwave/io/file_kind.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <utility>
 
 #include "granwave/io/hdf5_io.hpp"
@@ -34,6 +40,22 @@ std::string with_article(std::string_view noun) {
   return (vowel ? "an " : "a ") + std::string(noun);
 }
 
+// Why `path` cannot be read as a file, or "" when it can: H5Fis_hdf5 answers "no" for a
+// missing, unreadable or directory path alike, which would be a misleading message.
+std::string unreadable_reason(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return std::strerror(errno);
+  struct stat info {};
+  const bool directory = ::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode);
+  ::close(fd);
+  return directory ? "it is a directory" : "";
+}
+
+void require_readable(const std::string& path) {
+  if (const std::string reason = unreadable_reason(path); !reason.empty())
+    throw FileKindError(path + ": cannot read the file: " + reason);
+}
+
 }  // namespace
 
 void write_file_kind(hid_t root, std::string_view kind) {
@@ -52,6 +74,7 @@ std::string file_kind_of(hid_t root) {
 }
 
 std::string file_kind_of(const std::string& path) {
+  require_readable(path);
   const h5::ScopedErrorSilence silence;
   if (H5Fis_hdf5(path.c_str()) <= 0) throw FileKindError(path + " is not an HDF5 file");
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
@@ -83,6 +106,7 @@ void require_file_kind(hid_t root, const std::string& path, std::string_view exp
 
 void require_file_kind(const std::string& path, std::string_view expected,
                        std::string_view reader) {
+  require_readable(path);
   const h5::ScopedErrorSilence silence;
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw FileKindError(path + " is not an HDF5 file; " + std::string(reader) + " reads " +

@@ -125,10 +125,12 @@ EnsembleOutcome run_ensemble(const EnsembleOptions& options, Communicator& world
   work.check_done = [&](int r, const std::string& part) {
     const Input in = load_input(options.input_file, seeded_overrides(options.overrides, base, r));
     const RealizationRecord done = read_realization_file(part);
-    if (done.input_toml != in.toml_text || done.field != options.field)
-      throw in.error("packing.polydispersity.seed",
-                     part + " was made from another input or field; remove " + options.out +
-                         ".parts to start the ensemble afresh");
+    if (done.field != options.field)
+      throw FileError(part, "",
+                      "holds --field " + done.field + ", not " + options.field + "; remove " +
+                          options.out + ".parts to start afresh");
+    if (done.input_toml != in.toml_text)
+      throw foreign_realization_error(part, options.out, done.input_toml, in.toml_text);
   };
   work.run = [&](int r, const std::string& part, Communicator& group) {
     const Input in = load_input(options.input_file, seeded_overrides(options.overrides, base, r));

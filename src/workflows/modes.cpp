@@ -231,9 +231,9 @@ ModesOutcome run_modes(const ModesOptions& options, Communicator& world) {
   work.out = options.out;
   work.check_done = [&](int r, const std::string& part) {
     const Input in = load_input(options.input_file, overrides_of(r));
-    if (read_mode_realization_file(part).input_toml != in.toml_text)
-      throw in.error("modes", part + " was made from another input; remove " + options.out +
-                                  ".parts to start afresh");
+    const std::string stored = read_mode_realization_file(part).input_toml;
+    if (stored != in.toml_text)
+      throw foreign_realization_error(part, options.out, stored, in.toml_text);
   };
   work.run = [&](int r, const std::string& part, Communicator& group) {
     const ModeRealizationRecord record = run_mode_realization(options, overrides_of(r), r, group);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <span>
+#include <sstream>
 #include <stdexcept>
 
 #include "granwave/core/message_text.hpp"
@@ -20,9 +21,41 @@ std::string realization_path(const std::string& out, int index) {
 std::vector<std::string> seeded_overrides(const std::vector<std::string>& overrides,
                                           const Input& base, int index) {
   std::vector<std::string> seeded = overrides;
-  seeded.push_back("packing.polydispersity.seed=" +
-                   std::to_string(base.packing.polydispersity.seed + index));
+  const std::string seed = std::to_string(base.packing.polydispersity.seed + index);
+  seeded.push_back(override_with_origin("packing.polydispersity.seed=" + seed,
+                                        "the seed of realization " + std::to_string(index) +
+                                            ", the input's seed + " + std::to_string(index)));
   return seeded;
+}
+
+namespace {
+
+// "line N: 'text' here, 'text' in the file", for the first line where two inputs differ.
+std::string first_difference(const std::string& expected, const std::string& stored) {
+  std::istringstream a(expected), b(stored);
+  std::string line_a, line_b;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(a, line_a));
+    const bool more_b = static_cast<bool>(std::getline(b, line_b));
+    if (!more_a && !more_b) return "";
+    if (!more_a) line_a = "(end)";
+    if (!more_b) line_b = "(end)";
+    if (line_a != line_b)
+      return "line " + std::to_string(line) + " of the stored input is '" + line_b +
+             "' where this job's input has '" + line_a + "'";
+  }
+}
+
+}  // namespace
+
+FileError foreign_realization_error(const std::string& part, const std::string& out,
+                                    const std::string& stored_toml,
+                                    const std::string& expected_toml) {
+  const std::string difference = first_difference(expected_toml, stored_toml);
+  return FileError(part, "",
+                   "was made by a job with another input or setting" +
+                       (difference.empty() ? std::string() : " (" + difference + ")") +
+                       "; remove " + out + ".parts to start afresh, or run the job as it was");
 }
 
 void create_parent_directories(const std::string& path) {

@@ -163,7 +163,7 @@ struct Input {
 
   std::string source_file;                           // path of the input file as given
   std::map<std::string, int> key_lines;              // line of every key present in the file
-  std::map<std::string, std::string> key_overrides;  // the --set text that set a key
+  std::map<std::string, std::string> key_overrides;  // where a key was set: "--set k=v", ...
   std::string toml_text;  // the full input after overrides, re-serialised as TOML
   ParticlesInput particles;
   PackingInput packing;
@@ -183,6 +183,11 @@ struct Input {
 // string) and validates an input file. Throws InputError on any problem: missing or
 // unreadable file, syntax error, unknown key, wrong type, out-of-range value.
 Input load_input(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// An override that stands for a command-line option other than --set (--out FILE is
+// output.file="FILE") or that a job adds itself (an ensemble's seeds): messages about the
+// key then say "(from ORIGIN)" instead of quoting a --set the user never typed.
+std::string override_with_origin(const std::string& assignment, const std::string& origin);
 
 // TOML string literal of `s`, to pass a path as an override value.
 std::string toml_string(const std::string& s);

@@ -11,6 +11,7 @@
 #include "granwave/config/input.hpp"
 #include "granwave/domain/communicator.hpp"
 #include "granwave/io/ensemble_file.hpp"
+#include "granwave/io/file_error.hpp"
 
 namespace granwave {
 
@@ -55,6 +56,13 @@ void create_parent_directories(const std::string& path);
 
 // OUT.h5.parts/realization_NNNNN.h5
 std::string realization_path(const std::string& out, int index);
+
+// The FileError for a realization file at `part` made by another job (a changed input or
+// setting), for check_done: names the first line where the file's stored input
+// `stored_toml` and this job's `expected_toml` differ, and what to remove to start afresh.
+FileError foreign_realization_error(const std::string& part, const std::string& out,
+                                    const std::string& stored_toml,
+                                    const std::string& expected_toml);
 
 // The overrides of realization `index`: `overrides`, then packing.polydispersity.seed =
 // the seed of `base` (the input with `overrides`) + index.
