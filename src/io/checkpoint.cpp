@@ -139,7 +139,7 @@ void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record) {
   flush(file);
 }
 
-CheckpointRecord read_checkpoint(const std::string& path) {
+static CheckpointRecord read_checkpoint_unguarded(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   if (!h5::has_link(file.get(), kGroup)) {
@@ -162,6 +162,10 @@ CheckpointRecord read_checkpoint(const std::string& path) {
   validate_checkpoint_scalars(record, origin);
   read_state_arrays(g, origin, record);
   return record;
+}
+
+CheckpointRecord read_checkpoint(const std::string& path) {
+  return read_or_refuse(path, [&] { return read_checkpoint_unguarded(path); });
 }
 
 void write_state_arrays(hid_t g, const CheckpointRecord& record) {

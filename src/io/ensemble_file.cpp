@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "double_datasets.hpp"
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/staged_file.hpp"
@@ -44,7 +45,7 @@ void write_realization_file(const std::string& path, const RealizationRecord& r)
   });
 }
 
-RealizationRecord read_realization_file(const std::string& path) {
+static RealizationRecord read_realization_file_unguarded(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
@@ -72,6 +73,10 @@ RealizationRecord read_realization_file(const std::string& path) {
   r.spectrum = get(root, "spectrum", {f, l}, path);
   r.dispersion = get(root, "dispersion", {f, l}, path);
   return r;
+}
+
+RealizationRecord read_realization_file(const std::string& path) {
+  return read_or_refuse(path, [&] { return read_realization_file_unguarded(path); });
 }
 
 void write_ensemble_file(const std::string& path, const EnsembleRecord& e) {

@@ -5,6 +5,7 @@
 #include <span>
 #include <stdexcept>
 
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/staged_file.hpp"
@@ -42,7 +43,7 @@ void write_master_equation_file(const std::string& path, const MasterEquationRec
   write_staged_file(path, [&](hid_t root) { write_contents(root, record); });
 }
 
-MasterEquationRecord read_master_equation_file(const std::string& path) {
+static MasterEquationRecord read_master_equation_file_unguarded(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
@@ -65,6 +66,10 @@ MasterEquationRecord read_master_equation_file(const std::string& path) {
       r.tau.size() != r.time.size())
     throw std::runtime_error(path + ": /master_equation/q is not [samples x bands]");
   return r;
+}
+
+MasterEquationRecord read_master_equation_file(const std::string& path) {
+  return read_or_refuse(path, [&] { return read_master_equation_file_unguarded(path); });
 }
 
 }  // namespace granwave

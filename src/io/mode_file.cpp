@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "double_datasets.hpp"
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/staged_file.hpp"
@@ -134,7 +135,7 @@ void write_mode_realization_file(const std::string& path, const ModeRealizationR
   });
 }
 
-ModeRealizationRecord read_mode_realization_file(const std::string& path) {
+static ModeRealizationRecord read_mode_realization_file_unguarded(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
@@ -178,6 +179,10 @@ ModeRealizationRecord read_mode_realization_file(const std::string& path) {
     }
   }
   return r;
+}
+
+ModeRealizationRecord read_mode_realization_file(const std::string& path) {
+  return read_or_refuse(path, [&] { return read_mode_realization_file_unguarded(path); });
 }
 
 namespace {

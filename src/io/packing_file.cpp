@@ -50,7 +50,7 @@ void write_packing_file(const std::string& path, const PackingFileRecord& record
   write_staged_file(path, [&](hid_t root) { write_contents(root, record); });
 }
 
-PackingFileRecord read_packing_file(const std::string& path) {
+static PackingFileRecord read_packing_file_unguarded(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
@@ -80,9 +80,20 @@ PackingFileRecord read_packing_file(const std::string& path) {
   read_state_arrays(state.get(), origin, record.state);
   validate_packing_geometry(record, path);
   validate_state(record.state, origin, record.n_layers);
+  PlacementFrame frame{.layer_z = record.layer_z, .layer_spacing = record.layer_spacing};
+  for (int d = 0; d < 3; ++d) {
+    frame.lo[d] = record.box_lo[d];
+    frame.hi[d] = record.box_hi[d];
+    frame.periodic[d] = record.periodic[d];
+  }
+  validate_placement(record.state, origin, frame);
   const h5::Group relax = h5::open_group(root, "relax");
   record.relax = read_relax_attributes(relax.get());
   return record;
+}
+
+PackingFileRecord read_packing_file(const std::string& path) {
+  return read_or_refuse(path, [&] { return read_packing_file_unguarded(path); });
 }
 
 void write_relax_record(RunFileWriter& writer, const RelaxRecord& relax) {

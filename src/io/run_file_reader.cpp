@@ -233,7 +233,7 @@ PerfRecord read_perf(hid_t group) {
 
 }  // namespace
 
-RunFileContents read_run_file(const std::string& path) {
+static RunFileContents read_run_file_unguarded(const std::string& path) {
   const h5::ScopedErrorSilence silence;
   h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   const hid_t root = file.get();
@@ -268,6 +268,10 @@ RunFileContents read_run_file(const std::string& path) {
     contents.n_snapshots = static_cast<int>(h5::link_names(snapshots.get()).size());
   }
   return contents;
+}
+
+RunFileContents read_run_file(const std::string& path) {
+  return read_or_refuse(path, [&] { return read_run_file_unguarded(path); });
 }
 
 }  // namespace granwave

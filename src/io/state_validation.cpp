@@ -179,6 +179,33 @@ void validate_packing_geometry(const PackingFileRecord& p, const std::string& pa
                           ") is not finite or not above the previous layer");
 }
 
+void validate_placement(const CheckpointRecord& s, const StateOrigin& origin,
+                        const PlacementFrame& frame) {
+  const std::size_t n = s.layer.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int d = 0; d < 3; ++d) {
+      const double x = s.position[3 * k + d], length = frame.hi[d] - frame.lo[d];
+      if (!(x >= frame.lo[d] - length && x <= frame.hi[d] + length))
+        refuse(origin, "position",
+               at_row(k) + " puts a particle at " + describe(x) + " along axis " +
+                   std::to_string(d) + ", far outside the box [" + describe(frame.lo[d]) + ", " +
+                   describe(frame.hi[d]) + "]");
+    }
+    const auto layer = static_cast<std::size_t>(s.layer[k]);
+    if (layer >= frame.layer_z.size()) continue;  // validate_state reports it
+    double dz = std::abs(s.position[3 * k + 2] - frame.layer_z[layer]);
+    if (frame.periodic[2]) {
+      const double length = frame.hi[2] - frame.lo[2];
+      dz = std::abs(dz - length * std::nearbyint(dz / length));
+    }
+    if (!(dz <= 2.0 * frame.layer_spacing))
+      refuse(origin, "layer",
+             at_row(k) + " labels a particle at z = " + describe(s.position[3 * k + 2]) +
+                 " as layer " + std::to_string(layer) + " (nominal z = " +
+                 describe(frame.layer_z[layer]) + "): more than two layer spacings away");
+  }
+}
+
 void check_checkpoint_against_run(const CheckpointRecord& c, const RunFileContents& run,
                                   const std::string& path, int n_layers) {
   const StateOrigin origin{path, "/checkpoint"};

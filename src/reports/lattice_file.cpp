@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/staged_file.hpp"
@@ -58,7 +59,7 @@ void write_lattice_file(const std::string& path, const LatticeResult& result,
   });
 }
 
-LatticeResult read_lattice_file(const std::string& path) {
+static LatticeResult read_lattice_file_unguarded(const std::string& path) {
   h5::ScopedErrorSilence quiet;
   const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
   require_file_kind(file.get(), path, file_kind::lattice, "the lattice-file reader");
@@ -88,6 +89,10 @@ LatticeResult read_lattice_file(const std::string& path) {
   const auto s = h5::read_double_array_attribute(g.get(), "slope_S");
   if (s.size() == 2) r.slopes.s = {s[0], s[1]};
   return r;
+}
+
+LatticeResult read_lattice_file(const std::string& path) {
+  return read_or_refuse(path, [&] { return read_lattice_file_unguarded(path); });
 }
 
 }  // namespace granwave

@@ -167,6 +167,13 @@ CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
   }
   CheckpointRecord saved = read_checkpoint(path);
   check_checkpoint_against_run(saved, stored, path, packing_.n_layers);
+  PlacementFrame frame{.layer_z = packing_.layer_z, .layer_spacing = packing_.layer_spacing};
+  for (int d = 0; d < 3; ++d) {
+    frame.lo[d] = packing_.box.lo[d];
+    frame.hi[d] = packing_.box.hi[d];
+    frame.periodic[d] = packing_.box.periodic[d];
+  }
+  validate_placement(saved, {path, "/checkpoint"}, frame);
   if (saved.step > time_step_.steps)
     throw input_.error("run.duration", "--resume: the checkpoint is already past run.duration");
   return saved;

@@ -42,6 +42,14 @@ Edit change_dataset(const std::string& group_path, const std::string& name,
   };
 }
 
+// Removes dataset `name` of the group at `group_path` (a missing dataset, not a damaged one).
+Edit delete_dataset(const std::string& group_path, const std::string& name) {
+  return [=](hid_t file) {
+    h5::Group g = h5::open_group(file, group_path);
+    ASSERT_GE(H5Ldelete(g.get(), name.c_str(), H5P_DEFAULT), 0);
+  };
+}
+
 void expect_file_error(const Outcome& o, const std::string& file, const std::string& object) {
   EXPECT_EQ(o.status, 2) << o;
   EXPECT_TRUE(o.exited) << o;
@@ -193,6 +201,24 @@ TEST_F(DamagedCheckpoint, NegativeStep) {
   EXPECT_TRUE(Contains(o.err, "step")) << o;
 }
 
+TEST_F(DamagedCheckpoint, EveryLayerLabelZero) {
+  const Outcome o = resume_damaged(change_dataset<std::int32_t>(
+      "checkpoint", "layer", [](auto& v) { std::fill(v.begin(), v.end(), 0); }));
+  expect_file_error(o, out_, "/checkpoint/layer");
+}
+
+TEST_F(DamagedCheckpoint, ParticleFarOutsideTheBox) {
+  const Outcome o = resume_damaged(
+      change_dataset<double>("checkpoint", "position", [](auto& v) { v[0] = -1e300; }));
+  expect_file_error(o, out_, "/checkpoint/position");
+}
+
+TEST_F(DamagedCheckpoint, MissingDatasetIsAFileErrorNotARuntimeFailure) {
+  const Outcome o = resume_damaged(delete_dataset("checkpoint", "history"));
+  expect_file_error(o, out_, "/checkpoint");
+  EXPECT_TRUE(Contains(o.err, "history")) << o;
+}
+
 TEST_F(DamagedCheckpoint, NotANumberVelocity) {
   const Outcome o = resume_damaged(
       change_dataset<double>("checkpoint", "velocity", [](auto& v) { v[5] = kNaN; }));
@@ -266,6 +292,11 @@ TEST_F(DamagedPacking, EachDamageIsRefusedNamingTheDataset) {
        change_dataset<std::int32_t>("packing/state", "layer", [](auto& v) { v[1] += 1000; })},
       {"/packing/state/partner_id", change_dataset<std::int64_t>("packing/state", "partner_id",
                                                                  [](auto& v) { v[0] = 99999999; })},
+      {"/packing/state/position", state("position", [](auto& v) { v[0] = -1e300; })},
+      {"/packing/state/layer",
+       change_dataset<std::int32_t>("packing/state", "layer",
+                                    [](auto& v) { std::fill(v.begin(), v.end(), 0); })},
+      {"/packing/state", delete_dataset("packing/state", "velocity")},
       {"/packing",
        [](hid_t file) {
          h5::Group g = h5::open_group(file, "packing");

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "granwave/io/file_error.hpp"
+#include "granwave/io/file_kind.hpp"
 
 namespace granwave {
 namespace {
@@ -141,6 +142,76 @@ TEST(ValidatePackingGeometry, RefusesABadBar) {
     damages[k](p);
     EXPECT_THROW(validate_packing_geometry(p, "p.h5"), FileError) << "damage " << k;
   }
+}
+
+// The frame of small_packing(), with the three particles of three_particles() placed on
+// their layers (positions are 0.5 m there: far outside the box).
+PlacementFrame small_frame(const PackingFileRecord& p, bool periodic_z = false) {
+  PlacementFrame f{.layer_z = p.layer_z, .layer_spacing = p.layer_spacing};
+  for (int d = 0; d < 3; ++d) {
+    f.lo[d] = p.box_lo[d];
+    f.hi[d] = p.box_hi[d];
+  }
+  f.periodic[2] = periodic_z;
+  return f;
+}
+
+CheckpointRecord placed(const PackingFileRecord& p) {
+  CheckpointRecord s = p.state;
+  for (std::size_t k = 0; k < 3; ++k)
+    s.position[3 * k] = s.position[3 * k + 1] = 1e-3, s.position[3 * k + 2] = p.layer_z[k];
+  return s;
+}
+
+std::string placement_refusal(const CheckpointRecord& s, const PlacementFrame& f) {
+  try {
+    validate_placement(s, kOrigin, f);
+  } catch (const FileError& e) {
+    return e.object();
+  }
+  return "";
+}
+
+TEST(ValidatePlacement, RefusesParticlesFarOutsideTheBoxOrOffTheirLayer) {
+  const PackingFileRecord p = small_packing();
+  const PlacementFrame frame = small_frame(p);
+  CheckpointRecord s = placed(p);
+  EXPECT_EQ(placement_refusal(s, frame), "");
+  s.position[3 * 1 + 2] += 0.5e-3;  // a wave's displacement is far smaller; still accepted
+  EXPECT_EQ(placement_refusal(s, frame), "");
+  s = placed(p);
+  s.position[0] = -1e300;
+  EXPECT_EQ(placement_refusal(s, frame), "/checkpoint/position");
+  s = placed(p);
+  s.position[3 * 2 + 1] = 9e-3;  // beyond hi + one box length along y
+  EXPECT_EQ(placement_refusal(s, frame), "/checkpoint/position");
+  s = placed(p);
+  s.layer = {0, 0, 0};  // every label 0: the last particle is more than 2 spacings off
+  s.position[3 * 2 + 2] = p.layer_z[2] + 0.2e-3;
+  EXPECT_EQ(placement_refusal(s, frame), "/checkpoint/layer");
+}
+
+TEST(ValidatePlacement, MeasuresLayerDistancesAcrossAPeriodicBoundary) {
+  PackingFileRecord p = small_packing();
+  CheckpointRecord s = placed(p);
+  s.position[2] = p.layer_z[0] - 0.3e-3 + 4.2e-3;  // layer 0's particle wrapped past the top
+  EXPECT_EQ(placement_refusal(s, small_frame(p, false)), "/checkpoint/layer");
+  EXPECT_EQ(placement_refusal(s, small_frame(p, true)), "");
+}
+
+TEST(FileErrorFrom, KeepsTheObjectOfAnHdf5Failure) {
+  const FileError e =
+      file_error_from("r.h5", std::runtime_error("r.h5:/checkpoint: failed to open dataset 'id'"));
+  EXPECT_EQ(e.file(), "r.h5");
+  EXPECT_EQ(e.object(), "/checkpoint");
+  EXPECT_STREQ(e.what(), "r.h5:/checkpoint: failed to open dataset 'id'");
+  const FileError plain = file_error_from("r.h5", std::runtime_error("something else"));
+  EXPECT_STREQ(plain.what(), "r.h5: something else");
+  EXPECT_THROW(read_or_refuse("r.h5", []() -> int { throw std::runtime_error("r.h5: failed"); }),
+               FileError);
+  EXPECT_THROW(read_or_refuse("r.h5", []() -> int { throw FileKindError("r.h5 is a ..."); }),
+               FileKindError);
+  EXPECT_EQ(read_or_refuse("r.h5", [] { return 7; }), 7);
 }
 
 TEST(PairIndices, MapsIdsToPositionsAndRefusesUnknownIds) {

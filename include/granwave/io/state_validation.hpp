@@ -32,6 +32,22 @@ void validate_checkpoint_scalars(const CheckpointRecord& state, const StateOrigi
 // a positive layer spacing, layer_z finite and increasing with one value per layer.
 void validate_packing_geometry(const PackingFileRecord& packing, const std::string& path);
 
+// The bar a state is placed in: its box and the nominal z of each layer.
+struct PlacementFrame {
+  double lo[3] = {0, 0, 0};
+  double hi[3] = {0, 0, 0};
+  bool periodic[3] = {false, false, false};
+  std::span<const double> layer_z;
+  double layer_spacing = 0.0;
+};
+
+// Where the particles of a valid state sit: every position within the box widened by one box
+// length on each side (a wave moves particles by far less), and every particle's z within
+// two layer spacings of its layer's nominal z (across the boundary where z is periodic), so
+// a layer label cannot send a particle's signal or fixing to another part of the bar.
+void validate_placement(const CheckpointRecord& state, const StateOrigin& origin,
+                        const PlacementFrame& frame);
+
 // A checkpoint read from run file `path` (whose contents are `run`): its state valid for a
 // bar of n_layers layers, its particles those of /packing/id, and no more samples or
 // snapshots claimed than the file holds.
