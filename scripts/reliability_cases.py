@@ -219,3 +219,29 @@ def damaged_file_cases(reference, short, files):
                         lambda work, d=dataset, m=mutate, s=src, p="--resume" not in argv:
                         _damage(s, work, "f.h5", d, m, p)))
     return cases
+
+
+def _flipped(src, work, seed, bits=16):
+    import random
+    data = bytearray(open(src, "rb").read())
+    r = random.Random(seed)
+    for _ in range(bits):
+        data[r.randrange(len(data))] ^= 1 << r.randrange(8)
+    path = os.path.join(work, "f.h5")
+    with open(path, "wb") as f:
+        f.write(data)
+    return []
+
+
+def byte_flip_cases(reference, short, files, seeds=100):
+    """Raw corruption: 16 flipped bits anywhere in a run file, for analyze and --resume. A
+    flip in bytes the reader does not look at may go unnoticed (the file has no checksums);
+    a crash in granwave's code never may (one inside libhdf5 is reported upstream)."""
+    cases = []
+    for seed in range(seeds):
+        for argv in (["analyze", "{dir}/f.h5", "--out", "{dir}/a.h5"],
+                     ["run", reference, "--resume", "--out", "{dir}/f.h5"] + short[:2] +
+                     ["--set", "run.duration=4e-5"] + short[4:]):
+            cases.append(_case("raw byte flips in run files", f"{argv[0]} seed {seed}", argv,
+                               False, lambda work, s=seed: _flipped(files["run"], work, s)))
+    return cases

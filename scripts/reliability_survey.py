@@ -28,7 +28,7 @@ import tomllib
 import h5py
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reliability_cases import damaged_file_cases, fixed_cases  # noqa: E402
+from reliability_cases import byte_flip_cases, damaged_file_cases, fixed_cases  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REFERENCE = os.path.join(ROOT, "inputs", "fcc_p_wave.toml")
@@ -162,6 +162,7 @@ def main():
             cases = cases[::5]
         cases += syntax_cases() + fixed_cases(REFERENCE, SHORT, files)
         cases += damaged_file_cases(REFERENCE, SHORT, files)
+        cases += byte_flip_cases(REFERENCE, SHORT, files)
         tally = collections.defaultdict(collections.Counter)
         report = []
         for case in cases:

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <utility>
 
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/hdf5_io.hpp"
 
 namespace granwave {
@@ -77,8 +78,10 @@ std::string file_kind_of(const std::string& path) {
   require_readable(path);
   const h5::ScopedErrorSilence silence;
   if (H5Fis_hdf5(path.c_str()) <= 0) throw FileKindError(path + " is not an HDF5 file");
-  const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
-  return file_kind_of(file.get());
+  return read_or_refuse(path, [&] {
+    const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+    return file_kind_of(file.get());
+  });
 }
 
 std::string describe_file_kind(std::string_view kind) {
@@ -111,8 +114,10 @@ void require_file_kind(const std::string& path, std::string_view expected,
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw FileKindError(path + " is not an HDF5 file; " + std::string(reader) + " reads " +
                         std::string(noun_of(expected)) + "s (" + std::string(expected) + ")");
-  const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
-  require_file_kind(file.get(), path, expected, reader);
+  read_or_refuse(path, [&] {
+    const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+    require_file_kind(file.get(), path, expected, reader);
+  });
 }
 
 }  // namespace granwave

@@ -5,8 +5,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -94,6 +97,31 @@ std::string DamagedRunFile::run_;
 
 TEST_F(DamagedRunFile, UndamagedCopyIsAnalysed) {
   EXPECT_EQ(analyze_damaged([](hid_t) {}).status, 0);
+}
+
+// Raw corruption (issue 15, case 3: "random byte flips"): 16 flipped bits anywhere in the
+// file. The reader either refuses the file (exit 2, it names it) or, where the flips hit
+// bytes it does not read, analyses it; it never crashes or calls it a runtime failure.
+TEST_F(DamagedRunFile, RandomByteFlipsAreRefusedOrMissed) {
+  std::ifstream in(run_, std::ios::binary);
+  const std::string original((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+  int refused = 0;
+  for (unsigned seed = 0; seed < 40; ++seed) {
+    std::mt19937 random(seed);
+    std::string bytes = original;
+    for (int k = 0; k < 16; ++k)
+      bytes[random() % bytes.size()] ^= static_cast<char>(1u << (random() % 8));
+    const std::string copy = dir_->write("flipped.h5", bytes);
+    const Outcome o = run_granwave(*dir_, {"analyze", copy, "--out", dir_->path("flipped.a.h5")});
+    EXPECT_TRUE(o.exited) << "seed " << seed << ": " << o;
+    EXPECT_TRUE(o.status == 0 || o.status == 2) << "seed " << seed << ": " << o;
+    if (o.status == 2) {
+      ++refused;
+      EXPECT_TRUE(Contains(o.err, copy)) << o;
+    }
+  }
+  EXPECT_GT(refused, 0);  // the flips do reach metadata the reader checks
 }
 
 TEST_F(DamagedRunFile, ContactNamingAnUnknownParticle) {
