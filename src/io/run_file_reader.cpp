@@ -159,6 +159,12 @@ void read_signals(hid_t signals, const std::string& path, RunFileContents& conte
   }
   if (h5::has_link(signals, "layer_z")) {
     contents.layer_z = h5::read_dataset<double>(signals, "layer_z");
+    const std::vector<double>& z = contents.layer_z;
+    for (std::size_t k = 0; k < z.size(); ++k)
+      if (!std::isfinite(z[k]) || (k > 0 && !(z[k] > z[k - 1])))
+        throw FileError(path, "/signals/layer_z",
+                        "row " + std::to_string(k) + " (" + std::to_string(z[k]) +
+                            " m) is not finite or not above the previous layer");
   }
   contents.layer_fields = field_names(signals, "layer_fields", 2);
   for (const std::string& name : contents.layer_fields) {

@@ -172,6 +172,13 @@ TEST_F(DamagedRunFile, LayerBeyondTheBar) {
   expect_file_error(o, damaged(), "/packing/layer");
 }
 
+TEST_F(DamagedRunFile, LayerPositionsNotIncreasing) {
+  // Was a runtime failure deep in the spectral ratio ("dx must be > 0").
+  const Outcome o =
+      analyze_damaged(change_dataset<double>("signals", "layer_z", [](auto& v) { v[3] = v[2]; }));
+  expect_file_error(o, damaged(), "/signals/layer_z");
+}
+
 // ---- --resume from a damaged checkpoint --------------------------------------------------
 
 class DamagedCheckpoint : public ::testing::Test {
