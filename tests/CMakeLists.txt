@@ -37,6 +37,8 @@ granwave_test_dir(reports LIBS granwave_reports)
 granwave_test_dir(workflows LIBS granwave_workflows)
 granwave_test_dir(app LIBS granwave_app)
 granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io nlohmann_json::nlohmann_json)
+# blowup_test.cpp runs some of its cases on several ranks.
+target_compile_definitions(test_cli PRIVATE GRANWAVE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 granwave_test_dir(physics LIBS granwave_workflows granwave_io granwave_analysis)
 
 add_subdirectory(crosscheck)

@@ -10,6 +10,7 @@
 #include "granwave/config/input.hpp"
 #include "granwave/io/file_error.hpp"
 #include "granwave/io/file_kind.hpp"
+#include "granwave/simulation/run_monitor.hpp"
 
 namespace granwave {
 
@@ -145,6 +146,13 @@ int cli_main(int argc, char** argv, Communicator& communicator,
     status = kExitBadInput;
     what = "input error";
     message = e.what();
+  } catch (const RunStopped& e) {
+    // The monitor's decision was reduced over the ranks, so every rank of the run stops
+    // here alike and rank 0 speaks for all (an ensemble member stops its group only: the
+    // agreement below then ends the job).
+    status = kExitRuntimeFailure;
+    what = e.headline();
+    message = e.detail();
   } catch (const std::exception& e) {
     // The other ranks may be waiting in a collective for this one: end them all.
     end_job(communicator, kExitRuntimeFailure, "runtime failure", e.what());

@@ -71,7 +71,13 @@ int run_wave(const RunOptions& o, const Invocation& in) {
     progress = [&](long step, long steps, double wall) {
       line.update(step, steps, wall, particles);
     };
-  simulation.run(input.output.file, progress, o.resume);
+  try {
+    simulation.run(input.output.file, progress, o.resume);
+  } catch (const RunStopped& stopped) {
+    line.finish();
+    log.write(std::string("granwave: ") + stopped.what());
+    throw;
+  }
   line.finish();
   if (rank == 0) report_run(o, log, input, simulation, particles, communicator.size());
   return kExitOk;

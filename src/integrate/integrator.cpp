@@ -1,5 +1,6 @@
 #include "granwave/integrate/integrator.hpp"
 
+#include <cmath>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -52,6 +53,7 @@ PhaseTimer::Clock::time_point Integrator::refresh_neighbors(ParticleStore& parti
   const double moved2_here = neighbors_.max_displacement2(particles);
   t = timer_.charge(LoopPhase::neighbor, t);
   const double moved2 = communicator_.max_all(moved2_here);
+  if (!force_rebuild) moved_since_build_ = std::sqrt(moved2);
   // The reduction and the halo update are one phase: one clock read fewer per step.
   if (force_rebuild || neighbors_.stale(moved2)) {
     // Entries travel and are matched by ids: edit() hands the history back first.

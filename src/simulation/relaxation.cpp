@@ -19,6 +19,7 @@ constexpr long kCheckEvery = 50;
 const RelaxRecord& Simulation::relax() {
   if (relaxed_ || !input_.relax.enabled) return relax_;
   relaxed_ = true;
+  monitor_.start("relaxation");
   const auto start = relax_start_ = std::chrono::steady_clock::now();
   RelaxRecord outcome;
   outcome.method = input_.relax.method;

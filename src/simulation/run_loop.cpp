@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "granwave/build_info.hpp"
+#include "granwave/io/stop_record.hpp"
 #include "granwave/simulation/debug_failure.hpp"
 #include "granwave/simulation/run_output.hpp"
 #include "granwave/simulation/sample_buffer.hpp"
@@ -106,8 +107,6 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     create_run_file(output, out_path, header);
   }
   SampleRecorder recorder(*this, output, communicator_, packing_.n_layers, samples, snapshots);
-  if (!resume) recorder.record(0);
-
   const long steps = time_step_.steps, per_sample = time_step_.steps_per_sample;
   PhaseTimer& timer = integrator_.timer();
   timer.reset();
@@ -116,21 +115,35 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   const DebugFailure injected(communicator_.rank());
-  advance(first_step, steps,
-          {[&](long s) {
-             injected.at_step(s, input_);
-             return s % per_sample == 0;
-           },
-           [&](long s, bool recorded) {
-             if (!recorded) return true;
-             const auto t = PhaseTimer::now();
-             recorder.record(s / per_sample);
-             // Counted from the start of this segment, so that rate and ETA hold after a
-             // resume.
-             if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
-             timer.charge(LoopPhase::output, t);
-             return true;
-           }});
+  try {
+    if (resume) {
+      monitor_.start("run");  // the energy bound starts again at the first sample
+    } else {
+      check_state(0);  // a source that breaks the bar (a layer shift into its neighbours)
+      recorder.record(0);
+    }
+    advance(first_step, steps,
+            {[&](long s) {
+               injected.at_step(s, input_);
+               return s % per_sample == 0;
+             },
+             [&](long s, bool recorded) {
+               if (!recorded) return true;
+               const auto t = PhaseTimer::now();
+               recorder.record(s / per_sample);
+               // Counted from the start of this segment, so that rate and ETA hold after a
+               // resume.
+               if (progress) progress(s - first_step + 1, steps - first_step + 1, elapsed());
+               timer.charge(LoopPhase::output, t);
+               return true;
+             }});
+  } catch (const RunStopped& stopped) {
+    // Every rank stops here alike: the samples so far reach the file, which says why it
+    // stopped and stays complete = 0.
+    recorder.write(true);
+    output.abandon([&](RunFileWriter& writer) { write_stop_reason(writer, stopped.what()); });
+    throw;
+  }
   const auto last_write = PhaseTimer::now();
   recorder.write(true);
   timer.charge(LoopPhase::output, last_write);

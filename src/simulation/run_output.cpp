@@ -121,4 +121,13 @@ void RunOutput::finish(const RootWrite& last) {
   }
 }
 
+void RunOutput::abandon(const RootWrite& last) {
+  if (shared_) open_root();
+  if (root_) {
+    last(*root_);
+    root_->flush();
+    root_.reset();  // closes without touching `complete`
+  }
+}
+
 }  // namespace granwave

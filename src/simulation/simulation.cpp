@@ -9,6 +9,7 @@
 #include "granwave/domain/layer_reducer.hpp"
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/state_validation.hpp"
+#include "granwave/io/stop_record.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/sources/sources.hpp"
 
@@ -28,6 +29,10 @@ Integrator make_integrator(const Input& input, const Packing& packing, double dt
                     comm);
 }
 
+double smallest_radius(const ParticleStore& p) {
+  return p.size() ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
+}
+
 double layer_volume(const Packing& packing) {
   return packing.box.length(0) * packing.box.length(1) * packing.layer_spacing;
 }
@@ -40,7 +45,9 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
       packing_(build_packing(input)),
       time_step_(choose_time_step(input, smallest_mass(packing_.particles))),
       integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
-      probe_(packing_.n_layers, layer_volume(packing_)) {
+      probe_(packing_.n_layers, layer_volume(packing_)),
+      // Every rank holds the whole bar here: the same limits everywhere.
+      monitor_(monitor_limits(input, smallest_radius(packing_.particles))) {
   if (!time_step_.warning.empty() && communicator_.rank() == 0)
     std::fprintf(stderr, "granwave: warning: %s\n", time_step_.warning.c_str());
   const ParticleStore& p = packing_.particles;
@@ -75,8 +82,20 @@ std::int64_t Simulation::particle_count() {
 }
 
 const Sample& Simulation::sample(std::span<std::int64_t> also_sum) {
-  return probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(),
-                       communicator_, also_sum);
+  const Sample& s = probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(),
+                                  communicator_, also_sum);
+  // The global energies are reduced over the ranks: every rank decides alike.
+  if (const MonitorBreach breach = monitor_.energy(s.global(kGlobalEkin) + s.global(kGlobalEpot)))
+    monitor_.stop(integrator_.steps(), time(), breach);
+  return s;
+}
+
+void Simulation::check_state(long step) {
+  const PairPlan* pairs = integrator_.has_pair_plan() ? &integrator_.pair_plan() : nullptr;
+  const MonitorBreach here =
+      check_particles(packing_.particles, pairs, integrator_.dt(), monitor_.limits());
+  if (const MonitorBreach breach = agree_on_breach(communicator_, here))
+    monitor_.stop(step, time(), breach);
 }
 
 const Sample& Simulation::sample_on_root() {
@@ -141,6 +160,7 @@ void Simulation::excite() {
   }
   integrator_.restart_clock();
   integrator_.initialize(p, &record_);
+  monitor_.start("run");
 }
 
 CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
@@ -151,6 +171,11 @@ CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
   } catch (const FileKindError& e) {
     throw input_.error("output.file", e.what());
   }
+  if (const auto stopped = read_stop_reason(path))
+    throw input_.error("output.file", "--resume: '" + path +
+                                          "' holds a run that its monitor stopped (" + *stopped +
+                                          "); the same input would compute the same failure "
+                                          "again: change the input and start a new run");
   if (!has_checkpoint(path))
     throw input_.error("output.file",
                        "--resume: '" + path + "' has no checkpoint (set output.checkpoint_every)");

@@ -12,10 +12,16 @@ void Simulation::step(bool record) {
 }
 
 long Simulation::advance(long first, long last, const StepHooks& hooks) {
+  // The step's staleness test reduced the displacement since the last neighbour build
+  // over the ranks; beyond skin/2 (when the list is rebuilt) plus the monitor's one-step
+  // bound, the last step alone moved a particle that far: check now, not K steps later.
+  const double moved_far = 0.5 * integrator_.skin() + monitor_.limits().step_bound();
   long s = first;
   for (; last < 0 || s <= last; ++s) {
     const bool recorded = hooks.records(s);
     step(recorded);
+    if (recorded || s % RunMonitor::kCheckEvery == 0 || integrator_.moved_since_build() > moved_far)
+      check_state(s);
     if (hooks.after && !hooks.after(s, recorded)) return s;
   }
   return s - 1;

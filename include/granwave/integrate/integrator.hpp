@@ -32,6 +32,14 @@ class Integrator {
   const Box& box() const { return box_; }
   const AnyContactLaw& law() const { return law_; }
   std::size_t neighbor_builds() const { return neighbors_.builds(); }
+  double skin() const { return neighbors_.skin(); }
+  // The largest displacement of any particle (all ranks) since the neighbour build before
+  // the last step, as the last step's staleness test saw it: at most skin/2 plus what the
+  // last step moved, so a larger value says that one step moved a particle that far.
+  double moved_since_build() const { return moved_since_build_; }
+  // The pairs of the current neighbour list, each once (the self-monitor's overlaps).
+  const PairPlan& pair_plan() const { return contacts_.plan(); }
+  bool has_pair_plan() const { return contacts_.planned(); }
   // Contacts opened or closed since initialize(), summed over the owned side of each
   // entry (each contact change counts twice over all ranks).
   std::int64_t entry_state_changes() const { return state_changes_; }
@@ -79,6 +87,7 @@ class Integrator {
   Communicator& communicator_;
   std::int64_t steps_ = 0;
   std::int64_t state_changes_ = 0;
+  double moved_since_build_ = 0.0;
   PhaseTimer timer_;
 };
 

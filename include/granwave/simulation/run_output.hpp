@@ -40,6 +40,8 @@ class RunOutput {
   void on_root(const RootWrite& write);
   // Sets complete = 1 after `last` (root-only, e.g. /perf) and closes the file.
   void finish(const RootWrite& last);
+  // Closes the file after `last` (root-only) with complete = 0: a run that was stopped.
+  void abandon(const RootWrite& last);
 
  private:
   void open_series();

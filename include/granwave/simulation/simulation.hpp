@@ -14,6 +14,7 @@
 #include "granwave/io/run_file.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 #include "granwave/probes/layer_probe.hpp"
+#include "granwave/simulation/run_monitor.hpp"
 #include "granwave/simulation/setup.hpp"
 
 namespace granwave {
@@ -67,6 +68,10 @@ class Simulation {
   const Sample& sample_on_root();
   // Advances one step; `record` makes the step's force pass keep probe quantities.
   void step(bool record);
+  // The self-monitor: advance() checks the state at every recording step and at least
+  // every RunMonitor::kCheckEvery steps, sample() the energy; a breach throws RunStopped
+  // on every rank alike.
+  const RunMonitor& monitor() const { return monitor_; }
   // The step loop of run, relax, ensemble and modes (src/simulation/step_loop.cpp).
   struct StepHooks {
     // Before step s: whether its force pass keeps the probe quantities (a sample follows).
@@ -108,6 +113,8 @@ class Simulation {
 
  private:
   void excite();
+  // Collective: the monitor's state checks, RunStopped on a breach.
+  void check_state(long step);
   void load_packing_file(const std::string& path);
   void relax_damped(RelaxRecord& outcome);
   void relax_fire(RelaxRecord& outcome);
@@ -128,6 +135,7 @@ class Simulation {
   TimeStepChoice time_step_;
   Integrator integrator_;
   LayerProbe probe_;
+  RunMonitor monitor_;
   std::vector<double> layer_z_;
   double wall_seconds_ = 0.0;
   double speed_ = 0.0;
