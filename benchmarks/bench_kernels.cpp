@@ -13,6 +13,9 @@
 // items_per_second is particle-steps per second (all particles, fixed ones included,
 // as granwave's own "particle-steps per second"). NeighborBuild times one rebuild of
 // the contact list of the prepared bar (NeighborList::build, keeping history).
+// MonitorCheck times the self-monitor's state check of the prepared bar (non-finite
+// values, one-step displacement, overlaps of every pair; no agreement on one rank),
+// MonitorParticles the same without the overlaps (the check at most samples).
 // AppendSample/L/F times RunFileWriter::append_sample of one sample of an L-layer bar (17
 // layer fields, 5 globals) into a file under $TMPDIR (default /tmp) that is removed
 // afterwards: what rank 0 adds per sample. F = 0: the run's default flush interval of 1 s
@@ -130,6 +133,24 @@ void BM_RunMix(benchmark::State& state, const Case* c) {
   }
   set_counters(state, p, 5);
 }
+
+// The self-monitor's state check (simulation/run_monitor.hpp) of the prepared bar, on one
+// rank without the agreement: with `pairs`, what advance() adds every
+// RunMonitor::kCheckEvery steps, without, at every other sample (compare with Step).
+void monitor_check(benchmark::State& state, const Case* c, bool pairs) {
+  Prepared p(*c);
+  p.sim->step(false);
+  granwave::Integrator& integrator = p.sim->integrator();
+  for (auto _ : state) {
+    const granwave::MonitorBreach b =
+        granwave::check_particles(p.sim->particles(), pairs ? &integrator.pair_plan() : nullptr,
+                                  integrator.dt(), p.sim->monitor().limits());
+    benchmark::DoNotOptimize(b);
+  }
+  set_counters(state, p, 1);
+}
+void BM_MonitorCheck(benchmark::State& state, const Case* c) { monitor_check(state, c, true); }
+void BM_MonitorParticles(benchmark::State& state, const Case* c) { monitor_check(state, c, false); }
 
 void BM_NeighborBuild(benchmark::State& state, const Case* c) {
   Prepared p(*c);
@@ -295,6 +316,11 @@ GW_CASE(BM_Step, frictionless_4x4x800, kFrictionless800);
 GW_CASE(BM_StepRecord, frictionless_4x4x800, kFrictionless800);
 GW_CASE(BM_StepSample, frictionless_4x4x800, kFrictionless800);
 GW_CASE(BM_RunMix, frictionless_4x4x800, kFrictionless800);
+
+GW_CASE(BM_MonitorCheck, frictionless_4x4x200, kFrictionless200);
+GW_CASE(BM_MonitorCheck, frictional_kt02_4x4x200, kFrictional200);
+GW_CASE(BM_MonitorCheck, frictionless_4x4x800, kFrictionless800);
+GW_CASE(BM_MonitorParticles, frictionless_4x4x200, kFrictionless200);
 
 GW_CASE(BM_NeighborBuild, frictionless_4x4x200, kFrictionless200);
 GW_CASE(BM_NeighborBuild, frictional_kt02_4x4x200, kFrictional200);

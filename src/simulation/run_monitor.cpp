@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -34,17 +35,19 @@ MonitorBreach non_finite(const ParticleStore& p, std::size_t i) {
   return {};
 }
 
-// x * 0 is 0 for a finite x and NaN otherwise: one vectorisable pass finds out whether a
-// particle needs the slow look.
+// Whether every value is finite: an exponent of all ones is inf or NaN. Integer flags
+// (no floating-point reduction) let the loops vectorise.
 bool all_finite(const ParticleStore& p) {
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ull;
   const std::size_t n = p.n_local();
-  double probe = 0.0;
+  std::uint64_t bad = 0;
   for (const auto* column : {&p.r, &p.v, &p.w, &p.f, &p.t})
     for (int d = 0; d < 3; ++d) {
       const double* x = (*column)[d].data();
-      for (std::size_t i = 0; i < n; ++i) probe += x[i] * 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        bad |= (~std::bit_cast<std::uint64_t>(x[i]) & kExponent) == 0;
     }
-  return probe == 0.0;
+  return bad == 0;
 }
 
 MonitorBreach first_non_finite(const ParticleStore& p) {
@@ -58,15 +61,17 @@ MonitorBreach first_non_finite(const ParticleStore& p) {
 
 MonitorBreach fastest(const ParticleStore& p, double dt, const MonitorLimits& limits) {
   const std::size_t n = p.n_local();
-  double v2_max = 0.0;
+  const double bound = limits.step_bound(), v_bound = bound / dt;
+  const double* vx = p.v[0].data();
+  const double* vy = p.v[1].data();
+  const double* vz = p.v[2].data();
+  int fast = 0;
   for (std::size_t i = 0; i < n; ++i)
-    v2_max =
-        std::max(v2_max, p.v[0][i] * p.v[0][i] + p.v[1][i] * p.v[1][i] + p.v[2][i] * p.v[2][i]);
-  const double bound = limits.step_bound();
-  if (!(std::sqrt(v2_max) * dt > bound)) return {};
+    fast |= vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i] > v_bound * v_bound;
+  if (fast == 0) return {};
   MonitorBreach worst;
   for (std::size_t i = 0; i < n; ++i) {
-    const double v = std::hypot(p.v[0][i], p.v[1][i], p.v[2][i]);
+    const double v = std::hypot(vx[i], vy[i], vz[i]);
     const MonitorBreach here{MonitorQuantity::step_displacement, p.id[i], -1, v * dt, bound};
     if (v * dt > bound && precedes(here, worst)) worst = here;
   }
@@ -82,17 +87,24 @@ double pair_distance2(const ParticleStore& p, const PairPlan& plan, std::size_t 
 }
 
 // Overlap beyond f a_min means centres closer than a_lo + a_hi - f a_min: the fast pass
-// compares squares, the slow one (only after a breach) computes the ratio.
+// compares squares (padding items are a metre apart and never count), the slow one (only
+// after a breach) computes the ratio.
 MonitorBreach deepest_overlap(const ParticleStore& p, const PairPlan& plan, double fraction) {
   const std::size_t items = plan.items();
-  double excess = -INFINITY;
+  const double* x = p.r[0].data();
+  const double* y = p.r[1].data();
+  const double* z = p.r[2].data();
+  int deep = 0;
   for (std::size_t w = 0; w < items; ++w) {
-    if (plan.entry[w] == PairPlan::kNoEntry) continue;
-    const double reach = plan.radius_lo[w] + plan.radius_hi[w] -
-                         fraction * std::min(plan.radius_lo[w], plan.radius_hi[w]);
-    excess = std::max(excess, reach * std::abs(reach) - pair_distance2(p, plan, w));
+    const double a = plan.radius_lo[w], b = plan.radius_hi[w];
+    const double reach = a + b - fraction * std::min(a, b);
+    const std::size_t lo = plan.lo[w], hi = plan.hi[w];
+    const double dx = x[lo] - x[hi] + plan.sx[w];
+    const double dy = y[lo] - y[hi] + plan.sy[w];
+    const double dz = z[lo] - z[hi] + plan.sz[w];
+    deep |= dx * dx + dy * dy + dz * dz < reach * reach;
   }
-  if (!(excess > 0.0)) return {};
+  if (deep == 0) return {};
   MonitorBreach worst;
   for (std::size_t w = 0; w < items; ++w) {
     if (plan.entry[w] == PairPlan::kNoEntry) continue;

@@ -84,9 +84,13 @@ std::int64_t Simulation::particle_count() {
 const Sample& Simulation::sample(std::span<std::int64_t> also_sum) {
   const Sample& s = probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(),
                                   communicator_, also_sum);
-  // The global energies are reduced over the ranks: every rank decides alike.
-  if (const MonitorBreach breach = monitor_.energy(s.global(kGlobalEkin) + s.global(kGlobalEpot)))
+  // The global energies are reduced over the ranks: every rank decides alike. A NaN or
+  // inf velocity makes E_kin non-finite, so this also checks the velocities at no cost.
+  // On a breach, the state check names the particle if it can.
+  if (const MonitorBreach breach = monitor_.energy(s.global(kGlobalEkin) + s.global(kGlobalEpot))) {
+    check_state(integrator_.steps());
     monitor_.stop(integrator_.steps(), time(), breach);
+  }
   return s;
 }
 

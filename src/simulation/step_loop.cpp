@@ -20,7 +20,7 @@ long Simulation::advance(long first, long last, const StepHooks& hooks) {
   for (; last < 0 || s <= last; ++s) {
     const bool recorded = hooks.records(s);
     step(recorded);
-    if (recorded || s % RunMonitor::kCheckEvery == 0 || integrator_.moved_since_build() > moved_far)
+    if (s % RunMonitor::kCheckEvery == 0 || integrator_.moved_since_build() > moved_far)
       check_state(s);
     if (hooks.after && !hooks.after(s, recorded)) return s;
   }

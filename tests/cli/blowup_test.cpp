@@ -57,10 +57,11 @@ std::string expect_stopped(const TempDir& dir, const std::string& input, int ran
   EXPECT_TRUE(Contains(read_text(dir.path("run.log")), "granwave: " + diagnostic));
   const RunFileContents file = read_run_file(out);  // readable
   EXPECT_FALSE(file.complete);
-  EXPECT_GE(file.time.size(), 1u);
+  // A stop at step 0 comes before sample 0; a later one after the samples before it.
+  EXPECT_EQ(file.time.empty(), diagnostic.starts_with("run stopped at step 0 ")) << o;
   const auto reason = read_stop_reason(out);
   EXPECT_TRUE(reason.has_value());
-  const std::size_t at = o.err.find("granwave: ");
+  const std::size_t at = o.err.find("granwave: run stopped at step ");
   const std::string line =
       at == std::string::npos ? "" : o.err.substr(at + 10, o.err.find('\n', at) - at - 10);
   EXPECT_EQ(reason.value_or(""), line);

@@ -83,9 +83,9 @@ class RunStopped : public std::runtime_error {
 // When to check: the stage's energy reference and the check interval between samples.
 class RunMonitor {
  public:
-  // State checks run at every sample and at least every kCheckEvery steps between (the
-  // cost, measured in docs/theory.md, stays well under 1 % of a step).
-  static constexpr long kCheckEvery = 20;
+  // The particles and the overlaps of all pairs are checked every kCheckEvery steps (a
+  // check costs about a third of a step: docs/theory.md), the energy at every sample.
+  static constexpr long kCheckEvery = 100;
 
   explicit RunMonitor(const MonitorLimits& limits) : limits_(limits) {}
   const MonitorLimits& limits() const { return limits_; }

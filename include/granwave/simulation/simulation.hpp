@@ -68,9 +68,9 @@ class Simulation {
   const Sample& sample_on_root();
   // Advances one step; `record` makes the step's force pass keep probe quantities.
   void step(bool record);
-  // The self-monitor: advance() checks the state at every recording step and at least
-  // every RunMonitor::kCheckEvery steps, sample() the energy; a breach throws RunStopped
-  // on every rank alike.
+  // The self-monitor: sample() checks the energy, advance() the particles and overlaps
+  // every RunMonitor::kCheckEvery steps and after a step that moved a particle far; a
+  // breach throws RunStopped on every rank alike.
   const RunMonitor& monitor() const { return monitor_; }
   // The step loop of run, relax, ensemble and modes (src/simulation/step_loop.cpp).
   struct StepHooks {
