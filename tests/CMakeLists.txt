@@ -94,6 +94,16 @@ set_tests_properties(crash_resume_bitwise_2_then_3_ranks PROPERTIES
   LABELS mpi TIMEOUT 300 PROCESSORS 3
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# Output safety under mpirun (issue 15): a second job on the same --out refused on every
+# rank, --out naming the input refused, a killed rerun leaving the old file.
+add_test(NAME output_safety_2_and_3_ranks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety_ranks.sh $<TARGET_FILE:granwave>
+                 ${PROJECT_SOURCE_DIR}/inputs/fcc_p_wave.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/output_safety_ranks)
+set_tests_properties(output_safety_2_and_3_ranks PROPERTIES
+  LABELS "cli;mpi" TIMEOUT 240 PROCESSORS 3
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # Write failures injected through the file-size limit (as a full disk fails writes): every
 # writing subcommand exits 1 with the reason and leaves no file that claims completeness.
 add_test(NAME write_failure_exits_cleanly

@@ -6,10 +6,12 @@
 #include <memory>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/output_guard.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/run_file.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "granwave/reports/analysis_report.hpp"
 
 namespace granwave {
@@ -51,6 +53,9 @@ int analyze(const CommonOptions& o, Communicator& communicator) {
     throw InputError(o.file, 0, "",
                      "--out " + out + " is the run file itself; analyze never writes into the " +
                          "run file: choose another --out");
+  // Two analyses of one run share the analysis file (and its staging name): one at a time.
+  const OutputClaim claim =
+      guard_outputs(communicator, {out, {staging_path(out)}, {o.file}}, false);
   require_file_kind(o.file, file_kind::run, "`granwave analyze`");
   const RunFileContents run = read_run_file(o.file);
   const AnalysisInput settings = load_analysis_settings(run.input_toml, o.file, overrides);

@@ -136,6 +136,10 @@ int cli_main(int argc, char** argv, Communicator& communicator,
     status = kExitBadInput;
     what = "input error";
     message = e.what();
+  } catch (const OutputRefused& e) {
+    status = kExitBadInput;
+    what = "output refused";
+    message = e.message;
   } catch (const FileError& e) {
     // A file that opens but holds what no writer produces is bad input too.
     status = kExitBadInput;

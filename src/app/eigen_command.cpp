@@ -7,12 +7,14 @@
 #include <vector>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/output_guard.hpp"
 #include "granwave/app/run_log.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/core/message_text.hpp"
 #include "granwave/eigen/eigen_analysis.hpp"
 #include "granwave/eigen/petsc_system.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/setup.hpp"
 #include "granwave/simulation/simulation.hpp"
@@ -55,7 +57,10 @@ int eigen(const CommonOptions& o, const Invocation& in) {
   require_file(o, "eigen", "an INPUT.toml");
   const Input input = load_input(o.file, o.overrides);
   const bool talk = in.communicator.rank() == 0;
-  RunLog log(log_path(o, o.out), in.communicator);
+  const std::string log_file = log_path(o, o.out);
+  const OutputClaim claim = guard_outputs(
+      in.communicator, {o.out, {staging_path(o.out), log_file}, {o.file, packing_input(input)}});
+  RunLog log(log_file, in.communicator);
   log.write_header(in, input.toml_text);
   if (o.verbose_on(in.communicator.rank())) print_effective_input(input.toml_text);
   const Packing packing = eigen_packing(input, o, log, in.communicator.rank());

@@ -16,6 +16,7 @@ int ensemble(const RealizationArguments& a, const Invocation& in) {
   Communicator& communicator = in.communicator;
   EnsembleOptions options;
   RealizationPlan plan = realization_plan(a, communicator, "ensemble");
+  const OutputClaim claim = guard_realization_outputs(a, plan, communicator);
   const std::unique_ptr<RunLog> log = open_log(a, plan, in);
   plan.fill(options);
   options.field = a.common.field;

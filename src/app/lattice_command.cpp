@@ -8,8 +8,10 @@
 #include <string>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/output_guard.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "granwave/lattice/fcc_lattice.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/reports/lattice_file.hpp"
@@ -87,6 +89,8 @@ int lattice(const LatticeOptions& o, Communicator& communicator) {
   const int points = parse_points(o.points);
   const Input input = load_input(o.common.file, o.common.overrides);
   const bool talk = communicator.rank() == 0;
+  const OutputClaim claim =
+      guard_outputs(communicator, {o.common.out, {staging_path(o.common.out)}, {o.common.file}});
   if (o.common.verbose_on(communicator.rank())) print_effective_input(input.toml_text);
   if (input.packing.polydispersity.enabled && talk)
     std::fprintf(

@@ -13,10 +13,12 @@
 
 #include "granwave/analysis/master_equation.hpp"
 #include "granwave/app/cli.hpp"
+#include "granwave/app/output_guard.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/core/message_text.hpp"
 #include "granwave/io/master_equation_file.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "granwave/reports/json_output.hpp"
 
 namespace granwave {
@@ -223,6 +225,8 @@ void print_summary(const MasterEquationRecord& r, const Summary& s) {
 int master_equation(const MasterEquationArguments& args, Communicator& communicator) {
   const Options o = parse_options(args);
   if (communicator.rank() != 0) return kExitOk;  // small and serial: rank 0 does it all
+  const OutputClaim claim =
+      guard_outputs(communicator, {args.common.out, {staging_path(args.common.out)}, {}}, false);
 
   const std::size_t bands = static_cast<std::size_t>(o.bands);
   const analysis::MasterEquationRates rates = analysis::linear_growth_rates(bands, o.c_hat);

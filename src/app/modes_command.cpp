@@ -71,6 +71,7 @@ int modes(const RealizationArguments& a, const Invocation& in) {
   Communicator& communicator = in.communicator;
   ModesOptions options;
   RealizationPlan plan = realization_plan(a, communicator, "modes");
+  const OutputClaim claim = guard_realization_outputs(a, plan, communicator);
   const std::unique_ptr<RunLog> log = open_log(a, plan, in);
   plan.fill(options);
   const ModesOutcome outcome = [&] {

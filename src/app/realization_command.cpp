@@ -4,6 +4,7 @@
 
 #include "granwave/config/input.hpp"
 #include "granwave/core/message_text.hpp"
+#include "granwave/io/staged_file.hpp"
 
 namespace granwave {
 
@@ -36,9 +37,19 @@ RealizationPlan realization_plan(const RealizationArguments& a, const Communicat
   if (world.size() % plan.ranks_per_realization != 0)
     throw UsageError{"--ranks-per-realization " + std::to_string(plan.ranks_per_realization) +
                      " does not divide the job's " + count_text(world.size(), "rank")};
-  plan.toml_text = load_input(plan.input_file, plan.overrides).toml_text;
+  const Input input = load_input(plan.input_file, plan.overrides);
+  plan.toml_text = input.toml_text;
+  plan.packing_file = packing_input(input);
   if (a.common.verbose_on(world.rank())) print_effective_input(plan.toml_text);
   return plan;
+}
+
+OutputClaim guard_realization_outputs(const RealizationArguments& a, const RealizationPlan& plan,
+                                      Communicator& world) {
+  return guard_outputs(world,
+                       {plan.out,
+                        {staging_path(plan.out), log_path(a.common, plan.out), plan.out + ".parts"},
+                        {plan.input_file, plan.packing_file}});
 }
 
 std::unique_ptr<RunLog> open_log(const RealizationArguments& a, RealizationPlan& plan,

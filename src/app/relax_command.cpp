@@ -4,9 +4,11 @@
 #include <memory>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/output_guard.hpp"
 #include "granwave/app/run_log.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/core/message_text.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/simulation.hpp"
 
@@ -44,8 +46,11 @@ int relax(const CommonOptions& o, const Invocation& in) {
   std::vector<std::string> overrides = o.overrides;
   overrides.insert(overrides.begin(), "relax.enabled=true");
   const Input input = load_input(o.file, overrides);
+  const std::string log_file = log_path(o, o.out);
+  const OutputClaim claim = guard_outputs(
+      communicator, {o.out, {staging_path(o.out), log_file}, {o.file, packing_input(input)}});
   const int rank = communicator.rank();
-  RunLog log(log_path(o, o.out), communicator);
+  RunLog log(log_file, communicator);
   log.write_header(in, input.toml_text);
   if (o.verbose_on(rank)) print_effective_input(input.toml_text);
   Simulation simulation(input, communicator);

@@ -1,13 +1,16 @@
 // `granwave run INPUT.toml`: build, excite, integrate and record one wave run.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/output_guard.hpp"
 #include "granwave/app/progress.hpp"
 #include "granwave/app/run_log.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/core/message_text.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/simulation.hpp"
 #include "granwave/simulation/timing_breakdown.hpp"
@@ -47,6 +50,25 @@ void report_run(const RunOptions& o, RunLog& log, const Input& input, Simulation
   std::printf("granwave: %s\ngranwave: %s\n", wrote, speed);
 }
 
+// Where the run writes: the staging name, moved to `out` once complete. A resumed run
+// continues the staged file a killed run left, else a copy of the file in place (so that
+// a kill leaves `out` as it was); with neither, `out`, which --resume refuses by name.
+// Rank 0 decides (and copies) before any rank reads the file.
+std::string run_file_to_write(Communicator& communicator, const std::string& out, bool resume) {
+  const std::string staging = staging_path(out);
+  if (!resume) return staging;
+  bool staged = false;
+  if (communicator.rank() == 0) {
+    std::error_code error;
+    staged = std::filesystem::exists(staging, error);
+    if (!staged && std::filesystem::exists(out, error)) {
+      copy_to_staging(out);
+      staged = true;
+    }
+  }
+  return decided_by_root(communicator, staged) ? staging : out;
+}
+
 int run_wave(const RunOptions& o, const Invocation& in) {
   require_file(o.common, "run", "an INPUT.toml");
   Communicator& communicator = in.communicator;
@@ -56,8 +78,16 @@ int run_wave(const RunOptions& o, const Invocation& in) {
     throw UsageError{"--out: the run file's name must be UTF-8 (it is stored in the input)"};
   if (!o.common.out.empty()) overrides.push_back("output.file=" + toml_string(o.common.out));
   const Input input = load_input(o.common.file, overrides);
+  const std::string& out = input.output.file;
+  const std::string log_file = log_path(o.common, out);
+  const std::string staging = staging_path(out);
+  const OutputClaim claim =
+      guard_outputs(communicator, {out,
+                                   {staging, staging + ".xdmf", out + ".xdmf", log_file},
+                                   {o.common.file, packing_input(input)}});
+  const std::string writing = run_file_to_write(communicator, out, o.resume);
   const int rank = communicator.rank();
-  RunLog log(log_path(o.common, input.output.file), communicator, o.resume);
+  RunLog log(log_file, communicator, o.resume);
   log.write_header(in, input.toml_text);
   if (o.common.verbose_on(rank)) print_effective_input(input.toml_text);
   Simulation simulation(input, communicator);
@@ -71,7 +101,8 @@ int run_wave(const RunOptions& o, const Invocation& in) {
     progress = [&](long step, long steps, double wall) {
       line.update(step, steps, wall, particles);
     };
-  simulation.run(input.output.file, progress, o.resume);
+  simulation.run(writing, progress, o.resume);
+  if (rank == 0 && writing != out) publish_run_file(out);
   line.finish();
   if (rank == 0) report_run(o, log, input, simulation, particles, communicator.size());
   return kExitOk;

@@ -5,6 +5,7 @@
 
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/staged_file.hpp"
 
 namespace granwave {
 
@@ -20,18 +21,7 @@ void put(hid_t group, const std::string& name, const std::vector<double>& values
 
 hsize_t size(const std::vector<double>& v) { return static_cast<hsize_t>(v.size()); }
 
-}  // namespace
-
-void write_eigen_file(const std::string& path, const EigenFileRecord& r) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  const h5::ScopedErrorSilence silence;
-  h5::PropertyList access(H5Pcreate(H5P_FILE_ACCESS));
-  if (!access || H5Pset_fapl_sec2(access.get()) < 0)
-    h5::throw_error(path, "set up the file access properties");
-  h5::File file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()));
-  if (!file) h5::throw_error(path, "create the eigen file");
-  const hid_t root = file.get();
+void write_contents(hid_t root, const EigenFileRecord& r) {
   h5::write_string_attribute(root, "granwave_version", r.granwave_version);
   h5::write_string_attribute(root, "input", r.input_toml);
   h5::write_int_attribute(root, "mpi_ranks", r.mpi_ranks);
@@ -84,7 +74,15 @@ void write_eigen_file(const std::string& path, const EigenFileRecord& r) {
 
   eigen.reset();
   h5::write_int_attribute(root, "complete", 1);
-  if (file.close() < 0) h5::throw_error(path, "close the eigen file");
+}
+
+}  // namespace
+
+void write_eigen_file(const std::string& path, const EigenFileRecord& r) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  // Staged: a rerun that fails leaves the previous eigen file as it was.
+  write_staged_file(path, [&](hid_t root) { write_contents(root, r); });
 }
 
 }  // namespace granwave

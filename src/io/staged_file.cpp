@@ -5,11 +5,14 @@
 #include <stdexcept>
 
 #include "granwave/io/hdf5_io.hpp"
+#include "xdmf.hpp"
 
 namespace granwave {
 
+std::string staging_path(const std::string& path) { return path + ".partial"; }
+
 void write_staged_file(const std::string& path, const std::function<void(hid_t root)>& fill) {
-  const std::string staging = path + ".partial";
+  const std::string staging = staging_path(path);
   const h5::ScopedErrorSilence silence;
   {
     // One writing process: the POSIX driver, as for run files.
@@ -33,6 +36,26 @@ void write_staged_file(const std::string& path, const std::function<void(hid_t r
     std::remove(staging.c_str());
     throw std::runtime_error(path + ": cannot move the file into place: " + error.message());
   }
+}
+
+void publish_run_file(const std::string& path) {
+  const std::string staging = staging_path(path);
+  std::error_code error;
+  std::filesystem::rename(staging, path, error);
+  if (error)
+    throw std::runtime_error(staging + ": cannot move the finished run file to " + path + ": " +
+                             error.message());
+  io_detail::move_xdmf_sidecar(staging, path);
+}
+
+void copy_to_staging(const std::string& path) {
+  const std::string staging = staging_path(path);
+  std::error_code error;
+  std::filesystem::copy_file(path, staging, std::filesystem::copy_options::overwrite_existing,
+                             error);
+  if (error)
+    throw std::runtime_error(path + ": cannot copy it to " + staging +
+                             " to continue it there: " + error.message());
 }
 
 }  // namespace granwave

@@ -109,15 +109,16 @@ std::string xdmf_document(const std::string& h5_reference,
   return out.str();
 }
 
-void write_xdmf_sidecar(const std::string& h5_path, std::span<const XdmfSnapshotEntry> snapshots) {
+namespace {
+
+// Writes `text` to `path` through path + ".tmp" and a rename: a reader sees either the old
+// or the new file, never a half-written one.
+void write_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
-  // The sidecar sits next to the HDF5 file, so the bare file name is the relative path.
-  const std::string h5_reference = fs::path(h5_path).filename().string();
-  const std::string xdmf_path = h5_path + ".xdmf";
-  const std::string temporary_path = xdmf_path + ".tmp";
+  const std::string temporary_path = path + ".tmp";
   {
     std::ofstream out(temporary_path, std::ios::binary | std::ios::trunc);
-    out << xdmf_document(h5_reference, snapshots);
+    out << text;
     out.close();
     if (!out) {
       std::error_code ignored;
@@ -126,13 +127,44 @@ void write_xdmf_sidecar(const std::string& h5_path, std::span<const XdmfSnapshot
     }
   }
   std::error_code error;
-  fs::rename(temporary_path, xdmf_path, error);  // atomic replacement on POSIX
+  fs::rename(temporary_path, path, error);  // atomic replacement on POSIX
   if (error) {
     std::error_code ignored;
     fs::remove(temporary_path, ignored);
-    throw std::runtime_error(xdmf_path +
-                             ": failed to replace the XDMF sidecar: " + error.message());
+    throw std::runtime_error(path + ": failed to replace the XDMF sidecar: " + error.message());
   }
+}
+
+}  // namespace
+
+void write_xdmf_sidecar(const std::string& h5_path, std::span<const XdmfSnapshotEntry> snapshots) {
+  // The sidecar sits next to the HDF5 file, so the bare file name is the relative path.
+  const std::string h5_reference = std::filesystem::path(h5_path).filename().string();
+  write_atomically(h5_path + ".xdmf", xdmf_document(h5_reference, snapshots));
+}
+
+void move_xdmf_sidecar(const std::string& from_h5, const std::string& to_h5) {
+  namespace fs = std::filesystem;
+  const std::string from = from_h5 + ".xdmf", to = to_h5 + ".xdmf";
+  std::error_code ignored;
+  if (!fs::exists(from)) {
+    fs::remove(to, ignored);  // the sidecar of the file that `to_h5` replaces
+    return;
+  }
+  std::ifstream in(from, std::ios::binary);
+  std::ostringstream read;
+  read << in.rdbuf();
+  std::string text = read.str();
+  // Every reference is ">NAME:/snapshots/...", with NAME the escaped bare file name.
+  const auto reference = [](const std::string& h5) {
+    return ">" + escape_xml(fs::path(h5).filename().string()) + ":/snapshots/";
+  };
+  const std::string old_reference = reference(from_h5), new_reference = reference(to_h5);
+  for (std::size_t at = text.find(old_reference); at != std::string::npos;
+       at = text.find(old_reference, at + new_reference.size()))
+    text.replace(at, old_reference.size(), new_reference);
+  write_atomically(to, text);
+  fs::remove(from, ignored);
 }
 
 }  // namespace granwave::io_detail

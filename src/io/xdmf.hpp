@@ -26,4 +26,8 @@ std::string xdmf_document(const std::string& h5_reference,
 // the old or the new sidecar, never a half-written one.
 void write_xdmf_sidecar(const std::string& h5_path, std::span<const XdmfSnapshotEntry> snapshots);
 
+// The sidecar of `from_h5`, now to be found as `to_h5` (a staged run file moved into place):
+// rewritten to name `to_h5` and moved beside it. Without one, removes any sidecar of `to_h5`.
+void move_xdmf_sidecar(const std::string& from_h5, const std::string& to_h5);
+
 }  // namespace granwave::io_detail

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A run on 2 ranks killed (SIGKILL, every rank) past 40 % of its steps leaves a readable run
-# file with complete = 0; resumed on 3 ranks from its last checkpoint it equals the
-# uninterrupted one-process run, bit for bit, in /signals, /packing and /snapshots.
+# file with complete = 0 under its staging name (crashed.h5.partial) and nothing at
+# crashed.h5; resumed on 3 ranks from its last checkpoint it equals the uninterrupted
+# one-process run, bit for bit, in /signals, /packing and /snapshots.
 # Usage: crash_resume_ranks.sh GRANWAVE INPUT WORKDIR
 set -euo pipefail
 granwave=$1 input=$2 work=$3
@@ -28,7 +29,11 @@ if [ "$killed" -ne 1 ]; then
   echo "the run ended before it could be killed between 40 and 95 %"
   exit 1
 fi
-/usr/bin/python3 - "$work/crashed.h5" << 'PY'
+if [ -e "$work/crashed.h5" ]; then
+  echo "the killed run left a file at crashed.h5, not only crashed.h5.partial"
+  exit 1
+fi
+/usr/bin/python3 - "$work/crashed.h5.partial" << 'PY'
 import sys
 import h5py
 with h5py.File(sys.argv[1], "r") as f:

@@ -23,6 +23,12 @@ struct UsageError {
   std::string message;
 };
 
+// Thrown when an output may not be written (it is one of the inputs, or another command
+// holds its claim), before anything is written: exit 2 (granwave/app/output_guard.hpp).
+struct OutputRefused {
+  std::string message;
+};
+
 // What a subcommand's work gets once its command line is parsed.
 struct Invocation {
   Communicator& communicator;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/output_guard.hpp"
 #include "granwave/app/progress.hpp"
 #include "granwave/app/run_log.hpp"
 
@@ -31,7 +32,8 @@ struct RealizationPlan {
   std::string out;
   int realizations = 0;
   int ranks_per_realization = 1;
-  std::string toml_text;  // the effective input (of realization 0's seed)
+  std::string toml_text;     // the effective input (of realization 0's seed)
+  std::string packing_file;  // the packing it loads (packing.type = "file"), else ""
   std::function<void(const std::string& line)> report;  // into the log; set by open_log
 
   template <class WorkflowOptions>
@@ -49,6 +51,11 @@ struct RealizationPlan {
 // shows before any realization starts) and with --verbose prints it on rank 0.
 RealizationPlan realization_plan(const RealizationArguments& a, const Communicator& world,
                                  const char* name);
+
+// The plan's output checked against its inputs and claimed (guard_outputs; collective):
+// the file, its staging name, the log and the FILE.h5.parts folder.
+OutputClaim guard_realization_outputs(const RealizationArguments& a, const RealizationPlan& plan,
+                                      Communicator& world);
 
 // The job's log (--log, by default beside --out) with its head, and the plan's
 // realization lines routed into it (collective, as RunLog).
