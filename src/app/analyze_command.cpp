@@ -26,14 +26,6 @@ std::string default_analysis_file(const std::string& run_file) {
   return run_file + ".analysis.h5";
 }
 
-// The run file itself, under its own name, a symlink or a hard link to it.
-bool same_file(const std::string& run_file, const std::string& out) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  if (fs::equivalent(run_file, out, error)) return true;
-  return fs::weakly_canonical(run_file, error) == fs::weakly_canonical(out, error);
-}
-
 void warn(const std::string& message) {
   std::fprintf(stderr, "granwave analyze: warning: %s\n", message.c_str());
 }

@@ -13,7 +13,7 @@ mkdir -p "$work"
 cd "$work"
 cp "$input" in.toml
 common=(--set packing.layers=60 --set output.progress=false)
-mpirun --oversubscribe -n 2 "$granwave" run in.toml "${common[@]}" --set run.duration=6e-3 \
+mpirun --oversubscribe -n 2 "$granwave" run in.toml "${common[@]}" --set run.duration=4e-3 \
   --out w.h5 > first.out 2>&1 &
 first=$!
 for _ in $(seq 600); do [ -s w.h5.partial ] && break; sleep 0.1; done

@@ -189,6 +189,7 @@ TEST(OutputSafety, KilledRerunLeavesTheOldResult) {
   const Outcome first = run_granwave(dir, with({"--set", "run.duration=2e-4"}));
   ASSERT_EQ(first.status, 0) << first;
   const std::string old = bytes_of(dir.path("old.h5"));
+  const std::size_t old_samples = read_run_file(dir.path("old.h5")).time.size();
   for (const bool resume : {false, true}) {
     std::vector<std::string> extra = {"--set", "run.duration=2e-2"};
     if (resume) {
@@ -205,10 +206,14 @@ TEST(OutputSafety, KilledRerunLeavesTheOldResult) {
     // What the killed run left is readable under its own name and says it is incomplete.
     EXPECT_FALSE(read_run_file(dir.path("old.h5.partial")).complete);
   }
-  // Resuming now continues the staged file and then moves it into place.
+  // Extending the complete file continues a fresh copy and then moves it into place (a
+  // killed run's staged file is continued by --resume too: crash_resume_bitwise_*).
+  fs::remove(dir.path("old.h5.partial"));
   const Outcome resumed = run_granwave(dir, with({"--set", "run.duration=4e-4", "--resume"}));
   ASSERT_EQ(resumed.status, 0) << resumed;
-  EXPECT_TRUE(read_run_file(dir.path("old.h5")).complete);
+  const RunFileContents extended = read_run_file(dir.path("old.h5"));
+  EXPECT_TRUE(extended.complete);
+  EXPECT_EQ(extended.time.size(), 2 * old_samples - 1);
   EXPECT_FALSE(fs::exists(dir.path("old.h5.partial")));
 }
 
