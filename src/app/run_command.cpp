@@ -10,6 +10,7 @@
 #include "granwave/app/run_log.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/core/message_text.hpp"
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/staged_file.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/simulation.hpp"
@@ -54,19 +55,40 @@ void report_run(const RunOptions& o, RunLog& log, const Input& input, Simulation
 // continues the staged file a killed run left, else a copy of the file in place (so that
 // a kill leaves `out` as it was); with neither, `out`, which --resume refuses by name.
 // Rank 0 decides (and copies) before any rank reads the file.
-std::string run_file_to_write(Communicator& communicator, const std::string& out, bool resume) {
+struct RunFileTarget {
+  std::string path;
+  bool copied = false;  // a copy of `out` made for this --resume (on rank 0)
+};
+
+RunFileTarget run_file_to_write(Communicator& communicator, const std::string& out, bool resume) {
   const std::string staging = staging_path(out);
-  if (!resume) return staging;
-  bool staged = false;
+  if (!resume) return {staging};
+  bool staged = false, copied = false;
   if (communicator.rank() == 0) {
     std::error_code error;
     staged = std::filesystem::exists(staging, error);
     if (!staged && std::filesystem::exists(out, error)) {
       copy_to_staging(out);
-      staged = true;
+      staged = copied = true;
     }
   }
-  return decided_by_root(communicator, staged) ? staging : out;
+  return {decided_by_root(communicator, staged) ? staging : out, copied};
+}
+
+// Runs into the target; a refused --resume (bad input, damaged checkpoint: nothing written
+// yet) takes back the copy it was to continue, so that no stale copy is resumed later.
+void run_into(Simulation& simulation, const RunFileTarget& target,
+              const Simulation::ProgressFn& progress, bool resume) {
+  std::error_code ignored;
+  try {
+    simulation.run(target.path, progress, resume);
+  } catch (const InputError&) {
+    if (target.copied) std::filesystem::remove(target.path, ignored);
+    throw;
+  } catch (const FileError&) {
+    if (target.copied) std::filesystem::remove(target.path, ignored);
+    throw;
+  }
 }
 
 int run_wave(const RunOptions& o, const Invocation& in) {
@@ -85,7 +107,6 @@ int run_wave(const RunOptions& o, const Invocation& in) {
       guard_outputs(communicator, {out,
                                    {staging, staging + ".xdmf", out + ".xdmf", log_file},
                                    {o.common.file, packing_input(input)}});
-  const std::string writing = run_file_to_write(communicator, out, o.resume);
   const int rank = communicator.rank();
   RunLog log(log_file, communicator, o.resume);
   log.write_header(in, input.toml_text);
@@ -101,8 +122,9 @@ int run_wave(const RunOptions& o, const Invocation& in) {
     progress = [&](long step, long steps, double wall) {
       line.update(step, steps, wall, particles);
     };
-  simulation.run(writing, progress, o.resume);
-  if (rank == 0 && writing != out) publish_run_file(out);
+  const RunFileTarget target = run_file_to_write(communicator, out, o.resume);
+  run_into(simulation, target, progress, o.resume);
+  if (rank == 0 && target.path != out) publish_run_file(out);
   line.finish();
   if (rank == 0) report_run(o, log, input, simulation, particles, communicator.size());
   return kExitOk;

@@ -190,6 +190,11 @@ TEST(OutputSafety, KilledRerunLeavesTheOldResult) {
   ASSERT_EQ(first.status, 0) << first;
   const std::string old = bytes_of(dir.path("old.h5"));
   const std::size_t old_samples = read_run_file(dir.path("old.h5")).time.size();
+  // A refused --resume (another input) leaves it too, and no copy to resume later.
+  const Outcome refused = run_granwave(dir, with({"--set", "contact.kn=2e5", "--resume"}));
+  EXPECT_EQ(refused.status, 2) << refused;
+  EXPECT_EQ(bytes_of(dir.path("old.h5")), old);
+  EXPECT_FALSE(fs::exists(dir.path("old.h5.partial")));
   for (const bool resume : {false, true}) {
     std::vector<std::string> extra = {"--set", "run.duration=2e-2"};
     if (resume) {
