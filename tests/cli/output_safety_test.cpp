@@ -86,7 +86,7 @@ void run_against_held_claim(const TempDir& dir, const std::vector<std::string>& 
   const Outcome o = run_granwave(dir, args);
   EXPECT_EQ(o.status, 2) << args[0] << "\n" << o;
   EXPECT_TRUE(Contains(
-      o.err, "output refused: " + out + " is being written by pid " + std::to_string(::getpid())))
+      o.err, "output refused: held.h5 is being written by pid " + std::to_string(::getpid())))
       << args[0];
   EXPECT_FALSE(fs::exists(out)) << args[0];
   EXPECT_FALSE(fs::exists(dir.path("held.log"))) << args[0] << ": the log was written";
