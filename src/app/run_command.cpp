@@ -75,19 +75,34 @@ RunFileTarget run_file_to_write(Communicator& communicator, const std::string& o
   return {decided_by_root(communicator, staged) ? staging : out, copied};
 }
 
-// Runs into the target; a refused --resume (bad input, damaged checkpoint: nothing written
-// yet) takes back the copy it was to continue, so that no stale copy is resumed later.
-void run_into(Simulation& simulation, const RunFileTarget& target,
+// `text` with every `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// Runs into the target. A refused --resume of a copy (bad input, damaged checkpoint:
+// nothing written yet) takes the copy back, so that no stale copy is resumed later, and
+// its message names the file the user gave, not the copy.
+void run_into(Simulation& simulation, const RunFileTarget& target, const std::string& out,
               const Simulation::ProgressFn& progress, bool resume) {
   std::error_code ignored;
   try {
     simulation.run(target.path, progress, resume);
-  } catch (const InputError&) {
-    if (target.copied) std::filesystem::remove(target.path, ignored);
-    throw;
-  } catch (const FileError&) {
-    if (target.copied) std::filesystem::remove(target.path, ignored);
-    throw;
+  } catch (const InputError& e) {
+    if (!target.copied) throw;
+    std::filesystem::remove(target.path, ignored);
+    const std::string head = InputError(e.file(), e.line(), e.key(), "").what();
+    const std::string problem = std::string(e.what()).substr(head.size());
+    throw InputError(e.file(), e.line(), e.key(), replaced(problem, target.path, out));
+  } catch (const FileError& e) {
+    if (!target.copied) throw;
+    std::filesystem::remove(target.path, ignored);
+    const std::string head = FileError(e.file(), e.object(), "").what();
+    const std::string problem = std::string(e.what()).substr(head.size());
+    throw FileError(replaced(e.file(), target.path, out), e.object(),
+                    replaced(problem, target.path, out));
   }
 }
 
@@ -123,7 +138,7 @@ int run_wave(const RunOptions& o, const Invocation& in) {
       line.update(step, steps, wall, particles);
     };
   const RunFileTarget target = run_file_to_write(communicator, out, o.resume);
-  run_into(simulation, target, progress, o.resume);
+  run_into(simulation, target, out, progress, o.resume);
   if (rank == 0 && target.path != out) publish_run_file(out);
   line.finish();
   if (rank == 0) report_run(o, log, input, simulation, particles, communicator.size());
