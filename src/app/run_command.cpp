@@ -1,13 +1,17 @@
 // `granwave run INPUT.toml`: build, excite, integrate and record one wave run.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "granwave/app/cli.hpp"
+#include "granwave/app/output_guard.hpp"
 #include "granwave/app/progress.hpp"
 #include "granwave/app/run_log.hpp"
 #include "granwave/config/input.hpp"
 #include "granwave/core/message_text.hpp"
+#include "granwave/io/file_error.hpp"
+#include "granwave/io/staged_file.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/simulation.hpp"
 #include "granwave/simulation/timing_breakdown.hpp"
@@ -47,6 +51,61 @@ void report_run(const RunOptions& o, RunLog& log, const Input& input, Simulation
   std::printf("granwave: %s\ngranwave: %s\n", wrote, speed);
 }
 
+// Where the run writes: the staging name, moved to `out` once complete. A resumed run
+// continues the staged file a killed run left, else a copy of the file in place (so that
+// a kill leaves `out` as it was); with neither, `out`, which --resume refuses by name.
+// Rank 0 decides (and copies) before any rank reads the file.
+struct RunFileTarget {
+  std::string path;
+  bool copied = false;  // a copy of `out` made for this --resume (on rank 0)
+};
+
+RunFileTarget run_file_to_write(Communicator& communicator, const std::string& out, bool resume) {
+  const std::string staging = staging_path(out);
+  if (!resume) return {staging};
+  bool staged = false, copied = false;
+  if (communicator.rank() == 0) {
+    std::error_code error;
+    staged = std::filesystem::exists(staging, error);
+    if (!staged && std::filesystem::exists(out, error)) {
+      copy_to_staging(out);
+      staged = copied = true;
+    }
+  }
+  return {decided_by_root(communicator, staged) ? staging : out, copied};
+}
+
+// `text` with every `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// Runs into the target. A refused --resume of a copy (bad input, damaged checkpoint:
+// nothing written yet) takes the copy back, so that no stale copy is resumed later, and
+// its message names the file the user gave, not the copy.
+void run_into(Simulation& simulation, const RunFileTarget& target, const std::string& out,
+              const Simulation::ProgressFn& progress, bool resume) {
+  std::error_code ignored;
+  try {
+    simulation.run(target.path, progress, resume);
+  } catch (const InputError& e) {
+    if (!target.copied) throw;
+    std::filesystem::remove(target.path, ignored);
+    const std::string head = InputError(e.file(), e.line(), e.key(), "").what();
+    const std::string problem = std::string(e.what()).substr(head.size());
+    throw InputError(e.file(), e.line(), e.key(), replaced(problem, target.path, out));
+  } catch (const FileError& e) {
+    if (!target.copied) throw;
+    std::filesystem::remove(target.path, ignored);
+    const std::string head = FileError(e.file(), e.object(), "").what();
+    const std::string problem = std::string(e.what()).substr(head.size());
+    throw FileError(replaced(e.file(), target.path, out), e.object(),
+                    replaced(problem, target.path, out));
+  }
+}
+
 int run_wave(const RunOptions& o, const Invocation& in) {
   require_file(o.common, "run", "an INPUT.toml");
   Communicator& communicator = in.communicator;
@@ -58,8 +117,15 @@ int run_wave(const RunOptions& o, const Invocation& in) {
     overrides.push_back(
         override_with_origin("output.file=" + toml_string(o.common.out), "--out " + o.common.out));
   const Input input = load_input(o.common.file, overrides);
+  const std::string& out = input.output.file;
+  const std::string log_file = log_path(o.common, out);
+  const std::string staging = staging_path(out);
+  const OutputClaim claim =
+      guard_outputs(communicator, {out,
+                                   {staging, staging + ".xdmf", out + ".xdmf", log_file},
+                                   {o.common.file, packing_input(input)}});
   const int rank = communicator.rank();
-  RunLog log(log_path(o.common, input.output.file), communicator, o.resume);
+  RunLog log(log_file, communicator, o.resume);
   log.write_header(in, input.toml_text);
   if (o.common.verbose_on(rank)) print_effective_input(input.toml_text);
   Simulation simulation(input, communicator);
@@ -73,13 +139,15 @@ int run_wave(const RunOptions& o, const Invocation& in) {
     progress = [&](long step, long steps, double wall) {
       line.update(step, steps, wall, particles);
     };
+  const RunFileTarget target = run_file_to_write(communicator, out, o.resume);
   try {
-    simulation.run(input.output.file, progress, o.resume);
+    run_into(simulation, target, out, progress, o.resume);
   } catch (const RunStopped& stopped) {
     line.finish();
     log.write(std::string("granwave: ") + stopped.what());
     throw;
   }
+  if (rank == 0 && target.path != out) publish_run_file(out);
   line.finish();
   if (rank == 0) report_run(o, log, input, simulation, particles, communicator.size());
   return kExitOk;

@@ -45,8 +45,9 @@ Outcome run_job(const TempDir& dir, int ranks, const std::vector<std::string>& a
   return o;
 }
 
-// A run the monitor must stop: exit 1, `diagnostic` on stderr and in the log, and the
-// run file readable, complete = 0, with the same message as its `stopped` attribute.
+// A run the monitor must stop: exit 1, `diagnostic` on stderr and in the log, nothing at
+// --out, and the staged run file (OUT.partial) readable, complete = 0, with the same message
+// as its `stopped` attribute.
 // Returns the message line.
 std::string expect_stopped(const TempDir& dir, const std::string& input, int ranks,
                            const std::string& diagnostic) {
@@ -55,11 +56,13 @@ std::string expect_stopped(const TempDir& dir, const std::string& input, int ran
   EXPECT_EQ(o.status, 1) << o;
   EXPECT_TRUE(Contains(o.err, "granwave: " + diagnostic)) << o;
   EXPECT_TRUE(Contains(read_text(dir.path("run.log")), "granwave: " + diagnostic));
-  const RunFileContents file = read_run_file(out);  // readable
+  EXPECT_FALSE(fs::exists(out)) << "a stopped run is never moved to --out";
+  const std::string staged = out + ".partial";
+  const RunFileContents file = read_run_file(staged);  // readable
   EXPECT_FALSE(file.complete);
   // A stop at step 0 comes before sample 0; a later one after the samples before it.
   EXPECT_EQ(file.time.empty(), diagnostic.starts_with("run stopped at step 0 ")) << o;
-  const auto reason = read_stop_reason(out);
+  const auto reason = read_stop_reason(staged);
   EXPECT_TRUE(reason.has_value());
   const std::size_t at = o.err.find("granwave: run stopped at step ");
   const std::string line =
@@ -148,7 +151,8 @@ TEST(Blowup, AStoppedRunIsNotResumed) {
       run_job(dir, 1, {"run", dir.path("in.toml"), "--out", dir.path("run.h5"), "--resume"});
   EXPECT_EQ(o.status, 2) << o;
   EXPECT_TRUE(Contains(o.err, "holds a run that its monitor stopped")) << o;
-  EXPECT_FALSE(read_run_file(dir.path("run.h5")).complete);
+  EXPECT_FALSE(read_run_file(dir.path("run.h5.partial")).complete);
+  EXPECT_FALSE(fs::exists(dir.path("run.h5")));
 }
 
 TEST(Blowup, ARelaxationThatBlowsUpStopsWithoutARunFile) {
