@@ -31,6 +31,27 @@ if(GRANWAVE_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# Developer builds (docs/testing.md), both OFF by default and neither used by .ci/run:
+# GRANWAVE_SANITIZE=address,undefined instruments everything (scripts/sanitize.sh);
+# GRANWAVE_FUZZ=ON builds the libFuzzer targets of tests/fuzz with clang (scripts/fuzz.sh).
+set(GRANWAVE_SANITIZE "" CACHE STRING "Build with -fsanitize=<list>, e.g. address,undefined")
+if(GRANWAVE_SANITIZE)
+  # No recovery: a UBSan report fails the test that triggered it.
+  add_compile_options(-fsanitize=${GRANWAVE_SANITIZE} -fno-omit-frame-pointer -g
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${GRANWAVE_SANITIZE})
+endif()
+option(GRANWAVE_FUZZ "Build the libFuzzer targets (tests/fuzz); needs clang" OFF)
+if(GRANWAVE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRANWAVE_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+  endif()
+  # Coverage feedback and ASan/UBSan in every library; the targets link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # build/bin holds the binary and the plotting tools together. Inside another project
 # (add_subdirectory, FetchContent) the parent's output directories win.
 if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)

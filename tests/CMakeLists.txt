@@ -166,3 +166,22 @@ set_tests_properties(style_clang_format style_size_rules PROPERTIES LABELS style
 
 # Installing and embedding granwave as a C++ library (examples/consumer).
 add_subdirectory(install)
+
+# libFuzzer targets and their regression inputs (GRANWAVE_FUZZ, docs/testing.md).
+if(GRANWAVE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Instrumented code (GRANWAVE_SANITIZE, scripts/sanitize.sh) runs several times slower:
+# there the TIMEOUT of every test declared in this file is tripled (CMake 3.25 cannot reach
+# the tests of subdirectories; theirs are generous already).
+if(GRANWAVE_SANITIZE)
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  foreach(_test IN LISTS _tests)
+    get_test_property(${_test} TIMEOUT _timeout)
+    if(_timeout)
+      math(EXPR _timeout "${_timeout} * 3")
+      set_tests_properties(${_test} PROPERTIES TIMEOUT ${_timeout})
+    endif()
+  endforeach()
+endif()
