@@ -4,7 +4,7 @@
 # Usage: scripts/fuzz.sh TARGET MINUTES [CORPUS_DIR]
 #   TARGET      fuzz_input (TOML bytes) or fuzz_hdf5_files (damaged packing and run files)
 #   CORPUS_DIR  kept between sessions (default fuzz-work/TARGET/corpus); seeded from inputs/
-#               (fuzz_input) or with one input per reader (fuzz_hdf5_files) when empty.
+#               (fuzz_input) or tests/fuzz/regressions (fuzz_hdf5_files) when empty.
 # Findings (crash-*, timeout-*, oom-*) land in fuzz-work/TARGET/findings; the run's log, with
 # libFuzzer's final cov/ft and execution counts, in fuzz-work/TARGET/fuzz-0.log.
 #   scripts/fuzz.sh --remake-templates GRANWAVE_BINARY   remakes tests/fuzz/files/*.h5.
@@ -37,17 +37,20 @@ mkdir -p "$corpus" "$work/findings"
 if [ -z "$(ls -A "$corpus")" ]; then
   case $target in
     fuzz_input) cp "$source_dir"/inputs/*.toml "$files/template.toml" "$corpus/" ;;
-    fuzz_hdf5_files) for reader in 0 1 2; do printf "\\x0$reader" > "$corpus/reader-$reader"; done ;;
+    fuzz_hdf5_files) cp "$source_dir"/tests/fuzz/regressions/fuzz_hdf5_files/* "$corpus/" ;;
   esac
 fi
 export GRANWAVE_FUZZ_FILES=$files
 extra=()
 # Its inputs are choices of damage, not text: long ones from the start (no slow length ramp).
 [ "$target" = fuzz_hdf5_files ] && extra=(-len_control=0 -max_len=1024)
+# The input's keys and tables as ready-made pieces.
+[ "$target" = fuzz_input ] && extra=(-dict="$source_dir/tests/fuzz/input.dict")
 # -jobs=1: libFuzzer runs in one child process, its log in fuzz-0.log.
 cd "$work"
 nice -n 10 "$build/bin/$target" "$corpus" -jobs=1 -workers=1 -max_total_time=$((minutes * 60)) \
   -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$work/findings/" "${extra[@]}" || true
+cp fuzz-0.log "session-$(date -u +%Y%m%dT%H%M).log"  # the next session overwrites fuzz-0.log
 echo "== $target: $minutes min; final stats (fuzz-0.log) =="
 grep -E "^#[0-9]+ +(DONE|pulse)|stat::|ERROR|SUMMARY" fuzz-0.log | tail -12
-echo "findings: $(ls "$work/findings" | wc -l) in $work/findings"
+echo "findings: $(find "$work/findings" -type f | wc -l) in $work/findings"
