@@ -4,6 +4,8 @@
 # (about three times the normal suite). The build dir defaults to build-sanitize/.
 # Usage: scripts/sanitize.sh [BUILD_DIR] [extra ctest arguments...]
 #   CXX=clang++ CC=clang scripts/sanitize.sh   builds with clang instead of the default gcc.
+#   TARGETS="test_io test_config" scripts/sanitize.sh build-sanitize -L '^(io|config)$'
+#     builds only those targets (and what they need), for a partial run.
 set -euo pipefail
 source_dir=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$source_dir/build-sanitize}
@@ -17,7 +19,8 @@ if command -v ccache > /dev/null; then
 fi
 cmake -S "$source_dir" -B "$build" -DCMAKE_BUILD_TYPE=Release \
       -DGRANWAVE_SANITIZE=address,undefined "${launcher[@]}"
-cmake --build "$build" -j"$jobs"
+read -r -a targets <<< "${TARGETS:-all}"
+cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 
 # Every process the tests start inherits these: the test executables, the granwave binary,
 # and the ranks mpirun starts on this machine. halt_on_error: the first report fails the
