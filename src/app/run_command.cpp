@@ -67,7 +67,9 @@ RunFileTarget run_file_to_write(Communicator& communicator, const std::string& o
   if (communicator.rank() == 0) {
     std::error_code error;
     staged = std::filesystem::exists(staging, error);
-    if (!staged && std::filesystem::exists(out, error)) {
+    // Only a regular file is copied: anything else is left for the resume's own checks
+    // to refuse by name (a directory, a missing file).
+    if (!staged && std::filesystem::is_regular_file(out, error)) {
       copy_to_staging(out);
       staged = copied = true;
     }

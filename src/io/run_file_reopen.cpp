@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "granwave/io/file_error.hpp"
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
 #include "granwave/io/run_file.hpp"
@@ -40,6 +41,13 @@ h5::Dataset open_series(hid_t parent, const std::string& name, hsize_t rows, hsi
     throw std::runtime_error(h5::describe_location(dataset.get()) +
                              ": has a shape that does not match the signal layout");
   }
+  // Cutting back and appending need chunked storage of unlimited length, as the writer makes.
+  const h5::Dataspace space(H5Dget_space(dataset.get()));
+  std::vector<hsize_t> current(dims.size()), longest(dims.size());
+  if (!space || H5Sget_simple_extent_dims(space.get(), current.data(), longest.data()) < 0 ||
+      longest[0] != H5S_UNLIMITED)
+    throw std::runtime_error(h5::describe_location(dataset.get()) +
+                             ": cannot be continued: it is not stored with an unlimited length");
   if (dims[0] < rows) {
     throw std::runtime_error(h5::describe_location(dataset.get()) + ": has " +
                              std::to_string(dims[0]) + " samples, fewer than the " +
@@ -151,8 +159,11 @@ std::unique_ptr<RunFileWriter> RunFileWriter::reopen(const std::string& path,
   // Everything is checked before anything changes, so a refused reopen leaves the file as
   // it was.
   require_file_kind(root, path, file_kind::run, "`granwave run --resume`");
-  impl.open_signals(static_cast<hsize_t>(keep_samples));
-  const std::vector<std::string> doomed = impl.find_snapshots(static_cast<int>(keep_snapshots));
+  // What the checks find wrong is the file's fault: a FileError (exit 2), not a failure.
+  const std::vector<std::string> doomed = read_or_refuse(path, [&] {
+    impl.open_signals(static_cast<hsize_t>(keep_samples));
+    return impl.find_snapshots(static_cast<int>(keep_snapshots));
+  });
 
   // First of the changes, so that a crash while the file is being cut back (or before the
   // continued run finishes) leaves it visibly incomplete.

@@ -254,6 +254,14 @@ TEST_F(DamagedCheckpoint, MissingDatasetIsAFileErrorNotARuntimeFailure) {
   EXPECT_TRUE(Contains(o.err, "history")) << o;
 }
 
+TEST_F(DamagedCheckpoint, SignalThatCannotGrowIsAFileError) {
+  // Rewritten in contiguous storage (as another tool might): was a runtime failure when the
+  // resume cut the series back.
+  const Outcome o = resume_damaged(change_dataset<double>("signals", "v_z", [](auto&) {}));
+  expect_file_error(o, out_, "/signals/v_z");
+  EXPECT_TRUE(Contains(o.err, "unlimited length")) << o;
+}
+
 TEST_F(DamagedCheckpoint, NotANumberVelocity) {
   const Outcome o = resume_damaged(
       change_dataset<double>("checkpoint", "velocity", [](auto& v) { v[5] = kNaN; }));
