@@ -126,7 +126,7 @@ TEST_F(Ensemble, RefusesRealizationFilesOfAnotherInput) {
   run_ensemble(options("e.h5", 1), comm);
   EnsembleOptions other = options("e.h5", 1);
   other.overrides.push_back("contact.kn=2e5");
-  EXPECT_THROW(run_ensemble(other, comm), InputError);
+  EXPECT_THROW(run_ensemble(other, comm), FileError);  // the part file is the bad input
 }
 
 TEST_F(Ensemble, NeedsPolydispersity) {

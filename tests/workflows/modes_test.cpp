@@ -126,7 +126,7 @@ TEST_F(Modes, KilledMidwayAndResumedEqualsUninterrupted) {
   // Realization files from another input are not mixed in.
   ModesOptions changed = options("whole.h5", 2);
   changed.overrides.push_back("source.amplitude=0.02");
-  EXPECT_THROW(run_modes(changed, comm), InputError);
+  EXPECT_THROW(run_modes(changed, comm), FileError);  // the part file is the bad input
 }
 
 TEST_F(Modes, RegularBarIsOnePackingWithoutRelaxation) {
