@@ -27,22 +27,11 @@ std::string small_bar(const std::vector<std::pair<std::string, std::string>>& ch
 
 // `granwave ARGS...` on `ranks` processes (1: no launcher) under timeout, in `dir`.
 Outcome run_job(const TempDir& dir, int ranks, const std::vector<std::string>& args) {
-  const std::string out = dir.path(".stdout"), err = dir.path(".stderr");
-  std::string command = "cd " + shell_quote(dir.root().string()) + " && exec timeout " +
-                        std::to_string(kTimeoutSeconds) + " ";
+  std::string launcher = "timeout " + std::to_string(kTimeoutSeconds);
   if (ranks > 1)
-    command += "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
-               shell_quote(GRANWAVE_MPIEXEC) + " -n " + std::to_string(ranks) + " --oversubscribe ";
-  command += shell_quote(GRANWAVE_BINARY);
-  for (const std::string& a : args) command += " " + shell_quote(a);
-  command += " >" + shell_quote(out) + " 2>" + shell_quote(err) + " </dev/null";
-  const int raw = std::system(command.c_str());
-  Outcome o;
-  o.exited = raw != -1 && WIFEXITED(raw);
-  o.status = o.exited ? WEXITSTATUS(raw) : -1;
-  o.out = read_text(out);
-  o.err = read_text(err);
-  return o;
+    launcher += " env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                shell_quote(GRANWAVE_MPIEXEC) + " -n " + std::to_string(ranks) + " --oversubscribe";
+  return run_launched(dir, launcher, args);
 }
 
 // A run the monitor must stop: exit 1, `diagnostic` on stderr and in the log, nothing at

@@ -154,13 +154,17 @@ inline std::ostream& operator<<(std::ostream& os, const Outcome& o) {
             << o.err;
 }
 
-// Runs `granwave ARGS...` with `dir` as the working directory.
-inline Outcome run_granwave(const TempDir& dir, const std::vector<std::string>& args) {
+// Runs `LAUNCHER granwave ARGS...` with `dir` as the working directory; `launcher` is shell
+// words put before the binary ("timeout 60 mpiexec -n 3"), or empty.
+inline Outcome run_launched(const TempDir& dir, const std::string& launcher,
+                            const std::vector<std::string>& args) {
   const std::string out = dir.path(".stdout"), err = dir.path(".stderr");
   // Built by appending: `"literal" + std::string` trips GCC 12's -Wrestrict false positive.
   std::string command = "cd ";
   command += shell_quote(dir.root().string());
   command += " && exec ";
+  command += launcher;
+  if (!launcher.empty()) command += ' ';
   command += shell_quote(GRANWAVE_BINARY);
   for (const std::string& a : args) {
     command += ' ';
@@ -181,6 +185,11 @@ inline Outcome run_granwave(const TempDir& dir, const std::vector<std::string>& 
   fs::remove(out, ignored);
   fs::remove(err, ignored);
   return o;
+}
+
+// Runs `granwave ARGS...` with `dir` as the working directory.
+inline Outcome run_granwave(const TempDir& dir, const std::vector<std::string>& args) {
+  return run_launched(dir, "", args);
 }
 
 inline ::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
