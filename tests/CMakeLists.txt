@@ -20,6 +20,18 @@ function(granwave_test_dir dir)
                        DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
 endfunction()
 
+# A shell-script test that drives the binary on one shipped input:
+# `tests/SCRIPT BINARY inputs/INPUT WORKDIR`, run as root under Open MPI.
+function(granwave_script_test name script input)
+  cmake_parse_arguments(T "" "TIMEOUT;PROCESSORS" "LABELS" ${ARGN})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:granwave>
+                   ${PROJECT_SOURCE_DIR}/inputs/${input} ${CMAKE_CURRENT_BINARY_DIR}/${name}_work)
+  set_tests_properties(${name} PROPERTIES
+    LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} PROCESSORS ${T_PROCESSORS}
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endfunction()
+
 granwave_test_dir(core LIBS granwave_core)
 granwave_test_dir(contact LIBS granwave_contact)
 granwave_test_dir(domain LIBS granwave_domain)
@@ -88,23 +100,13 @@ endforeach()
 
 # Killed on 2 ranks past 40 %, resumed on 3: a readable incomplete file, then the same bits.
 # (46 s on 2 cores, 101-180 s with other jobs on them: 15000 steps of 200 layers, three times.)
-add_test(NAME crash_resume_bitwise_2_then_3_ranks
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/crash_resume_ranks.sh $<TARGET_FILE:granwave>
-                 ${PROJECT_SOURCE_DIR}/inputs/fcc_s_wave_kt02.toml
-                 ${CMAKE_CURRENT_BINARY_DIR}/crash_resume_ranks)
-set_tests_properties(crash_resume_bitwise_2_then_3_ranks PROPERTIES
-  LABELS mpi TIMEOUT 300 PROCESSORS 3
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+granwave_script_test(crash_resume_bitwise_2_then_3_ranks parallel/crash_resume_ranks.sh fcc_s_wave_kt02.toml
+  LABELS mpi TIMEOUT 300 PROCESSORS 3)
 
 # Output safety under mpirun (issue 15): a second job on the same --out refused on every
 # rank, --out naming the input refused, a killed rerun leaving the old file.
-add_test(NAME output_safety_2_and_3_ranks
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety_ranks.sh $<TARGET_FILE:granwave>
-                 ${PROJECT_SOURCE_DIR}/inputs/fcc_p_wave.toml
-                 ${CMAKE_CURRENT_BINARY_DIR}/output_safety_ranks)
-set_tests_properties(output_safety_2_and_3_ranks PROPERTIES
-  LABELS "cli;mpi" TIMEOUT 240 PROCESSORS 3
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+granwave_script_test(output_safety_2_and_3_ranks cli/output_safety_ranks.sh fcc_p_wave.toml
+  LABELS cli mpi TIMEOUT 240 PROCESSORS 3)
 
 # Write failures injected through the file-size limit (as a full disk fails writes): every
 # writing subcommand exits 1 with the reason and leaves no file that claims completeness.
@@ -130,31 +132,16 @@ foreach(ranks 1 2 3 4)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 endforeach()
 # An ensemble's averages do not depend on how its ranks are grouped.
-add_test(NAME ensemble_same_for_any_group_size
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/ensemble_ranks.sh $<TARGET_FILE:granwave>
-                 ${PROJECT_SOURCE_DIR}/inputs/poly_p_wave_da2.toml
-                 ${CMAKE_CURRENT_BINARY_DIR}/ensemble_ranks)
-set_tests_properties(ensemble_same_for_any_group_size PROPERTIES
-  LABELS mpi TIMEOUT 60 PROCESSORS 2
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+granwave_script_test(ensemble_same_for_any_group_size parallel/ensemble_ranks.sh poly_p_wave_da2.toml
+  LABELS mpi TIMEOUT 60 PROCESSORS 2)
 
 # The standing-wave job likewise (granwave modes).
-add_test(NAME modes_same_for_any_group_size
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/modes_ranks.sh $<TARGET_FILE:granwave>
-                 ${PROJECT_SOURCE_DIR}/inputs/standing_waves_poly.toml
-                 ${CMAKE_CURRENT_BINARY_DIR}/modes_ranks)
-set_tests_properties(modes_same_for_any_group_size PROPERTIES
-  LABELS mpi TIMEOUT 60 PROCESSORS 2
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+granwave_script_test(modes_same_for_any_group_size parallel/modes_ranks.sh standing_waves_poly.toml
+  LABELS mpi TIMEOUT 60 PROCESSORS 2)
 
 # Packing files: relaxed and loaded the same on any number of ranks.
-add_test(NAME packing_file_bitwise_2_ranks
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/packing_file_ranks.sh $<TARGET_FILE:granwave>
-                 ${PROJECT_SOURCE_DIR}/inputs/poly_p_wave_da2_kt02.toml
-                 ${CMAKE_CURRENT_BINARY_DIR}/packing_file_ranks)
-set_tests_properties(packing_file_bitwise_2_ranks PROPERTIES
-  LABELS mpi TIMEOUT 60 PROCESSORS 2
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+granwave_script_test(packing_file_bitwise_2_ranks parallel/packing_file_ranks.sh poly_p_wave_da2_kt02.toml
+  LABELS mpi TIMEOUT 60 PROCESSORS 2)
 
 # Rank-count matrix, random-sleep variants and failures on one rank (issue 14).
 include(${CMAKE_CURRENT_SOURCE_DIR}/parallel/rank_matrix.cmake)
