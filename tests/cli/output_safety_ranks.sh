@@ -3,6 +3,9 @@
 # outcome broadcast, so every rank of a refused job stops alike (no hang).
 #  1. A run on 2 ranks writes w.h5; a second run on 3 ranks to the same --out is refused
 #     (exit 2) while the first goes on, and the first's file ends complete and readable.
+#     The refusal names the first run's pid, which proves the two overlapped; the first run
+#     is long (about 10 s here) so that it still holds the claim when the second starts on a
+#     fast or a loaded machine alike.
 #  2. --out naming the input (through a symbolic link) on 3 ranks: exit 2, input unchanged.
 #  3. A rerun on 2 ranks killed while it writes leaves the complete w.h5 byte for byte.
 # Usage: output_safety_ranks.sh GRANWAVE INPUT WORKDIR
@@ -13,7 +16,7 @@ mkdir -p "$work"
 cd "$work"
 cp "$input" in.toml
 common=(--set packing.layers=60 --set output.progress=false)
-mpirun --oversubscribe -n 2 "$granwave" run in.toml "${common[@]}" --set run.duration=4e-3 \
+mpirun --oversubscribe -n 2 "$granwave" run in.toml "${common[@]}" --set run.duration=1.6e-2 \
   --out w.h5 > first.out 2>&1 &
 first=$!
 for _ in $(seq 600); do [ -s w.h5.partial ] && break; sleep 0.1; done
@@ -23,7 +26,6 @@ mpirun --oversubscribe -n 3 "$granwave" run in.toml "${common[@]}" --set run.dur
 if [ "$status" -ne 2 ] || ! grep -q "output refused: w.h5 is being written by pid" second.out; then
   echo "case 1: the second run was not refused (exit $status):"; cat second.out; exit 1
 fi
-kill -0 "$first" 2> /dev/null || { echo "case 1: the first run ended too soon"; exit 1; }
 wait "$first" || { echo "case 1: the first run failed:"; cat first.out; exit 1; }
 /usr/bin/python3 - w.h5 << 'PY'
 import sys

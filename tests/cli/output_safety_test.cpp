@@ -93,25 +93,26 @@ void run_against_held_claim(const TempDir& dir, const std::vector<std::string>& 
   EXPECT_FALSE(fs::exists(out + ".partial")) << args[0];
 }
 
-// Case 1 as the issue met it: the second run is refused, the first's file is whole.
+// Case 1 as the issue met it: the second run is refused, the first's file is whole. The
+// refusal naming the first run's pid proves that the two overlapped; whether the first has
+// ended by the time the second returns depends on the machine's speed, so it is not asked.
 void second_run_is_refused() {
   const TempDir dir;
   const std::string input = short_bar(dir);
   const Background first(dir, "first",
-                         {"run", input, "--out", "w.h5", "--set", "run.duration=6e-3"});
+                         {"run", input, "--out", "w.h5", "--set", "run.duration=1e-2"});
   ASSERT_TRUE(appears(dir.path("w.h5.partial"), 1));
   const Outcome second =
       run_granwave(dir, {"run", input, "--out", "w.h5", "--set", "run.duration=2e-4"});
-  EXPECT_FALSE(first.ended()) << "the first run ended too soon for the test to mean anything";
   EXPECT_EQ(second.status, 2) << second;
   EXPECT_TRUE(Contains(second.err, "w.h5 is being written by pid " + std::to_string(first.pid())));
   ASSERT_EQ(first.wait(), 0) << read_text(dir.path("first.out"));
   const RunFileContents run = read_run_file(dir.path("w.h5"));
   EXPECT_TRUE(run.complete);
-  EXPECT_EQ(std::stod(stored_value(run.input_toml, "run", "duration")), 6e-3);
+  EXPECT_EQ(std::stod(stored_value(run.input_toml, "run", "duration")), 1e-2);
   EXPECT_FALSE(fs::exists(dir.path("w.h5.partial")));
   EXPECT_FALSE(fs::exists(dir.path("w.h5.lock")));
-  EXPECT_TRUE(Contains(read_text(dir.path("w.log")), "run.duration=6e-3"))
+  EXPECT_TRUE(Contains(read_text(dir.path("w.log")), "run.duration=1e-2"))
       << "the second run wrote over the first one's log";
 }
 
