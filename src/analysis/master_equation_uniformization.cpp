@@ -128,12 +128,10 @@ class Uniformization {
     const std::size_t b = bands_;
     std::vector<double> term(b * b, 0.0), next(b * b), e(b * b, 0.0);
     for (std::size_t i = 0; i < b; ++i) term[i * b + i] = 1.0;
-    double weight_sum = 0;
     for (std::size_t k = 0;; ++k) {
       const double kd = static_cast<double>(k);
       const double weight = std::exp(-x0 + kd * log_x0 - std::lgamma(kd + 1));
       for (std::size_t i = 0; i < b * b; ++i) e[i] += weight * term[i];
-      weight_sum += weight;
       if (past_the_tail(kd, x0, weight)) break;
       matrix_product(p_, term, next);
       term.swap(next);

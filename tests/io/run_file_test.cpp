@@ -102,7 +102,7 @@ TEST_F(RunFileTest, RoundTripsEverything) {
     writer.write_packing(packing);
     writer.write_contacts(contacts);
     append_samples(writer, layout, 0, 70);  // more than one 64-row chunk
-    writer.write_perf({1234, 16, 2.5, 7896.5});
+    writer.write_perf({1234, 16, 2.5, 7896.5, {}});
     writer.finish();
   }
   const RunFileContents contents = read_run_file(path);
