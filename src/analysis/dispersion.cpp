@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -33,7 +34,7 @@ std::vector<double> ridge(const DispersionImage& image, double phi) {
   if (top == 0.0) return out;
   for (std::size_t c = 0; c < nk; ++c) {
     double weight = 0.0, moment = 0.0;
-    for (std::size_t r = image.frequency.size() / 2; r < image.frequency.size(); ++r) {
+    for (std::size_t r = image.frequency.size() / 2 + 1; r < image.frequency.size(); ++r) {
       const double w = std::pow(image.at(r, c) / top, phi);
       weight += w;
       moment += w * kTwoPi * image.frequency[r];
@@ -44,19 +45,52 @@ std::vector<double> ridge(const DispersionImage& image, double phi) {
 }
 
 double fit_sine_branch(const DispersionImage& image, std::span<const double> ridge_omega,
-                       double layer_spacing, bool negative_branch) {
+                       double layer_spacing, bool negative_branch, double max_kl0) {
   double numerator = 0.0, denominator = 0.0;
   for (std::size_t c = 0; c < image.wavenumber.size(); ++c) {
     const double k = image.wavenumber[c];
-    if ((negative_branch ? -k : k) <= 0.0 || std::isnan(ridge_omega[c])) continue;
+    const double kl0 = kTwoPi * std::abs(k) * layer_spacing;
+    if ((negative_branch ? -k : k) <= 0.0 || kl0 > max_kl0 * (1.0 + 1e-12) ||
+        std::isnan(ridge_omega[c]))
+      continue;
     double power = 0.0;
-    for (std::size_t r = image.frequency.size() / 2; r < image.frequency.size(); ++r)
+    for (std::size_t r = image.frequency.size() / 2 + 1; r < image.frequency.size(); ++r)
       power += image.at(r, c) * image.at(r, c);
-    const double s = std::sin(kTwoPi * std::abs(k) * layer_spacing / 2.0);
+    const double s = std::sin(kl0 / 2.0);
     numerator += power * s * ridge_omega[c];
     denominator += power * s * s;
   }
   return denominator > 0.0 ? numerator / denominator : kNaN;
+}
+
+SineBranchFit checked_sine_branch(const DispersionImage& image, std::span<const double> ridge_omega,
+                                  double layer_spacing, bool negative_branch, double tolerance) {
+  SineBranchFit fit;
+  const char* side = negative_branch ? "k < 0" : "k > 0";
+  fit.whole = fit_sine_branch(image, ridge_omega, layer_spacing, negative_branch);
+  fit.long_wave =
+      fit_sine_branch(image, ridge_omega, layer_spacing, negative_branch, std::numbers::pi / 2);
+  fit.omega0 = kNaN;
+  char why[512];
+  if (std::isnan(fit.whole) || std::isnan(fit.long_wave) || !(fit.long_wave > 0.0)) {
+    std::snprintf(why, sizeof why, "no %s column of the image holds a wave to fit", side);
+    fit.refusal = why;
+    return fit;
+  }
+  const double apart = std::abs(fit.whole / fit.long_wave - 1.0);
+  if (apart > tolerance) {
+    std::snprintf(why, sizeof why,
+                  "the %s ridge is not the sine omega0 sin(|k| l0/2): fitted over the whole "
+                  "zone it gives omega0 = %.6g rad/s, over the long waves (|k| l0 <= pi/2) "
+                  "%.6g rad/s, %.1f %% apart (more than %.3g %%); the branch is not a sine "
+                  "(tangential springs bend the S branch, thesis Fig. 4.7) or the image "
+                  "holds more than one branch",
+                  side, fit.whole, fit.long_wave, 100.0 * apart, 100.0 * tolerance);
+    fit.refusal = why;
+    return fit;
+  }
+  fit.omega0 = fit.whole;
+  return fit;
 }
 
 MeanWavenumber mean_wavenumber(const DispersionImage& image, double cutoff_factor) {

@@ -67,6 +67,7 @@ void write_dispersion(hid_t parent, const AnalysisReport& r) {
   for (const auto& [lo, hi] : d.gaps) gaps.insert(gaps.end(), {lo, hi});
   put(g.get(), "band_gaps", gaps, "Hz", {d.gaps.size(), 2});
   put_attribute(g.get(), "omega0", d.omega0);
+  h5::write_string_attribute(g.get(), "omega0_refusal", d.omega0_refusal);
   put_attribute(g.get(), "omega0_negative", d.omega0_negative);
   put_attribute(g.get(), "omega0_theory", d.omega0_theory);
   put_attribute(g.get(), "speed_k0", d.speed_k0);
@@ -174,6 +175,7 @@ std::string analysis_json(const AnalysisReport& r, const std::string& analysis_f
         {"fit_layers", {r.fit_layers[0], r.fit_layers[1]}}}},
       {"dispersion",
        {{"omega0", r.dispersion.omega0},
+        {"omega0_refusal", r.dispersion.omega0_refusal},
         {"speed_k0", r.dispersion.speed_k0},
         {"omega0_negative", r.dispersion.omega0_negative},
         {"omega0_theory", r.dispersion.omega0_theory},
@@ -198,27 +200,46 @@ std::string analysis_json(const AnalysisReport& r, const std::string& analysis_f
   return json_text(json) + "\n";
 }
 
+namespace {
+
+// The dispersion line: a refused fit says so instead of printing NaN for omega0.
+std::string dispersion_line(const DispersionReport& d) {
+  char b[320];
+  if (d.omega0_refusal.empty())
+    std::snprintf(b, sizeof b,
+                  "  dispersion: omega0 %.6g rad/s, v(k->0) %.2f m/s (theory 2V/l0 %.6g rad/s), "
+                  "%zu band gaps\n",
+                  d.omega0, d.speed_k0, d.omega0_theory, d.gaps.size());
+  else
+    std::snprintf(b, sizeof b,
+                  "  dispersion: omega0 and v(k->0) not reported, the ridge is not a sine (see "
+                  "the warning; theory 2V/l0 %.6g rad/s), %zu band gaps\n",
+                  d.omega0_theory, d.gaps.size());
+  return b;
+}
+
+}  // namespace
+
 std::string analysis_summary(const AnalysisReport& r) {
-  char b[2048];
+  char head[1024], tail[1024];
   const StiffnessReport& s = r.stiffness;
+  std::snprintf(head, sizeof head,
+                "granwave analyze: %s, field %s, window %zu samples (to %.4g s)%s\n"
+                "  time of flight, layers %d..%d: v_m %.2f, v_5 %.2f, v_10 %.2f, v_0 %.2f m/s\n",
+                r.file.c_str(), r.field.c_str(), r.window_samples,
+                static_cast<double>(r.window_samples - 1) * r.sample_interval,
+                r.run_complete ? "" : " [run file incomplete]", r.fit_layers[0], r.fit_layers[1],
+                r.tof.speed.peak, r.tof.speed.at_5, r.tof.speed.at_10, r.tof.speed.zero);
   std::snprintf(
-      b, sizeof b,
-      "granwave analyze: %s, field %s, window %zu samples (to %.4g s)%s\n"
-      "  time of flight, layers %d..%d: v_m %.2f, v_5 %.2f, v_10 %.2f, v_0 %.2f m/s\n"
-      "  dispersion: omega0 %.6g rad/s, v(k->0) %.2f m/s (theory 2V/l0 %.6g rad/s), %zu band gaps\n"
+      tail, sizeof tail,
       "  spectral ratio, layers %d/%d: band %.4g..%.4g Hz, v_p(low) %.2f m/s, mean 1/Q %.3g\n"
       "  stiffness tensor: V_pz %.2f, V_sz %.2f, V_px %.2f, V_sx %.2f m/s, rho_bulk %.2f kg/m^3\n"
       "  damping ratio (layer %d / layer %d): %.4g\n",
-      r.file.c_str(), r.field.c_str(), r.window_samples,
-      static_cast<double>(r.window_samples - 1) * r.sample_interval,
-      r.run_complete ? "" : " [run file incomplete]", r.fit_layers[0], r.fit_layers[1],
-      r.tof.speed.peak, r.tof.speed.at_5, r.tof.speed.at_10, r.tof.speed.zero, r.dispersion.omega0,
-      r.dispersion.speed_k0, r.dispersion.omega0_theory, r.dispersion.gaps.size(), r.srt_layers[0],
-      r.srt_layers[1], r.srt.frequency.empty() ? NAN : r.srt.frequency.front(),
+      r.srt_layers[0], r.srt_layers[1], r.srt.frequency.empty() ? NAN : r.srt.frequency.front(),
       r.srt.frequency.empty() ? NAN : r.srt.frequency.back(), r.srt_vp_low, r.srt_inv_q_mean,
       s.speed.vp_z, s.speed.vs_z, s.speed.vp_x, s.speed.vs_x, s.bulk_density, r.source_layer,
       r.damping_receiver, r.damping_ratio);
-  return b;
+  return std::string(head) + dispersion_line(r.dispersion) + tail;
 }
 
 }  // namespace granwave

@@ -68,8 +68,13 @@ void measure_dispersion(const Signals& s, const std::array<int, 2>& layers, Anal
       block[t * columns + c] = s.at(t, c + static_cast<std::size_t>(d.first_layer));
   d.image = dispersion_image(block, window, columns, r.sample_interval, r.layer_spacing);
   d.ridge_omega = ridge(d.image, r.settings.phi);
-  d.omega0 = fit_sine_branch(d.image, d.ridge_omega, r.layer_spacing);
-  d.omega0_negative = fit_sine_branch(d.image, d.ridge_omega, r.layer_spacing, true);
+  const SineBranchFit fit = checked_sine_branch(d.image, d.ridge_omega, r.layer_spacing);
+  d.omega0 = fit.omega0;
+  d.omega0_refusal = fit.refusal;
+  if (!fit.refusal.empty())
+    r.warnings.push_back("dispersion: omega0, v(k->0) and the wavelengths are not reported: " +
+                         fit.refusal);
+  d.omega0_negative = checked_sine_branch(d.image, d.ridge_omega, r.layer_spacing, true).omega0;
   d.speed_k0 = d.omega0 * r.layer_spacing / 2.0;
   d.mean = mean_wavenumber(d.image, r.settings.cutoff_factor);
   d.gaps = band_gaps(d.mean);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace granwave {
@@ -19,14 +21,15 @@ struct Field {
 };
 
 // Sum over the positive wave-number bins of waves cos(k z - omega(k) t) moving towards +z,
-// omega = omega0 sin(k l0 / 2), with amplitudes falling off towards the zone edge. Modes
-// whose frequency lies in [gap_lo, gap_hi] (Hz) are left out.
-Field lattice_waves(double omega0, double gap_lo = -1.0, double gap_hi = -1.0) {
+// with amplitudes falling off towards the zone edge. Modes whose frequency lies in
+// [gap_lo, gap_hi] (Hz) are left out.
+Field branch_waves(const std::function<double(double)>& omega_of_k, double gap_lo = -1.0,
+                   double gap_hi = -1.0) {
   Field f;
   f.samples.assign(f.rows * f.columns, 0.0);
   for (std::size_t m = 1; m < f.columns / 2; ++m) {
     const double k = 2 * kPi * static_cast<double>(m) / (static_cast<double>(f.columns) * f.dz);
-    const double omega = omega0 * std::sin(k * f.dz / 2);
+    const double omega = omega_of_k(k);
     if (omega / (2 * kPi) >= gap_lo && omega / (2 * kPi) <= gap_hi) continue;
     const double amplitude = std::exp(-static_cast<double>(m) / 60.0);
     for (std::size_t t = 0; t < f.rows; ++t)
@@ -35,6 +38,12 @@ Field lattice_waves(double omega0, double gap_lo = -1.0, double gap_hi = -1.0) {
                                                              omega * static_cast<double>(t) * f.dt);
   }
   return f;
+}
+
+// The lattice branch omega = omega0 sin(k l0 / 2).
+Field lattice_waves(double omega0, double gap_lo = -1.0, double gap_hi = -1.0) {
+  const double dz = Field{}.dz;
+  return branch_waves([=](double k) { return omega0 * std::sin(k * dz / 2); }, gap_lo, gap_hi);
 }
 
 TEST(Dispersion, ImageAxesAreCentredWithUnitsOfTheSampling) {
@@ -65,6 +74,58 @@ TEST(Dispersion, RidgeAndSineFitRecoverOmega0) {
   // Nothing travels towards -z: the k < 0 columns hold no power, so their fit is a guess
   // that must not be mistaken for the branch... but the ridge there is still defined.
   EXPECT_FALSE(std::isnan(fit_sine_branch(image, omega, f.dz, true)));
+}
+
+// A held layer shift leaves a static stress behind the front; its f = 0 row is far louder
+// than the wave in every column (the thesis's sigma_zz pulse pulled omega0 to 53317 rad/s
+// this way). The ridge and the fit must see the branch through it.
+TEST(Dispersion, StaticPartOfTheFieldDoesNotPullTheSineFit) {
+  const double omega0 = 3.09176e5;
+  Field f = lattice_waves(omega0);
+  for (std::size_t t = 0; t < f.rows; ++t)
+    for (std::size_t z = 0; z < f.columns; ++z)
+      f.samples[t * f.columns + z] += 50.0 * (1.0 - static_cast<double>(z) / f.columns);
+  const DispersionImage image = dispersion_image(f.samples, f.rows, f.columns, f.dt, f.dz);
+  // The static part is louder than the branch: it would win the ridge if it counted.
+  const std::size_t c = f.columns / 2 + 20, row0 = f.rows / 2;
+  double loudest_wave = 0.0;
+  for (std::size_t r = row0 + 1; r < f.rows; ++r)
+    loudest_wave = std::max(loudest_wave, image.at(r, c));
+  ASSERT_GT(image.at(row0, c), 10.0 * loudest_wave);
+  const SineBranchFit fit = checked_sine_branch(image, ridge(image, 4.0), f.dz);
+  EXPECT_TRUE(fit.refusal.empty()) << fit.refusal;
+  EXPECT_NEAR(fit.omega0, omega0, 2e-3 * omega0);
+  EXPECT_NEAR(fit.long_wave, omega0, 2e-3 * omega0);
+}
+
+// A branch that is not a sine (here omega = v k, stiffer than any sine at short waves, as
+// the S branch with k_t/k_n = 2) has no omega0: the whole-zone fit (~1.17 x 2v/l0) and
+// the long-wave fit disagree, and the fit is refused with the two numbers.
+TEST(Dispersion, BranchThatIsNotASineIsRefusedWithTheReason) {
+  const double v = 267.48, dz = Field{}.dz;
+  const Field f = branch_waves([=](double k) { return v * k; });
+  const DispersionImage image = dispersion_image(f.samples, f.rows, f.columns, f.dt, f.dz);
+  const SineBranchFit fit = checked_sine_branch(image, ridge(image, 4.0), f.dz);
+  EXPECT_TRUE(std::isnan(fit.omega0));
+  EXPECT_GT(fit.whole / fit.long_wave - 1.0, 0.05);
+  EXPECT_NEAR(fit.long_wave, 2 * v / dz, 0.06 * 2 * v / dz);  // near the slope, above it
+  EXPECT_NE(fit.refusal.find("not the sine"), std::string::npos) << fit.refusal;
+  // A sine with the same slope passes the same check.
+  const Field sine = lattice_waves(2 * v / dz);
+  const DispersionImage sine_image =
+      dispersion_image(sine.samples, sine.rows, sine.columns, sine.dt, sine.dz);
+  const SineBranchFit sine_fit = checked_sine_branch(sine_image, ridge(sine_image, 4.0), sine.dz);
+  EXPECT_TRUE(sine_fit.refusal.empty()) << sine_fit.refusal;
+  EXPECT_NEAR(sine_fit.omega0, 2 * v / dz, 2e-3 * 2 * v / dz);
+}
+
+TEST(Dispersion, ImageWithoutSignalIsRefused) {
+  const Field f;
+  const std::vector<double> zero(f.rows * f.columns, 0.0);
+  const DispersionImage image = dispersion_image(zero, f.rows, f.columns, f.dt, f.dz);
+  const SineBranchFit fit = checked_sine_branch(image, ridge(image, 4.0), f.dz);
+  EXPECT_TRUE(std::isnan(fit.omega0));
+  EXPECT_NE(fit.refusal.find("no k > 0 column"), std::string::npos) << fit.refusal;
 }
 
 // The thesis's 6 x mean suits a DEM image full of small coefficients; this synthetic one

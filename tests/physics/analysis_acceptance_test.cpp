@@ -2,46 +2,18 @@
 // omega0 and v(k->0), stiffness tensor, spectral ratio (thesis Figs. 2.2 and 2.4) and the
 // damping study of Fig. 4.3.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
-#include "granwave/reports/analysis_report.hpp"
-#include "granwave/simulation/simulation.hpp"
-#include "wave_run.hpp"
+#include "analysis_run.hpp"
 
 namespace granwave {
 namespace {
 
-// Runs an input of inputs/ to a temporary run file and reads it back.
-RunFileContents run_to_file(const std::string& input, const std::vector<std::string>& sets) {
-  static int counter = 0;
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("granwave-analysis-" + std::to_string(::getpid()) +
-                                                 "-" + std::to_string(counter++) + ".h5"))
-          .string();
-  std::vector<std::string> all = sets;
-  all.push_back("output.progress=false");
-  const Input in = load_input(test::input_path(input), all);
-  SerialCommunicator comm;
-  Simulation sim(in, comm);
-  sim.run(path, {});
-  RunFileContents run = read_run_file(path);
-  std::filesystem::remove(path);
-  return run;
-}
-
-// The same, analysed as `granwave analyze` does.
-AnalysisReport run_and_analyze(const std::string& input, const std::vector<std::string>& sets,
-                               const std::vector<std::string>& analysis_sets = {}) {
-  const RunFileContents run = run_to_file(input, sets);
-  const std::string path = "run.h5";
-  const AnalysisInput settings = load_analysis_settings(run.input_toml, path, analysis_sets);
-  return analyze_run(run, path, run_facts(run.input_toml, path), settings);
-}
+using test::run_and_analyze;
+using test::run_to_file;
 
 // One test for everything of the reference P run: ctest runs every test in a process of
 // its own, so each test pays for its run.

@@ -37,10 +37,11 @@ struct TimeOfFlightReport {
 struct DispersionReport {
   int first_layer = 0, last_layer = 0;
   DispersionImage image;
-  std::vector<double> ridge_omega;  // rad/s per wave-number bin
-  double omega0 = 0.0, speed_k0 = 0.0;
-  double omega0_negative = 0.0;  // the same fit on the k < 0 bins
-  double omega0_theory = 0.0;    // 2 V / l0 with V from the stiffness tensor
+  std::vector<double> ridge_omega;      // rad/s per wave-number bin
+  double omega0 = 0.0, speed_k0 = 0.0;  // NaN when the sine fit is refused
+  std::string omega0_refusal;           // why; empty when omega0 is reported
+  double omega0_negative = 0.0;         // the same fit on the k < 0 bins (NaN if refused)
+  double omega0_theory = 0.0;           // 2 V / l0 with V from the stiffness tensor
   MeanWavenumber mean;
   std::vector<std::pair<double, double>> gaps;
 };
