@@ -72,9 +72,11 @@ RateFit fit_decay_rate(std::span<const double> t, std::span<const double> scaled
   return fit_through_origin(squares(t), lost);
 }
 
-TransferRates fit_transfer_rates(const ModeSpectra& spectra, int inserted, FitWindow window) {
+namespace {
+
+// The checks both ways of taking the rates share: sizes, the inserted mode, the time axis.
+void check_spectra(const ModeSpectra& spectra, int inserted, const std::string& where) {
   const std::size_t bands = spectra.bands, samples = spectra.time.size();
-  const std::string where = "fit_transfer_rates: ";
   require(bands >= 3, where + "needs at least 3 bands to fit c^i, got " + std::to_string(bands));
   require(spectra.scaled.size() == samples * bands,
           where + "scaled has " + std::to_string(spectra.scaled.size()) + " values, expected " +
@@ -85,15 +87,49 @@ TransferRates fit_transfer_rates(const ModeSpectra& spectra, int inserted, FitWi
   require(inserted >= 1 && static_cast<std::size_t>(inserted) <= bands,
           where + "inserted mode " + std::to_string(inserted) + " is not in 1.." +
               std::to_string(bands));
+  require_finite(spectra.time, "time", where.c_str());
+  for (std::size_t s = 1; s < samples; ++s)
+    require(spectra.time[s] > spectra.time[s - 1],
+            where + "time is not increasing at sample " + std::to_string(s));
+}
+
+}  // namespace
+
+TransferRates read_transfer_rates(const ModeSpectra& spectra, int inserted, std::size_t sample) {
+  const std::string where = "read_transfer_rates: ";
+  check_spectra(spectra, inserted, where);
+  require(sample >= 1 && sample < spectra.time.size(), where + "sample " + std::to_string(sample) +
+                                                           " is not in 1.." +
+                                                           std::to_string(spectra.time.size() - 1));
+  const std::size_t bands = spectra.bands, own = static_cast<std::size_t>(inserted - 1);
+  const double t2 = spectra.time[sample] * spectra.time[sample];
+  require(t2 > 0.0, where + "sample " + std::to_string(sample) + " is at t = 0");
+  const double* scaled = spectra.scaled.data() + sample * bands;
+  TransferRates out;
+  out.inserted = inserted;
+  out.decay = RateFit{(1.0 - scaled[own]) / t2, 0.0, 1};
+  out.into.assign(bands, RateFit{});
+  std::vector<double> kappa, rate;
+  for (std::size_t band = 0; band < bands; ++band) {
+    if (band == own) continue;
+    out.into[band] = RateFit{scaled[band] / t2, 0.0, 1};
+    out.sum_into += out.into[band].rate;
+    kappa.push_back(static_cast<double>(band + 1));
+    rate.push_back(out.into[band].rate);
+  }
+  out.c_i = fit_through_origin(kappa, rate);
+  return out;
+}
+
+TransferRates fit_transfer_rates(const ModeSpectra& spectra, int inserted, FitWindow window) {
+  const std::size_t bands = spectra.bands, samples = spectra.time.size();
+  const std::string where = "fit_transfer_rates: ";
+  check_spectra(spectra, inserted, where);
   require(window.first <= window.last, where + "window first = " + std::to_string(window.first) +
                                            " is after last = " + std::to_string(window.last));
   require(window.last < samples, where + "window last = " + std::to_string(window.last) +
                                      " is past the last sample (index " +
                                      std::to_string(samples - 1) + ")");
-  require_finite(spectra.time, "time", "fit_transfer_rates");
-  for (std::size_t s = 1; s < samples; ++s)
-    require(spectra.time[s] > spectra.time[s - 1],
-            where + "time is not increasing at sample " + std::to_string(s));
 
   const std::size_t n = window.last - window.first + 1;
   const std::span<const double> t(spectra.time.data() + window.first, n);

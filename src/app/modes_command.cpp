@@ -22,6 +22,20 @@ std::pair<double, double> c_hat_spread(const std::vector<double>& per) {
   return {mean, spread};
 }
 
+// The thesis's reading as the headline, the other readings and windows beside it.
+void print_c_hat_estimates(const std::vector<CHatEstimate>& estimates, double dt) {
+  if (estimates.empty()) return;
+  const CHatEstimate& h = estimates.front();
+  std::printf(
+      "granwave: c_hat at the thesis's reading (b^i_j = A~/t^2 at t = %zu steps, %.3g s;"
+      " its Fig. 5.14) = %.4e s^-2; per packing %.4e +- %.2e (std)\n",
+      h.first, static_cast<double>(h.first) * dt, h.c_hat, h.per_packing_mean, h.per_packing_std);
+  std::printf("  c_hat against the window:            averaged [s^-2]   per packing [s^-2]\n");
+  for (const CHatEstimate& e : estimates)
+    std::printf("  %-32s   %.4e        %.4e +- %.2e\n", c_hat_estimate_label(e).c_str(), e.c_hat,
+                e.per_packing_mean, e.per_packing_std);
+}
+
 void print_summary(const ModeEnsembleRecord& m) {
   std::printf("granwave: %s, %s; early-time fits over samples %d..%d (t = %.3g .. %.3g s)\n",
               count_text(static_cast<long long>(m.sets.size()), "set").c_str(),
@@ -64,6 +78,15 @@ void print_modes_json(const ModesOptions& options, const ModesOutcome& outcome) 
     json["c_hat_stderr"] = m.linear_growth.c_hat_stderr;
     json["c_hat_per_realization"] = m.linear_growth.c_hat_per_realization;
   }
+  JsonObject estimates = JsonObject::array();
+  for (const CHatEstimate& e : outcome.c_hat_estimates)
+    estimates.push_back(JsonObject{{"method", c_hat_estimate_label(e)},
+                                   {"c_hat", e.c_hat},
+                                   {"per_packing_mean", e.per_packing_mean},
+                                   {"per_packing_std", e.per_packing_std}});
+  // The first is the thesis's reading, the headline.
+  if (!estimates.empty()) json["c_hat_thesis_reading"] = estimates.front()["c_hat"];
+  json["c_hat_windows"] = estimates;
   print_json(json);
 }
 
@@ -86,6 +109,7 @@ int modes(const RealizationArguments& a, const Invocation& in) {
   if (communicator.rank() == 0) log->write(wrote);
   if (a.common.summary_on(communicator.rank())) {
     print_summary(outcome.record);
+    print_c_hat_estimates(outcome.c_hat_estimates, outcome.record.dt);
     std::printf("granwave: %s\n", wrote.c_str());
   }
   return kExitOk;

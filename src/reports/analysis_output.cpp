@@ -126,6 +126,7 @@ void write_products(hid_t g, const AnalysisReport& r) {
   h5::write_int64_attribute(g, "window_samples", static_cast<std::int64_t>(r.window_samples));
   put_attribute(g, "window_end", static_cast<double>(r.window_samples - 1) * r.sample_interval);
   h5::write_int_attribute(g, "source_layer", r.source_layer);
+  h5::write_int_attribute(g, "damping_source", r.damping_source);
   h5::write_int_attribute(g, "damping_receiver", r.damping_receiver);
   put_attribute(g, "damping_ratio", r.damping_ratio);
   h5::write_int_attribute(g, "run_complete", r.run_complete ? 1 : 0);
@@ -195,7 +196,7 @@ std::string analysis_json(const AnalysisReport& r, const std::string& analysis_f
         {"bulk_density", s.bulk_density},
         {"C", c}}},
       {"damping_ratio", r.damping_ratio},
-      {"damping_layers", {r.source_layer, r.damping_receiver}},
+      {"damping_layers", {r.damping_source, r.damping_receiver}},
       {"warnings", r.warnings}};
   return json_text(json) + "\n";
 }
@@ -237,7 +238,7 @@ std::string analysis_summary(const AnalysisReport& r) {
       "  damping ratio (layer %d / layer %d): %.4g\n",
       r.srt_layers[0], r.srt_layers[1], r.srt.frequency.empty() ? NAN : r.srt.frequency.front(),
       r.srt.frequency.empty() ? NAN : r.srt.frequency.back(), r.srt_vp_low, r.srt_inv_q_mean,
-      s.speed.vp_z, s.speed.vs_z, s.speed.vp_x, s.speed.vs_x, s.bulk_density, r.source_layer,
+      s.speed.vp_z, s.speed.vs_z, s.speed.vp_x, s.speed.vs_x, s.bulk_density, r.damping_source,
       r.damping_receiver, r.damping_ratio);
   return std::string(head) + dispersion_line(r.dispersion) + tail;
 }

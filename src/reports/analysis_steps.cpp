@@ -118,17 +118,24 @@ void measure_spectral_ratio(const Signals& s, const RunFileContents& run, std::s
   }
 }
 
-// First-lobe amplitude at the source over that at the last fitted layer.
+// First-lobe amplitude at the source over that at the last fitted layer. A source layer
+// held fixed (a layer shift of layer 0) has no lobe: the first analysed layer past it
+// stands in.
 void measure_damping(AnalysisReport& r) {
   r.damping_receiver = r.fit_layers[1];
+  const std::vector<int>& layers = r.tof.layer;
+  r.damping_source = r.source_layer;
+  if (std::find(layers.begin(), layers.end(), r.source_layer) == layers.end()) {
+    const auto past = std::upper_bound(layers.begin(), layers.end(), r.source_layer);
+    if (past != layers.end()) r.damping_source = *past;
+  }
   auto lobe = [&](int layer) {
-    const auto it = std::find(r.tof.layer.begin(), r.tof.layer.end(), layer);
-    return it == r.tof.layer.end()
+    const auto it = std::find(layers.begin(), layers.end(), layer);
+    return it == layers.end()
                ? kNaN
-               : std::abs(
-                     r.tof.arrival[static_cast<std::size_t>(it - r.tof.layer.begin())].peak_value);
+               : std::abs(r.tof.arrival[static_cast<std::size_t>(it - layers.begin())].peak_value);
   };
-  r.damping_ratio = lobe(r.source_layer) / lobe(r.damping_receiver);
+  r.damping_ratio = lobe(r.damping_source) / lobe(r.damping_receiver);
 }
 
 }  // namespace granwave::analysis_steps

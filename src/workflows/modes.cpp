@@ -251,6 +251,7 @@ ModesOutcome run_modes(const ModesOptions& options, Communicator& world) {
   ModeEnsembleRecord& m = outcome.record;
   m = average_mode_realizations(all, base);
   fit_mode_rates(m, all);
+  outcome.c_hat_estimates = c_hat_estimates(m, all);
   m.granwave_version = GRANWAVE_VERSION;
   m.input_toml = base.toml_text;
   m.mpi_ranks = world.size();

@@ -146,6 +146,38 @@ TEST(AnalyzeCli, UnphysicalSpeedsAreWarnedAbout) {
   EXPECT_FALSE(Contains(sound.err, "warning")) << sound;
 }
 
+TEST(AnalyzeCli, ASineFitThatDoesNotHoldIsRefusedNotPrintedAsNaN) {
+  // The S branch with k_t/k_n = 2 is no sine (thesis Fig. 4.7): the file is valid, so the
+  // analysis succeeds, but omega0 is not reported, and the warning and the summary say why.
+  const TempDir dir;
+  const std::string out = dir.path("s.h5");
+  const std::string input = std::string(GRANWAVE_SOURCE_DIR) + "/inputs/fcc_s_wave.toml";
+  ASSERT_EQ(run_granwave(dir, {"run", input, "--out", out, "--set", "packing.layers=40", "--set",
+                               "run.duration=2.5e-4", "--set", "contact.kt=2e5", "--set",
+                               "contact.mu_s=0.5", "--set", "contact.mu_d=0.5"})
+                .status,
+            0);
+  const Outcome o = run_granwave(dir, analyze(out));
+  ASSERT_EQ(o.status, 0) << o;
+  EXPECT_TRUE(Contains(o.err,
+                       "granwave analyze: warning: dispersion: omega0, v(k->0) and the "
+                       "wavelengths are not reported: the k > 0 ridge is not the sine"))
+      << o;
+  EXPECT_TRUE(Contains(o.out, "dispersion: omega0 and v(k->0) not reported")) << o;
+  const std::size_t line = o.out.find("  dispersion: ");
+  ASSERT_NE(line, std::string::npos) << o;
+  EXPECT_EQ(o.out.substr(line, o.out.find('\n', line) - line).find("nan"), std::string::npos) << o;
+  const Outcome j = run_granwave(dir, analyze(out, {"--json", "-o", "a.h5"}));
+  ASSERT_EQ(j.status, 0) << j;
+  const std::string json = dir.write("out.json", j.out);
+  const std::string check =
+      "import json,sys; d=json.load(open(sys.argv[1]))['dispersion'];"
+      "assert d['omega0'] is None and d['speed_k0'] is None, d;"
+      "assert 'not the sine' in d['omega0_refusal'], d";
+  EXPECT_EQ(std::system(("python3 -c " + shell_quote(check) + " " + shell_quote(json)).c_str()), 0)
+      << j.out;
+}
+
 TEST(AnalyzeCli, TooShortABarIsRefusedNamingTheKeyAndTheLength) {
   const TempDir dir;
   const std::string input = dir.write("in.toml", reference_input());

@@ -46,6 +46,9 @@ TEST(AnalyzeRobustness, LayerShiftStressGivesThePBranch) {
     if (std::isfinite(r.tof.wavelength[i])) ++finite;
   }
   EXPECT_GT(finite, counted / 2) << finite << " of " << counted;
+  // The held layer 0 has no lobe: the damping ratio starts at the first mobile layer.
+  EXPECT_EQ(r.damping_source, 1);
+  EXPECT_TRUE(std::isfinite(r.damping_ratio)) << r.damping_ratio;
 }
 
 TEST(AnalyzeRobustness, SWaveWithStiffTangentialSpringsIsRefusedWithTheReason) {

@@ -70,6 +70,14 @@ struct TransferRates {
 // std::invalid_argument naming what is wrong.
 TransferRates fit_transfer_rates(const ModeSpectra& spectra, int inserted, FitWindow window = {});
 
+// The thesis's reading of the rates (its Fig. 5.14): at the one sample `sample` (t > 0),
+// b^i_j = A~(kappa_j, t) / t^2 and b^i = (1 - A~(kappa_i, t)) / t^2, with no standard error
+// (one point each); c^i is fitted as in fit_transfer_rates. A reading and a fit agree
+// while A~ grows as t^2; where the growth bends over, the reading at an early sample is
+// the closer to the t -> 0 rate. Needs 1 <= sample < time.size(); throws
+// std::invalid_argument as fit_transfer_rates.
+TransferRates read_transfer_rates(const ModeSpectra& spectra, int inserted, std::size_t sample);
+
 // c^i = c_hat kappa_i, fitted through the origin over the given runs (at least 2; several
 // runs of the same kappa_i, e.g. different packings, are simply more points).
 struct LinearGrowth {

@@ -70,6 +70,7 @@ struct AnalysisReport {
   SpectralRatio srt;
   double srt_vp_low = 0.0, srt_inv_q_mean = 0.0;
   StiffnessReport stiffness;
+  int damping_source = 1;  // the source layer, or the first analysed one past a fixed source
   int damping_receiver = 0;
   double damping_ratio = 0.0;
   std::vector<std::string> warnings;  // results that are not physical, and the likely cause

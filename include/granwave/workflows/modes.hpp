@@ -31,9 +31,20 @@ struct ModesOptions {
   std::function<void(const std::string& line)> report;
 };
 
+// c_hat estimated another way than the protocol's fit: read at one early sample (the
+// thesis reads b^i_j = A~(kappa_j, t)/t^2 at t = 10 steps, caption of its Fig. 5.14) or
+// fitted over another window of early samples; on the averaged spectra and per packing.
+inline constexpr std::size_t kThesisReadingStep = 10;
+struct CHatEstimate {
+  bool reading = true;                     // a reading at sample `first`, else a fit first..last
+  std::size_t first = 0, last = 0;         // early-sample indices (every step: t = index dt)
+  double c_hat = 0.0, c_hat_stderr = 0.0;  // s^-2, averaged spectra (stderr of the c_i fit)
+  double per_packing_mean = 0.0, per_packing_std = 0.0;  // s^-2 over the packings
+};
 struct ModesOutcome {
   RealizationOutcome realizations;
-  ModeEnsembleRecord record;  // what OUT.h5 holds; on rank 0 only
+  ModeEnsembleRecord record;                  // what OUT.h5 holds; on rank 0 only
+  std::vector<CHatEstimate> c_hat_estimates;  // on rank 0 only; not stored in OUT.h5
 };
 
 // Collective over `world`. Throws InputError for an input the protocol cannot run (no
@@ -52,6 +63,14 @@ ModeEnsembleRecord average_mode_realizations(const std::vector<ModeRealizationRe
 // The early-time fits of thesis 5.2.3 for every mono-chromatic set, on the averaged
 // spectra and per realization, and the linear growth c_i = c_hat kappa_i over them.
 void fit_mode_rates(ModeEnsembleRecord& record, const std::vector<ModeRealizationRecord>& all);
+
+// The thesis's reading first (the headline), then readings at 5, 20, 50 steps and fits
+// over 1..10, 1..20, 5..50 and the protocol's window, each where the early samples reach.
+// Empty without linear growth (fewer than 2 mono-chromatic sets).
+std::vector<CHatEstimate> c_hat_estimates(const ModeEnsembleRecord& record,
+                                          const std::vector<ModeRealizationRecord>& all);
+// "reading at step 10", "fit over steps 1..50".
+std::string c_hat_estimate_label(const CHatEstimate& estimate);
 
 // P-branch frequency of the input's regular lattice along z at k = 2 pi kappa / length,
 // kappa = 1 .. bands [Hz] (with the contact preload); NaN where the lattice model does
