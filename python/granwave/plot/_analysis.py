@@ -26,8 +26,9 @@ def plot_dispersion(a, field, out, written):
     kk = np.linspace(0.0, k[-1], 300)
     spacing = a.attrs["layer_spacing"]
     omega0 = a.attrs["dispersion_omega0"]
-    ax.plot(kk, omega0 * np.abs(np.sin(kk * spacing / 2)) / (2e3 * np.pi), "c-", lw=1,
-            label="fit $\\omega_0 \\sin(k l_0/2)$, $\\omega_0$ = %.4g rad/s" % omega0)
+    if np.isfinite(omega0):  # NaN when analyze refused the sine fit (the ridge is no sine)
+        ax.plot(kk, omega0 * np.abs(np.sin(kk * spacing / 2)) / (2e3 * np.pi), "c-", lw=1,
+                label="fit $\\omega_0 \\sin(k l_0/2)$, $\\omega_0$ = %.4g rad/s" % omega0)
     theory = a.attrs["dispersion_omega0_theory"]
     if np.isfinite(theory):
         ax.plot(kk, theory * np.abs(np.sin(kk * spacing / 2)) / (2e3 * np.pi), "y--", lw=1,
@@ -42,7 +43,8 @@ def plot_dispersion(a, field, out, written):
     ax.set_ylabel("frequency f [kHz]")
     top = ax.secondary_xaxis("top", functions=(lambda x: x / (2 * np.pi), lambda x: 2 * np.pi * x))
     top.set_xlabel("1/$\\lambda$ [1/m]")
-    ax.set_ylim(0, min(f[keep][-1] / 1e3, 1.3 * max(omega0, 1.0) / (2e3 * np.pi)))
+    if np.isfinite(omega0):
+        ax.set_ylim(0, min(f[keep][-1] / 1e3, 1.3 * max(omega0, 1.0) / (2e3 * np.pi)))
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title(f"dispersion relation of {field} (layers {a.attrs['dispersion_first_layer']}.."
                  f"{a.attrs['dispersion_last_layer']}, t < {a.attrs['window_end'] * 1e3:.3g} ms)", fontsize=10)
@@ -57,7 +59,7 @@ def plot_frequency_space(a, field, layer_z, out, written):
     im = ax.imshow(log_image(p), aspect="auto", origin="lower", cmap="gray_r",
                    extent=[z_lo, z_hi, 0, f[-1] / 1e3])
     fig.colorbar(im, ax=ax, label="log10 power |A(f)|$^2$")
-    if "dispersion_omega0" in a.attrs:
+    if "dispersion_omega0" in a.attrs and np.isfinite(a.attrs["dispersion_omega0"]):
         ax.set_ylim(0, min(f[-1] / 1e3, 1.3 * a.attrs["dispersion_omega0"] / (2e3 * np.pi)))
     ax.set_xlabel("layer position z [m]" if layer_z is not None else "layer index")
     ax.set_ylabel("frequency f [kHz]")
