@@ -218,8 +218,10 @@ void validate(const Input& in, const Diagnostics& diag) {
   if (s.layer) {
     r.require("source.layer", *s.layer >= 0 && *s.layer <= p.layers - 1,
               "must lie in [0, " + std::to_string(p.layers - 1) + "]" + layers);
-    // A fixed layer never moves: a pulse there would be a silent no-op.
-    const bool excites_layer = s.type == "velocity_pulse" || s.type == "layer_shift";
+    // A fixed layer never moves: a velocity pulse there would be a silent no-op. A layer
+    // shift of a fixed layer is the thesis's strain pulse: the layer is moved once and
+    // held there (docs/user-guide.md, "Strain pulse").
+    const bool excites_layer = s.type == "velocity_pulse";
     const bool fixed = std::any_of(p.fixed_layers.begin(), p.fixed_layers.end(),
                                    [&](int f) { return (f < 0 ? p.layers + f : f) == *s.layer; });
     if (p.type == "fcc" && excites_layer)

@@ -84,7 +84,7 @@ TEST(Dispersion, StaticPartOfTheFieldDoesNotPullTheSineFit) {
   Field f = lattice_waves(omega0);
   for (std::size_t t = 0; t < f.rows; ++t)
     for (std::size_t z = 0; z < f.columns; ++z)
-      f.samples[t * f.columns + z] += 50.0 * (1.0 - static_cast<double>(z) / f.columns);
+      f.samples[t * f.columns + z] += 2000.0 * (1.0 - static_cast<double>(z) / f.columns);
   const DispersionImage image = dispersion_image(f.samples, f.rows, f.columns, f.dt, f.dz);
   // The static part is louder than the branch: it would win the ridge if it counted.
   const std::size_t c = f.columns / 2 + 20, row0 = f.rows / 2;
