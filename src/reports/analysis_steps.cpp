@@ -68,8 +68,13 @@ void measure_dispersion(const Signals& s, const std::array<int, 2>& layers, Anal
       block[t * columns + c] = s.at(t, c + static_cast<std::size_t>(d.first_layer));
   d.image = dispersion_image(block, window, columns, r.sample_interval, r.layer_spacing);
   d.ridge_omega = ridge(d.image, r.settings.phi);
-  d.omega0 = fit_sine_branch(d.image, d.ridge_omega, r.layer_spacing);
-  d.omega0_negative = fit_sine_branch(d.image, d.ridge_omega, r.layer_spacing, true);
+  const SineBranchFit fit = checked_sine_branch(d.image, d.ridge_omega, r.layer_spacing);
+  d.omega0 = fit.omega0;
+  d.omega0_refusal = fit.refusal;
+  if (!fit.refusal.empty())
+    r.warnings.push_back("dispersion: omega0, v(k->0) and the wavelengths are not reported: " +
+                         fit.refusal);
+  d.omega0_negative = checked_sine_branch(d.image, d.ridge_omega, r.layer_spacing, true).omega0;
   d.speed_k0 = d.omega0 * r.layer_spacing / 2.0;
   d.mean = mean_wavenumber(d.image, r.settings.cutoff_factor);
   d.gaps = band_gaps(d.mean);
@@ -113,17 +118,24 @@ void measure_spectral_ratio(const Signals& s, const RunFileContents& run, std::s
   }
 }
 
-// First-lobe amplitude at the source over that at the last fitted layer.
+// First-lobe amplitude at the source over that at the last fitted layer. A source layer
+// held fixed (a layer shift of layer 0) has no lobe: the first analysed layer past it
+// stands in.
 void measure_damping(AnalysisReport& r) {
   r.damping_receiver = r.fit_layers[1];
+  const std::vector<int>& layers = r.tof.layer;
+  r.damping_source = r.source_layer;
+  if (std::find(layers.begin(), layers.end(), r.source_layer) == layers.end()) {
+    const auto past = std::upper_bound(layers.begin(), layers.end(), r.source_layer);
+    if (past != layers.end()) r.damping_source = *past;
+  }
   auto lobe = [&](int layer) {
-    const auto it = std::find(r.tof.layer.begin(), r.tof.layer.end(), layer);
-    return it == r.tof.layer.end()
+    const auto it = std::find(layers.begin(), layers.end(), layer);
+    return it == layers.end()
                ? kNaN
-               : std::abs(
-                     r.tof.arrival[static_cast<std::size_t>(it - r.tof.layer.begin())].peak_value);
+               : std::abs(r.tof.arrival[static_cast<std::size_t>(it - layers.begin())].peak_value);
   };
-  r.damping_ratio = lobe(r.source_layer) / lobe(r.damping_receiver);
+  r.damping_ratio = lobe(r.damping_source) / lobe(r.damping_receiver);
 }
 
 }  // namespace granwave::analysis_steps
