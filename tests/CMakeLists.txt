@@ -52,6 +52,20 @@ granwave_test_dir(cli NEEDS_BINARY LIBS granwave_io nlohmann_json::nlohmann_json
 # blowup_test.cpp runs some of its cases on several ranks.
 target_compile_definitions(test_cli PRIVATE GRANWAVE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 granwave_test_dir(physics LIBS granwave_workflows granwave_io granwave_analysis)
+# Issue 18 acceptance 1: each shipped polydisperse input relaxes to rest (a run without a
+# pulse moves < 1 % of the pulse at layer 100), one ctest per input of the list in the test.
+add_executable(test_at_rest physics/at_rest/at_rest_test.cpp)
+target_link_libraries(test_at_rest PRIVATE granwave_workflows granwave_io granwave_analysis
+                      GTest::gtest_main)
+target_compile_definitions(test_at_rest PRIVATE GRANWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_at_rest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
+set(_at_rest_inputs da05 da1 da2 da2_hertz da2_kt02)
+foreach(_index RANGE 4)
+  list(GET _at_rest_inputs ${_index} _name)
+  add_test(NAME at_rest_poly_p_wave_${_name}
+           COMMAND test_at_rest --gtest_filter=PolydisperseInputs/AtRest.Input/${_index})
+  set_tests_properties(at_rest_poly_p_wave_${_name} PROPERTIES LABELS physics TIMEOUT 900)
+endforeach()
 
 add_subdirectory(crosscheck)
 # The Python package and granwave-plot.

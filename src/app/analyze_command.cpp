@@ -1,10 +1,12 @@
 // `granwave analyze FILE.h5 [--out A.h5]`: the analysis products of a run file, written to
 // a separate analysis file. The run file is only read.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
+#include "granwave/analysis/noise_floor.hpp"
 #include "granwave/app/cli.hpp"
 #include "granwave/app/output_guard.hpp"
 #include "granwave/build_info.hpp"
@@ -28,6 +30,33 @@ std::string default_analysis_file(const std::string& run_file) {
 
 void warn(const std::string& message) {
   std::fprintf(stderr, "granwave analyze: warning: %s\n", message.c_str());
+}
+
+// The pre-pulse motion against the signal at the receivers of analysis.fit_layers (nearer
+// the source a discrete bar's precursor is not negligible): nothing in the bar outruns twice
+// the stiffness tensor's V_p (docs/analysis.md, "Noise floor").
+void check_noise_floor(const RunFileContents& run, AnalysisReport& r) {
+  const auto field = std::find(run.layer_fields.begin(), run.layer_fields.end(), r.field);
+  if (field == run.layer_fields.end()) return;
+  std::vector<int> receivers;
+  std::vector<double> distance;
+  for (std::size_t k = 0; k < r.tof.layer.size(); ++k)
+    if (r.tof.layer[k] >= r.fit_layers[0] && r.tof.layer[k] <= r.fit_layers[1])
+      receivers.push_back(r.tof.layer[k]), distance.push_back(r.tof.z[k]);
+  const NoiseFloor noise =
+      noise_floor(run.layer_data[static_cast<std::size_t>(field - run.layer_fields.begin())],
+                  run.layer_z.size(), r.window_samples, r.sample_interval, receivers, distance,
+                  2.0 * r.stiffness.speed.vp_z);
+  if (noise.worst_ratio() <= kNoiseFloorFraction) return;
+  const ReceiverNoise& worst = noise.receivers[static_cast<std::size_t>(noise.worst)];
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "noise floor: before the pulse can reach it, layer %d moves %.3g (%.2g %% of its "
+                "peak %.3g in %s), above %.3g %%: the packing was not at rest (see "
+                "relax.force_residual)",
+                worst.layer, worst.noise, 100.0 * worst.ratio, worst.peak, r.field.c_str(),
+                100.0 * kNoiseFloorFraction);
+  r.warnings.emplace_back(text);
 }
 
 int analyze(const CommonOptions& o, Communicator& communicator) {
@@ -57,8 +86,8 @@ int analyze(const CommonOptions& o, Communicator& communicator) {
   const RunFileContents run = read_run_file(o.file);
   const AnalysisInput settings = load_analysis_settings(run.input_toml, o.file, overrides);
   if (o.verbose_on(0)) print_effective_input(run.input_toml);
-  const AnalysisReport report =
-      analyze_run(run, o.file, run_facts(run.input_toml, o.file), settings);
+  AnalysisReport report = analyze_run(run, o.file, run_facts(run.input_toml, o.file), settings);
+  check_noise_floor(run, report);
   if (!run.complete) warn(o.file + " is incomplete (complete = 0)");
   for (const std::string& w : report.warnings) warn(w);
   bool replaced_other_run = false;

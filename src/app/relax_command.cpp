@@ -26,15 +26,18 @@ void print_relax_json(const CommonOptions& o, const RelaxRecord& r) {
                         {"ekin_epot_ratio", r.ratio},
                         {"coordination_number", r.coordination_number},
                         {"n_contacts", r.n_contacts},
-                        {"epot", r.epot}});
+                        {"epot", r.epot},
+                        {"force_residual", r.force_residual},
+                        {"torque_residual", r.torque_residual},
+                        {"mean_contact_force", r.mean_contact_force}});
 }
 
 void print_relax_summary(const CommonOptions& o, const RelaxRecord& r) {
   std::printf(
       "granwave: relaxed (%s) %s after %s (%.6g s simulated, %.3g s wall): "
-      "E_kin/E_pot = %.3g\n",
+      "E_kin/E_pot = %.3g, force residual %.3g\n",
       r.method.c_str(), r.converged ? "converged" : "NOT converged",
-      count_text(r.steps, "step").c_str(), r.time, r.wall_seconds, r.ratio);
+      count_text(r.steps, "step").c_str(), r.time, r.wall_seconds, r.ratio, r.force_residual);
   std::printf("granwave: coordination number %.6f (%s), E_pot = %.6g J\n", r.coordination_number,
               count_text(r.n_contacts, "contact").c_str(), r.epot);
   std::printf("granwave: wrote %s\n", o.out.c_str());

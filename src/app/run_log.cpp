@@ -35,6 +35,13 @@ bool is_standard_stream(const std::string& path) {
   return false;
 }
 
+// " (target X)" when relax.force_residual is a criterion, else nothing.
+std::string residual_target_text(double target) {
+  if (target <= 0.0) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, " (target %.3g)", target);
+  return text;
+}
 }  // namespace
 
 RunLog::RunLog(const std::string& path, Communicator& communicator, bool append) {
@@ -150,24 +157,26 @@ Simulation::RelaxProgressFn relax_progress(const CommonOptions& o, RunLog& log, 
       if (sink != nullptr) sink->write(relax_outcome_text(*p.outcome));
       return;
     }
-    char text[256];
+    char text[320];
     std::snprintf(text, sizeof text,
                   "relax: step %ld, t = %.4g s of at most %.4g s, E_kin/E_pot = %.3g "
-                  "(target %.3g), elapsed %s",
-                  p.step, p.time, p.max_time, p.ratio, p.target,
+                  "(target %.3g), force residual %.3g%s, elapsed %s",
+                  p.step, p.time, p.max_time, p.ratio, p.target, p.residual,
+                  residual_target_text(p.residual_target).c_str(),
                   duration_text(p.wall_seconds).c_str());
     lines->report(p.wall_seconds, text);
   };
 }
 
 std::string relax_outcome_text(const RelaxRecord& r) {
-  char text[320];
+  char text[400];
   std::snprintf(text, sizeof text,
                 "relax (%s): %s after %s (%.6g s simulated) in %s, E_kin/E_pot = %.3g, "
-                "coordination number %.6f",
+                "force residual %.3g%s, coordination number %.6f",
                 r.method.c_str(), r.converged ? "converged" : "NOT converged",
                 count_text(r.steps, "step").c_str(), r.time, duration_text(r.wall_seconds).c_str(),
-                r.ratio, r.coordination_number);
+                r.ratio, r.force_residual, residual_target_text(r.force_residual_target).c_str(),
+                r.coordination_number);
   return text;
 }
 

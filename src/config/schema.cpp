@@ -177,6 +177,7 @@ std::vector<Field> fields_of(Input& in) {
       {"background.gamma_br", &in.background.gamma_br},
       {"relax.enabled", &in.relax.enabled},
       {"relax.ekin_epot_ratio", &in.relax.ekin_epot_ratio},
+      {"relax.force_residual", &in.relax.force_residual},
       {"relax.max_time", &in.relax.max_time},
       {"relax.gamma_b", &in.relax.gamma_b},
       {"relax.method", &in.relax.method},

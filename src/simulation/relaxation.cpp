@@ -1,11 +1,15 @@
 // Relaxation of a Simulation's packing to a static state (physics.md section 5): damped
 // dynamics, as in the thesis, or the FIRE minimiser, until E_kin / E_pot falls below
-// relax.ekin_epot_ratio. The outcome is kept (relax_record) and goes to the run file.
+// relax.ekin_epot_ratio and, when relax.force_residual is set, the force residual
+// (granwave/integrate/force_residual.hpp) below it too. The outcome is kept (relax_record)
+// and goes to the run file.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "granwave/build_info.hpp"
 #include "granwave/integrate/fire.hpp"
+#include "granwave/integrate/force_residual.hpp"
 #include "granwave/simulation/simulation.hpp"
 
 namespace granwave {
@@ -24,6 +28,8 @@ const RelaxRecord& Simulation::relax() {
   RelaxRecord outcome;
   outcome.method = input_.relax.method;
   outcome.converged = false;
+  outcome.ekin_epot_target = input_.relax.ekin_epot_ratio;
+  outcome.force_residual_target = input_.relax.force_residual.value_or(0.0);
   if (input_.relax.method == "fire")
     relax_fire(outcome);
   else
@@ -34,7 +40,8 @@ const RelaxRecord& Simulation::relax() {
   from_rest_ = true;
   if (relax_progress_)
     relax_progress_({outcome.steps, outcome.time, input_.relax.max_time, outcome.ratio,
-                     input_.relax.ekin_epot_ratio, outcome.wall_seconds, &relax_});
+                     input_.relax.ekin_epot_ratio, outcome.wall_seconds, &relax_,
+                     outcome.force_residual, outcome.force_residual_target});
   return relax_;
 }
 
@@ -45,13 +52,22 @@ bool Simulation::check_relaxed(RelaxRecord& outcome, long step, double time) {
   outcome.ratio = outcome.epot > 0.0 ? outcome.ekin / outcome.epot : 0.0;
   outcome.coordination_number = now.global(kCoordination);
   outcome.n_contacts = static_cast<std::int64_t>(now.global(kContacts));
+  // Every rank computes the residual (a collective) at every check, used or not, so that the
+  // file records it; all ranks get the same bits, so they agree on the outcome.
+  const ForceResidual residual =
+      force_residual(packing_.particles, record_, integrator_.damping(), communicator_);
+  outcome.force_residual = std::max(residual.force, residual.torque);
+  outcome.torque_residual = residual.torque;
+  outcome.mean_contact_force = residual.mean_force;
   if (relax_progress_) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - relax_start_).count();
-    relax_progress_(
-        {step, time, input_.relax.max_time, outcome.ratio, input_.relax.ekin_epot_ratio, wall});
+    relax_progress_({step, time, input_.relax.max_time, outcome.ratio, input_.relax.ekin_epot_ratio,
+                     wall, nullptr, outcome.force_residual, outcome.force_residual_target});
   }
-  return outcome.ratio < input_.relax.ekin_epot_ratio;
+  const bool forces_balance =
+      !input_.relax.force_residual || outcome.force_residual < *input_.relax.force_residual;
+  return outcome.ratio < input_.relax.ekin_epot_ratio && forces_balance;
 }
 
 void Simulation::relax_damped(RelaxRecord& outcome) {

@@ -64,6 +64,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "must be one of \"contact_point\", \"radius\""},
         RangeCase{"[background]\ngamma_br = -1\n", "background.gamma_br", "must be >= 0"},
         RangeCase{"[relax]\nekin_epot_ratio = 0\n", "relax.ekin_epot_ratio", "must be > 0"},
+        RangeCase{"[relax]\nforce_residual = 0.0\n", "relax.force_residual", "must lie in (0, 1)"},
+        RangeCase{"[relax]\nforce_residual = 1.5\n", "relax.force_residual", "must lie in (0, 1)"},
         RangeCase{"[source]\nlayer = 200\n", "source.layer", "must lie in [0, 199]"},
         RangeCase{"[source]\nmodes = [0]\ntype = \"standing_wave\"\n", "source.modes", "[1, 100]"},
         RangeCase{"[source]\nmodes = [101]\ntype = \"standing_wave\"\n", "source.modes",

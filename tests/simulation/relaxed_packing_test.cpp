@@ -116,6 +116,46 @@ TEST_F(RelaxedPacking, FireRefusesFriction) {
   EXPECT_THROW(poly_input({"relax.method=\"fire\"", "contact.kt=2e4"}), InputError);
 }
 
+std::string setting(const char* key, double value) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%s=%.17g", key, value);
+  return text;
+}
+
+// The force residual as a second criterion: the relaxation goes on until it holds as well,
+// records what it reached, and at max_time says it did not converge.
+TEST_F(RelaxedPacking, ForceResidualCriterionHoldsWhenTheRelaxationEnds) {
+  SerialCommunicator comm;
+  const std::vector<std::string> energy_only{"relax.gamma_b=0.1", "relax.ekin_epot_ratio=1e-7"};
+  Simulation first(poly_input(energy_only), comm);
+  const RelaxRecord a = first.relax();
+  ASSERT_TRUE(a.converged);
+  EXPECT_GT(a.force_residual, 0.0);
+  EXPECT_GE(a.force_residual, a.torque_residual);
+  EXPECT_EQ(a.force_residual_target, 0.0);
+  EXPECT_EQ(a.ekin_epot_target, 1e-7);
+  // Mean normal force of the relaxed packing: of the order of k_n delta = 0.1 N.
+  EXPECT_GT(a.mean_contact_force, 0.03);
+  EXPECT_LT(a.mean_contact_force, 0.3);
+
+  const double target = a.force_residual / 100;
+  std::vector<std::string> deeper = energy_only;
+  deeper.push_back(setting("relax.force_residual", target));
+  Simulation second(poly_input(deeper), comm);
+  const RelaxRecord b = second.relax();
+  EXPECT_TRUE(b.converged);
+  EXPECT_LT(b.force_residual, target);
+  EXPECT_GT(b.steps, a.steps);
+  EXPECT_EQ(b.force_residual_target, target);
+  EXPECT_LT(b.ratio, 1e-7);
+
+  deeper.push_back(setting("relax.max_time", a.time));
+  Simulation cut(poly_input(deeper), comm);
+  const RelaxRecord c = cut.relax();
+  EXPECT_FALSE(c.converged);
+  EXPECT_GE(c.force_residual, target);
+}
+
 void expect_same_state(const CheckpointRecord& a, const CheckpointRecord& b) {
   EXPECT_EQ(a.id, b.id);
   EXPECT_EQ(a.layer, b.layer);
@@ -148,6 +188,10 @@ TEST_F(RelaxedPacking, LoadedPackingReproducesTheSavedStateExactly) {
   EXPECT_EQ(read.layer_z, saved.layer_z);
   EXPECT_EQ(read.relax.steps, saved.relax.steps);
   EXPECT_EQ(read.relax.coordination_number, saved.relax.coordination_number);
+  EXPECT_EQ(read.relax.force_residual, saved.relax.force_residual);
+  EXPECT_EQ(read.relax.torque_residual, saved.relax.torque_residual);
+  EXPECT_GT(read.relax.torque_residual, 0.0);  // frictional: the springs exert torques
+  EXPECT_EQ(read.relax.mean_contact_force, saved.relax.mean_contact_force);
 
   Simulation loaded(
       poly_input({"contact.kt=2e4", "packing.type=\"file\"",

@@ -33,6 +33,11 @@ struct RelaxRecord {
   double ekin = 0.0, epot = 0.0;
   double coordination_number = 0.0;  // mobile particles, at the end of the relaxation
   std::int64_t n_contacts = 0;
+  // The force residual at the end (granwave/integrate/force_residual.hpp): max of the force
+  // and torque parts, the torque part alone, and the mean normal contact force [N].
+  double force_residual = 0.0, torque_residual = 0.0, mean_contact_force = 0.0;
+  // The criteria: relax.ekin_epot_ratio and relax.force_residual (0: not a criterion).
+  double ekin_epot_target = 0.0, force_residual_target = 0.0;
 };
 
 struct PackingFileRecord {

@@ -48,10 +48,11 @@ class Simulation {
   // What a relaxation says at each of its checks of E_kin/E_pot (every few dozen steps).
   struct RelaxProgress {
     long step = 0;
-    double time = 0.0, max_time = 0.0;     // simulated, and relax.max_time [s]
-    double ratio = 0.0, target = 0.0;      // E_kin/E_pot and relax.ekin_epot_ratio
-    double wall_seconds = 0.0;             // since the relaxation started, on this rank
-    const RelaxRecord* outcome = nullptr;  // once more at the end, with the outcome
+    double time = 0.0, max_time = 0.0;             // simulated, and relax.max_time [s]
+    double ratio = 0.0, target = 0.0;              // E_kin/E_pot and relax.ekin_epot_ratio
+    double wall_seconds = 0.0;                     // since the relaxation started, on this rank
+    const RelaxRecord* outcome = nullptr;          // once more at the end, with the outcome
+    double residual = 0.0, residual_target = 0.0;  // force residual; target 0: not a criterion
   };
   // Called on every rank at every check (after the check's collectives) and at the end;
   // it must not start collectives of its own, as it may print on rank 0 only.
