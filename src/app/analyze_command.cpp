@@ -32,16 +32,18 @@ void warn(const std::string& message) {
   std::fprintf(stderr, "granwave analyze: warning: %s\n", message.c_str());
 }
 
-// The pre-pulse motion against the signal at the receivers of analysis.fit_layers (nearer
-// the source a discrete bar's precursor is not negligible): nothing in the bar outruns twice
-// the stiffness tensor's V_p (docs/analysis.md, "Noise floor").
+// The pre-pulse motion against the signal at the receivers of analysis.fit_layers at least
+// 10 layers from the source (nearer, a discrete bar's precursor ahead of distance / (2 V_p)
+// is not negligible): nothing in the bar outruns twice the stiffness tensor's V_p
+// (docs/analysis.md, "Noise floor").
 void check_noise_floor(const RunFileContents& run, AnalysisReport& r) {
   const auto field = std::find(run.layer_fields.begin(), run.layer_fields.end(), r.field);
   if (field == run.layer_fields.end()) return;
   std::vector<int> receivers;
   std::vector<double> distance;
   for (std::size_t k = 0; k < r.tof.layer.size(); ++k)
-    if (r.tof.layer[k] >= r.fit_layers[0] && r.tof.layer[k] <= r.fit_layers[1])
+    if (r.tof.layer[k] >= r.fit_layers[0] && r.tof.layer[k] <= r.fit_layers[1] &&
+        r.tof.z[k] >= 10 * r.layer_spacing)
       receivers.push_back(r.tof.layer[k]), distance.push_back(r.tof.z[k]);
   const NoiseFloor noise =
       noise_floor(run.layer_data[static_cast<std::size_t>(field - run.layer_fields.begin())],

@@ -204,9 +204,8 @@ void validate(const Input& in, const Diagnostics& diag) {
   r.require("background.gamma_br", in.background.gamma_br >= 0, "must be >= 0");
 
   r.require("relax.ekin_epot_ratio", in.relax.ekin_epot_ratio > 0, "must be > 0");
-  if (in.relax.force_residual)
-    r.require("relax.force_residual", *in.relax.force_residual > 0 && *in.relax.force_residual < 1,
-              "must lie in (0, 1): a fraction of the mean contact force");
+  r.require("relax.force_residual", in.relax.force_residual >= 0 && in.relax.force_residual < 1,
+            "must lie in [0, 1): a fraction of the mean contact force (0: not a criterion)");
   r.require("relax.max_time", in.relax.max_time > 0, "must be > 0");
   r.require("relax.gamma_b", in.relax.gamma_b >= 0, "must be >= 0");
   r.one_of("relax.method", in.relax.method, {"damped", "fire"});

@@ -1,6 +1,6 @@
 // Relaxation of a Simulation's packing to a static state (physics.md section 5): damped
 // dynamics, as in the thesis, or the FIRE minimiser, until E_kin / E_pot falls below
-// relax.ekin_epot_ratio and, when relax.force_residual is set, the force residual
+// relax.ekin_epot_ratio and, when relax.force_residual > 0, the force residual
 // (granwave/integrate/force_residual.hpp) below it too. The outcome is kept (relax_record)
 // and goes to the run file.
 #include <algorithm>
@@ -29,7 +29,7 @@ const RelaxRecord& Simulation::relax() {
   outcome.method = input_.relax.method;
   outcome.converged = false;
   outcome.ekin_epot_target = input_.relax.ekin_epot_ratio;
-  outcome.force_residual_target = input_.relax.force_residual.value_or(0.0);
+  outcome.force_residual_target = input_.relax.force_residual;
   if (input_.relax.method == "fire")
     relax_fire(outcome);
   else
@@ -65,8 +65,8 @@ bool Simulation::check_relaxed(RelaxRecord& outcome, long step, double time) {
     relax_progress_({step, time, input_.relax.max_time, outcome.ratio, input_.relax.ekin_epot_ratio,
                      wall, nullptr, outcome.force_residual, outcome.force_residual_target});
   }
-  const bool forces_balance =
-      !input_.relax.force_residual || outcome.force_residual < *input_.relax.force_residual;
+  const double target = input_.relax.force_residual;
+  const bool forces_balance = target == 0.0 || outcome.force_residual < target;
   return outcome.ratio < input_.relax.ekin_epot_ratio && forces_balance;
 }
 

@@ -173,6 +173,32 @@ TEST(AnalyzeCli, SettingsFromTheRunInput) {
   EXPECT_TRUE(Contains(o.out, "layers 2/6"));  // srt_layers unset: derived
 }
 
+// The noise floor (docs/analysis.md): a Da = 2 delta bar relaxed only to E_kin/E_pot < 1e-6
+// with over-damping creeps through the whole record, and analyze says so (stderr and
+// --json); the same bar relaxed as shipped (FIRE, force residual 1e-7) does not.
+TEST(AnalyzeCli, WarnsOfMotionBeforeThePulseCanArrive) {
+  const TempDir dir;
+  const std::string input = poly_input();
+  const std::vector<std::string> short_bar{"--set", "packing.layers=60", "--set",
+                                           "run.duration=5e-4"};
+  const std::vector<std::string> creeping{
+      "--set", "relax.method=\"damped\"", "--set", "relax.gamma_b=0.5",
+      "--set", "relax.force_residual=0",  "--set", "relax.ekin_epot_ratio=1e-6"};
+  for (const bool at_rest : {true, false}) {
+    const std::string out = dir.path(at_rest ? "rest.h5" : "creep.h5");
+    std::vector<std::string> args{"run", input, "--out", out};
+    args.insert(args.end(), short_bar.begin(), short_bar.end());
+    if (!at_rest) args.insert(args.end(), creeping.begin(), creeping.end());
+    ASSERT_EQ(run_granwave(dir, args).status, 0);
+    const Outcome o = run_granwave(dir, analyze(out, {"--json"}));
+    ASSERT_EQ(o.status, 0) << o;
+    const char* warning = "noise floor: before the pulse can reach it, layer ";
+    EXPECT_EQ(Contains(o.err, warning), !at_rest) << o;
+    EXPECT_EQ(Contains(o.out, warning), !at_rest) << o;  // the JSON's warnings
+    if (!at_rest) EXPECT_TRUE(Contains(o.err, "% of its peak")) << o;
+  }
+}
+
 TEST(AnalyzeCli, Help) {
   const TempDir dir;
   const Outcome o = run_granwave(dir, {"analyze", "--help"});

@@ -20,8 +20,11 @@ namespace {
 namespace fs = std::filesystem;
 
 // A 4x4x20 bar with Da = 2 delta: big enough for a coordination number well below 12.
+// Damped to E_kin/E_pot < 1e-7 alone, as the thesis (the shipped input goes deeper, with FIRE).
 Input poly_input(std::vector<std::string> overrides) {
-  std::vector<std::string> all{"packing.layers=20", "output.progress=false", "run.duration=1e-4"};
+  std::vector<std::string> all{"packing.layers=20", "output.progress=false",
+                               "run.duration=1e-4", "relax.method=\"damped\"",
+                               "relax.gamma_b=0.1", "relax.force_residual=0"};
   all.insert(all.end(), overrides.begin(), overrides.end());
   return load_input(std::string(GRANWAVE_SOURCE_DIR) + "/inputs/poly_p_wave_da2.toml", all);
 }
@@ -126,7 +129,7 @@ std::string setting(const char* key, double value) {
 // records what it reached, and at max_time says it did not converge.
 TEST_F(RelaxedPacking, ForceResidualCriterionHoldsWhenTheRelaxationEnds) {
   SerialCommunicator comm;
-  const std::vector<std::string> energy_only{"relax.gamma_b=0.1", "relax.ekin_epot_ratio=1e-7"};
+  const std::vector<std::string> energy_only{"relax.ekin_epot_ratio=1e-7"};
   Simulation first(poly_input(energy_only), comm);
   const RelaxRecord a = first.relax();
   ASSERT_TRUE(a.converged);

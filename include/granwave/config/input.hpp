@@ -71,9 +71,9 @@ struct BackgroundInput {
 struct RelaxInput {
   bool enabled = false;
   double ekin_epot_ratio = 1.0e-7;
-  // Also required when set: max |F_i| and max |T_i|/a_i over mobile particles below this
+  // Also required when > 0: max |F_i| and max |T_i|/a_i over mobile particles below this
   // fraction of the mean normal contact force (granwave/integrate/force_residual.hpp).
-  std::optional<double> force_residual;
+  double force_residual = 0.0;
   double max_time = 0.05;
   double gamma_b = 0.5;
   // Rotational damping while relaxing; unset: background.gamma_br. Frictional packings
