@@ -131,7 +131,7 @@ TEST(RunLog, RelaxationProgressAndItsOwnTimingLine) {
                          "run.duration=2e-5", "--set", "output.progress=false"});
   ASSERT_EQ(o.status, 0) << o;
   const std::string log = read_text(dir.path("p.log"));
-  EXPECT_TRUE(Contains(log, "relax (damped): converged after ")) << log;
+  EXPECT_TRUE(Contains(log, "relax (fire): converged after ")) << log;  // the shipped method
   EXPECT_TRUE(Contains(log, "\n  relax ")) << log;
   EXPECT_TRUE(Contains(log, "(before the loop)")) << log;
   const RunFileContents file = read_run_file(out);
@@ -168,7 +168,9 @@ TEST(StageProgress, RelaxLogsItsOutcome) {
   const std::string log = read_text(dir.path("packing.log"));
   EXPECT_TRUE(Contains(log, "effective input (after --set):\n")) << log;
   EXPECT_TRUE(Contains(log, "dt = ")) << log;
-  EXPECT_TRUE(Contains(log, "relax (damped): converged after ")) << log;
+  EXPECT_TRUE(Contains(log, "relax (fire): converged after ")) << log;  // the shipped method
+  EXPECT_TRUE(Contains(log, "force residual ")) << log;
+  EXPECT_TRUE(Contains(log, " (target 1e-07), coordination number ")) << log;
   EXPECT_TRUE(Contains(log, "wrote " + packing)) << log;
 }
 
