@@ -227,7 +227,9 @@ TEST(AnalyzeCli, WarnsOfMotionBeforeThePulseCanArrive) {
     const char* warning = "noise floor: before the pulse can reach it, layer ";
     EXPECT_EQ(Contains(o.err, warning), !at_rest) << o;
     EXPECT_EQ(Contains(o.out, warning), !at_rest) << o;  // the JSON's warnings
-    if (!at_rest) EXPECT_TRUE(Contains(o.err, "% of its peak")) << o;
+    if (!at_rest) {
+      EXPECT_TRUE(Contains(o.err, "% of its peak")) << o;
+    }
   }
 }
 

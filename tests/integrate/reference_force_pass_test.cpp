@@ -20,6 +20,8 @@ constexpr double kDt = 2e-7;
 
 template <class Column>
 bool same_bits(const Column& a, const Column& b, std::size_t n) {
+  // memcmp of empty columns would pass it null pointers (UBSan): compare those by size.
+  if (n == 0) return true;
   return a.size() >= n && b.size() >= n && std::memcmp(a.data(), b.data(), n * sizeof a[0]) == 0;
 }
 
