@@ -40,6 +40,19 @@ if(GRANWAVE_SANITIZE)
   add_compile_options(-fsanitize=${GRANWAVE_SANITIZE} -fno-omit-frame-pointer -g
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=${GRANWAVE_SANITIZE})
+  # Every executable (the binary, the test programs, the benchmarks) gets a dlclose that
+  # keeps Open MPI's and PETSc's plugins loaded until the leak check at exit
+  # (scripts/sanitizers/keep_modules_loaded.cpp), exported so that the libraries bind to it.
+  # Compiled here, not as a target, so that no target and no installed package carries it.
+  set(_keep_loaded ${CMAKE_BINARY_DIR}/sanitize/keep_modules_loaded.o)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/sanitize)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -O2 -fPIC -c
+                          ${PROJECT_SOURCE_DIR}/scripts/sanitizers/keep_modules_loaded.cpp
+                          -o ${_keep_loaded} RESULT_VARIABLE _keep_loaded_status)
+  if(NOT _keep_loaded_status EQUAL 0)
+    message(FATAL_ERROR "cannot compile scripts/sanitizers/keep_modules_loaded.cpp")
+  endif()
+  add_link_options("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${_keep_loaded};LINKER:--export-dynamic-symbol=dlclose>")
 endif()
 option(GRANWAVE_FUZZ "Build the libFuzzer targets (tests/fuzz); needs clang" OFF)
 if(GRANWAVE_FUZZ)
