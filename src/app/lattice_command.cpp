@@ -100,7 +100,7 @@ int lattice(const LatticeOptions& o, Communicator& communicator) {
   LatticeResult result;
   result.parameters = lattice_parameters(input, o.preload);
   result.contact_distance = lattice_contact_distance(input);
-  const BravaisLattice lattice = fcc_square_layers(result.contact_distance);
+  const BravaisLattice lattice = lattice_of(input);
   result.zone_edge = zone_edge(lattice, direction);
   result.dispersion =
       compute_dispersion(lattice.star, result.parameters, direction, result.zone_edge, points);
@@ -134,7 +134,8 @@ SubcommandRun define_lattice(CLI::App& app) {
            "print k (rad/m), f (Hz, 6 per k), labels, slopes.P, slopes.S (m/s)\n"
            "as one JSON object instead of the summary");
   app.add_option("--direction", o->direction,
-                 "direction of the wave vector (default 0,0,1: across the layers)")
+                 "direction of the wave vector (default 0,0,1: along the bar,\n"
+                 "across its layers; packing.orientation turns the crystal)")
       ->type_name("X,Y,Z");
   app.add_option("--points", o->points, "number of k values, >= 2 (default 201)")->type_name("N");
   app.add_flag("--preload", o->preload,

@@ -86,6 +86,8 @@ std::string effective_toml(const Input& in) {
     if (field.key.starts_with("packing.polydispersity.") &&
         field.key != "packing.polydispersity.enabled" && !in.packing.polydispersity.enabled)
       continue;
+    // The default orientation is left out, so inputs from before the key read the same.
+    if (field.key == "packing.orientation" && in.packing.orientation == "z") continue;
     std::visit(ToNode{root, field.key}, field.target);
   }
   std::ostringstream text;

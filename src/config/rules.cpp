@@ -128,6 +128,9 @@ void validate_packing(const Rules& r, const PackingInput& p) {
     r.require("packing.path", std::filesystem::is_regular_file(p.path, error),
               "must name an existing packing file");
   }
+  r.one_of("packing.orientation", p.orientation, {"z", "x"});
+  r.require("packing.orientation", p.orientation == "z" || p.type == "fcc",
+            "must be \"z\" unless packing.type = \"fcc\" (it turns the built crystal)");
   r.require("packing.radius", p.radius > 0, "must be > 0");
   r.require("packing.nx", p.nx >= 1, "must be >= 1");
   r.require("packing.ny", p.ny >= 1, "must be >= 1");

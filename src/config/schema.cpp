@@ -159,6 +159,7 @@ std::vector<Field> fields_of(Input& in) {
       {"particles.density", &in.particles.density},
       {"packing.type", &p.type},
       {"packing.path", &p.path},
+      {"packing.orientation", &p.orientation},
       {"packing.radius", &p.radius},
       {"packing.nx", &p.nx},
       {"packing.ny", &p.ny},

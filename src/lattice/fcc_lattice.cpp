@@ -17,6 +17,14 @@ BravaisLattice fcc_square_layers(double s) {
   return out;
 }
 
+BravaisLattice along_crystal_x(const BravaisLattice& lattice) {
+  const auto turn = [](const Vec3& v) { return Vec3{v.y, v.z, v.x}; };
+  BravaisLattice out = lattice;
+  for (Vec3& a : out.primitive) a = turn(a);
+  for (Vec3& b : out.star.bonds) b = turn(b);
+  return out;
+}
+
 double zone_edge(const BravaisLattice& lattice, const Vec3& direction) {
   const double length = std::sqrt(dot(direction, direction));
   if (!(length > 0.0)) throw std::invalid_argument("zone_edge: zero direction");

@@ -1,5 +1,6 @@
 #include "granwave/packing/fcc_bar.hpp"
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -8,21 +9,26 @@ namespace granwave {
 
 double uniform_unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
-Packing build_fcc_bar(const FccBarSpec& spec) {
-  if (spec.nx < 1 || spec.ny < 1 || spec.layers < 2)
-    throw std::invalid_argument("FCC bar needs nx, ny >= 1 and at least 2 layers");
-  if (spec.periodic[2] && spec.layers % 2 != 0)
-    throw std::invalid_argument("periodic z needs an even number of layers");
-  const double s = 2.0 * spec.radius - spec.overlap;
-  const double spacing = s / std::sqrt(2.0);
+namespace {
 
-  Packing out;
-  out.n_layers = spec.layers;
-  out.layer_spacing = spacing;
-  out.box.lo = {0.0, 0.0, 0.0};
-  out.box.hi = {spec.nx * s, spec.ny * s, spec.layers * spacing};
-  out.box.periodic = spec.periodic;
+// The in-layer cell and layer spacing of each orientation (see build_fcc_bar).
+struct LayerGeometry {
+  double spacing;              // between layers, along the bar
+  std::array<double, 2> cell;  // in-layer period along x, y
+  // Position in the layer of grid point (i, j) of layer l.
+  std::array<double, 2> at(CrystalAxis axis, int l, int i, int j) const {
+    const double offset = (l % 2 == 0) ? 0.25 : 0.75;
+    if (axis == CrystalAxis::z) return {(i + offset) * cell[0], (j + offset) * cell[1]};
+    return {(i + offset) * cell[0], (j + 0.25 + 0.5 * (l % 2)) * cell[1]};
+  }
+};
 
+LayerGeometry layer_geometry(CrystalAxis axis, double s) {
+  if (axis == CrystalAxis::z) return {s / std::sqrt(2.0), {s, s}};
+  return {0.5 * s, {s, std::sqrt(2.0) * s}};
+}
+
+std::vector<bool> fixed_flags(const FccBarSpec& spec) {
   std::vector<bool> fixed(spec.layers, false);
   for (int l : spec.fixed_layers) {
     const int layer = l < 0 ? spec.layers + l : l;
@@ -30,13 +36,33 @@ Packing build_fcc_bar(const FccBarSpec& spec) {
       throw std::invalid_argument("fixed layer index out of range");
     fixed[layer] = true;
   }
+  return fixed;
+}
+
+}  // namespace
+
+Packing build_fcc_bar(const FccBarSpec& spec) {
+  if (spec.nx < 1 || spec.ny < 1 || spec.layers < 2)
+    throw std::invalid_argument("FCC bar needs nx, ny >= 1 and at least 2 layers");
+  if (spec.periodic[2] && spec.layers % 2 != 0)
+    throw std::invalid_argument("periodic z needs an even number of layers");
+  const double s = 2.0 * spec.radius - spec.overlap;
+  const LayerGeometry geometry = layer_geometry(spec.axis, s);
+  const double spacing = geometry.spacing;
+
+  Packing out;
+  out.n_layers = spec.layers;
+  out.layer_spacing = spacing;
+  out.box.lo = {0.0, 0.0, 0.0};
+  out.box.hi = {spec.nx * geometry.cell[0], spec.ny * geometry.cell[1], spec.layers * spacing};
+  out.box.periodic = spec.periodic;
+  const std::vector<bool> fixed = fixed_flags(spec);
 
   std::mt19937_64 rng(spec.seed);
   GlobalId id = 0;
   for (int l = 0; l < spec.layers; ++l) {
     const double z = (l + 0.5) * spacing;
     out.layer_z.push_back(z);
-    const double offset = (l % 2 == 0) ? 0.25 : 0.75;
     for (int j = 0; j < spec.ny; ++j)
       for (int i = 0; i < spec.nx; ++i) {
         ParticleSpec p;
@@ -47,7 +73,8 @@ Packing build_fcc_bar(const FccBarSpec& spec) {
         if (spec.radius_half_width > 0.0)
           p.radius += spec.radius_half_width * (2.0 * uniform_unit(rng()) - 1.0);
         p.density = spec.density;
-        p.position = {(i + offset) * s, (j + offset) * s, z};
+        const std::array<double, 2> xy = geometry.at(spec.axis, l, i, j);
+        p.position = {xy[0], xy[1], z};
         out.particles.add_local(p);
       }
   }

@@ -26,6 +26,11 @@ double lattice_contact_distance(const Input& in) {
   return 2.0 * in.packing.radius - in.packing.overlap;
 }
 
+BravaisLattice lattice_of(const Input& in) {
+  const BravaisLattice reference = fcc_square_layers(lattice_contact_distance(in));
+  return in.packing.orientation == "x" ? along_crystal_x(reference) : reference;
+}
+
 BlochParameters lattice_parameters(const Input& in, bool preload) {
   if (in.packing.type != "fcc")
     throw in.error("packing.type",

@@ -185,6 +185,7 @@ Packing build_packing(const Input& input) {
   }
   check_memory(input);
   FccBarSpec spec;
+  spec.axis = p.orientation == "x" ? CrystalAxis::x : CrystalAxis::z;
   spec.nx = p.nx;
   spec.ny = p.ny;
   spec.layers = p.layers;

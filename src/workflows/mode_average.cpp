@@ -43,7 +43,7 @@ void check_same_layout(const ModeRealizationRecord& a, const ModeRealizationReco
 std::vector<double> lattice_mode_frequencies(const Input& input, int bands, double length) {
   std::vector<double> f(bands, std::numeric_limits<double>::quiet_NaN());
   try {
-    const BravaisLattice lattice = fcc_square_layers(lattice_contact_distance(input));
+    const BravaisLattice lattice = lattice_of(input);
     const double k_max = 2.0 * std::numbers::pi * bands / length;
     const Dispersion d = compute_dispersion(lattice.star, lattice_parameters(input, true),
                                             Vec3{0, 0, 1}, k_max, bands + 1);

@@ -142,6 +142,18 @@ TEST(LoadInput, ExplicitAnalysisLayersAreStored) {
   EXPECT_NE(in.toml_text.find("fit_layers = [ 4, 30 ]"), std::string::npos) << in.toml_text;
 }
 
+TEST(LoadInput, OrientationIsRecordedOnlyWhenTheCrystalIsTurned) {
+  // The default "z" stays out of the effective input, so older run files read the same.
+  const TempDir dir;
+  const Input plain = load_input(dir.write("plain.toml", "[packing]\nnx = 4\n"));
+  EXPECT_EQ(plain.packing.orientation, "z");
+  EXPECT_EQ(plain.toml_text.find("orientation"), std::string::npos) << plain.toml_text;
+  const Input turned = load_input(dir.write("turned.toml", "[packing]\norientation = \"x\"\n"));
+  EXPECT_EQ(turned.packing.orientation, "x");
+  EXPECT_NE(turned.toml_text.find("orientation = 'x'"), std::string::npos) << turned.toml_text;
+  EXPECT_EQ(load_input(dir.write("again.toml", turned.toml_text)).packing.orientation, "x");
+}
+
 TEST(LoadInput, IntegerIsAcceptedWhereAFloatIsExpected) {
   const TempDir dir;
   const Input in = load_input(dir.write("in.toml", "[particles]\ndensity = 2500\n"));

@@ -47,6 +47,10 @@ struct PackingInput {
   std::string type = "fcc";  // "fcc" | "file" | "random_loose"
   std::string path;          // packing file for type = "file"
   double radius = 1.0e-3;
+  // The axis of the reference FCC crystal (square layers in x-y stacked along z) that runs
+  // along the bar: "z" (square layers across the bar) | "x" (a <110> axis; the crystal
+  // planes normal to it are the layers). Recorded in the effective input only as "x".
+  std::string orientation = "z";
   int nx = 4, ny = 4, layers = 200;
   double overlap = 1.0e-6;
   std::array<bool, 3> periodic{true, true, false};

@@ -16,6 +16,10 @@ struct BravaisLattice {
 // Contact (centre-to-centre) distance s = 2a - overlap.
 BravaisLattice fcc_square_layers(double contact_distance);
 
+// The same crystal turned as a bar along its x axis (packing.orientation = "x"): every
+// vector (x, y, z) becomes (y, z, x), so the bar's z is the crystal's x.
+BravaisLattice along_crystal_x(const BravaisLattice& lattice);
+
 // Distance from k = 0 to the boundary of the first Brillouin zone along `direction`
 // (any length) [rad/m]; pi / (s / sqrt 2) along z for fcc_square_layers.
 double zone_edge(const BravaisLattice& lattice, const Vec3& direction);

@@ -11,6 +11,10 @@ namespace granwave {
 // stiffness of the contact forces at rest (BlochParameters::preload).
 BlochParameters lattice_parameters(const Input& in, bool preload = false);
 
+// The input's crystal in the bar's frame: fcc_square_layers of the contact distance,
+// turned by along_crystal_x for packing.orientation = "x".
+BravaisLattice lattice_of(const Input& in);
+
 // Centre-to-centre distance of touching neighbours, s = 2a - overlap [m].
 double lattice_contact_distance(const Input& in);
 
