@@ -37,6 +37,9 @@ struct RidgeCase {
   std::vector<BranchCheck> checks;
   int layers = 100;
   double duration = 1e-3;
+  // First layer of the image (the last is layers - 1 - kEdgeLayers): further from the source
+  // wall where a mode of the wall lies in a gap between branches.
+  int first_layer = kEdgeLayers;
 };
 
 void PrintTo(const RidgeCase& c, std::ostream* os) { *os << c.input; }
@@ -89,16 +92,16 @@ struct RidgeDeviation {
 };
 
 RidgeDeviation compare(const Record& r, std::size_t field, const BranchCheck& check,
-                       const Dispersion& bloch) {
+                       const Dispersion& bloch, int first_layer) {
   const int component = check.field >= kWx ? 3 + check.field - kWx : check.field - kVx;
   const int target =
       std::find(bloch.labels.begin(), bloch.labels.end(), check.label) - bloch.labels.begin();
   const std::size_t rows = r.samples[field].size() / r.layers;
-  const std::size_t columns = r.layers - 2 * kEdgeLayers;
+  const std::size_t columns = r.layers - first_layer - kEdgeLayers;
   std::vector<double> block(rows * columns);
   for (std::size_t t = 0; t < rows; ++t)
     for (std::size_t c = 0; c < columns; ++c)
-      block[t * columns + c] = r.samples[field][t * r.layers + kEdgeLayers + c];
+      block[t * columns + c] = r.samples[field][t * r.layers + first_layer + c];
   DispersionImage image = dispersion_image(block, rows, columns, r.interval, r.layer_spacing);
 
   // Zero everything outside the target branch's band, column by column.
@@ -160,7 +163,7 @@ TEST_P(LatticeRidges, DemRidgesLieOnTheBlochBranches) {
       compute_dispersion(lattice.star, lattice_parameters(in), z, zone_edge(lattice, z), 2001);
   for (std::size_t f = 0; f < c.checks.size(); ++f) {
     const BranchCheck& check = c.checks[f];
-    const RidgeDeviation d = compare(record, f, check, bloch);
+    const RidgeDeviation d = compare(record, f, check, bloch, c.first_layer);
     std::printf(
         "%d layers, %.2g s, %s, k_t/k_n = %.1f: %s (field %d, k %s 0): %d columns, "
         "RMS %.2f %%, worst %.2f %%\n",
@@ -182,11 +185,27 @@ std::vector<RidgeCase> cases(int layers, double duration) {
   return out;
 }
 
+// Thesis Fig. 4.7: the S wave at k_t/k_n = 2, where R_s carries enough u_x to show in v_x
+// at k < 0 (the thesis's "new branch"). The source wall holds a mode at 87.9 kHz, in the
+// gap between S (up to 77.7 kHz) and R_s (from 92.0 kHz), decaying by 0.79 per layer: the
+// image starts at layer 30, where it has fallen below the R_s waves.
+std::vector<RidgeCase> fig47_cases(int layers, double duration) {
+  return {{"fcc_s_wave.toml",
+           2.0,
+           {{kVx, +1, "S"}, {kVx, -1, "R_s"}, {kWx + 1, -1, "R_s"}},
+           layers,
+           duration,
+           30}};
+}
+
 INSTANTIATE_TEST_SUITE_P(Fig36, LatticeRidges, ::testing::ValuesIn(cases(100, 1e-3)));
+INSTANTIATE_TEST_SUITE_P(Fig47, LatticeRidges, ::testing::ValuesIn(fig47_cases(140, 1e-3)));
 // The full reference bar (200 layers, 1.5 ms), for docs/validation.md:
 // test_physics --gtest_also_run_disabled_tests --gtest_filter='DISABLED_Fig36Full*'
 INSTANTIATE_TEST_SUITE_P(DISABLED_Fig36Full, LatticeRidges,
                          ::testing::ValuesIn(cases(200, 1.5e-3)));
+INSTANTIATE_TEST_SUITE_P(DISABLED_Fig47Full, LatticeRidges,
+                         ::testing::ValuesIn(fig47_cases(200, 1.5e-3)));
 
 }  // namespace
 }  // namespace granwave
