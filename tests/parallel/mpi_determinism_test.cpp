@@ -83,6 +83,12 @@ TEST(MpiDeterminism, FrictionalSWave) {
   check_against_serial("fcc_s_wave_kt02.toml", {"packing.layers=48"}, 600, 0.0);
 }
 
+TEST(MpiDeterminism, FrictionalSWaveAlongCrystalX) {
+  // The turned crystal (packing.orientation = "x"): contacts reach two layers, s/2 apart.
+  check_against_serial("fcc_s_wave_along_x.toml", {"packing.layers=48", "contact.kt=2e4"}, 600,
+                       0.0);
+}
+
 TEST(MpiDeterminism, BarDriftingThroughSlabBoundaries) {
   // Periodic z, frictional, a sheared and spinning pulse, and a drift of 20 m/s: every
   // particle crosses several slab boundaries (4 um per step, layers 1.4 mm apart) and
