@@ -45,7 +45,7 @@ def s_branch(path):
     return k, 2 * np.pi * freq[:, b], slope, gap
 
 
-def first_lobe(s, dt, threshold=0.1):  # noqa: C901
+def first_lobe(s, dt, threshold=0.1):
     """Peak time (parabola-refined), and the zero crossings bracketing the lobe."""
     peak = np.abs(s).max()
     above = np.nonzero(np.abs(s) > threshold * peak)[0]

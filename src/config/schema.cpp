@@ -152,7 +152,6 @@ const std::vector<std::string>& contact_law_key_names() {
 
 std::vector<Field> fields_of(Input& in) {
   PackingInput& p = in.packing;
-  PolydispersityInput& poly = in.packing.polydispersity;
   ContactInput& c = in.contact;
   SourceInput& s = in.source;
   std::vector<Field> fields = {
@@ -168,10 +167,10 @@ std::vector<Field> fields_of(Input& in) {
       {"packing.periodic", &p.periodic},
       {"packing.fixed_layers", &p.fixed_layers},
       // Lets --set switch off a [packing.polydispersity] table written in the file.
-      {"packing.polydispersity.enabled", &poly.enabled},
-      {"packing.polydispersity.distribution", &poly.distribution},
-      {"packing.polydispersity.half_width", &poly.half_width},
-      {"packing.polydispersity.seed", &poly.seed},
+      {"packing.polydispersity.enabled", &p.polydispersity.enabled},
+      {"packing.polydispersity.distribution", &p.polydispersity.distribution},
+      {"packing.polydispersity.half_width", &p.polydispersity.half_width},
+      {"packing.polydispersity.seed", &p.polydispersity.seed},
       {"contact.normal", &c.normal},
       {"contact.lever_arm", &c.lever_arm},
       {"background.gamma_b", &in.background.gamma_b},
