@@ -83,8 +83,8 @@ SineBranchFit checked_sine_branch(const DispersionImage& image, std::span<const 
                   "the %s ridge is not the sine omega0 sin(|k| l0/2): fitted over the whole "
                   "zone it gives omega0 = %.6g rad/s, over the long waves (|k| l0 <= pi/2) "
                   "%.6g rad/s, %.1f %% apart (more than %.3g %%); the branch is not a sine "
-                  "(tangential springs bend the S branch, thesis Fig. 4.7) or the image "
-                  "holds more than one branch",
+                  "(as the S branch with stiff tangential springs, thesis Fig. 4.7, or a "
+                  "wave along the crystal's x) or the image holds more than one branch",
                   side, fit.whole, fit.long_wave, 100.0 * apart, 100.0 * tolerance);
     fit.refusal = why;
     return fit;
