@@ -50,6 +50,8 @@ class ModeCollector {
       auto& out = axis == 2 ? record_.dispersion_longitudinal : record_.dispersion_transverse;
       out.insert(out.end(), amplitude.begin(), amplitude.end());
     }
+    record_.participation_ratio.push_back(
+        participation_ratio(vector, net_.block_mass, net_.model.block_size()));
     if (keep_vectors_)
       record_.eigenvectors.insert(record_.eigenvectors.end(), vector.begin(), vector.end());
   }
@@ -203,7 +205,12 @@ EigenFileRecord analyse_modes(const Input& input, const Packing& packing, MPI_Co
   r.n_free_particles = net.n_blocks();
   r.n_contacts = net.n_contacts;
   r.eigenvalue_bound = system.eigenvalue_bound();
-  for (std::size_t i : net.block_particle) r.dof_particle_id.push_back(net.particles.id[i]);
+  for (std::size_t i : net.block_particle) {
+    r.dof_particle_id.push_back(net.particles.id[i]);
+    r.particle_radius.push_back(net.particles.radius[i]);
+  }
+  for (const Vec3& p : net.block_position)
+    r.particle_position.insert(r.particle_position.end(), {p.x, p.y, p.z});
 
   SpectrumRange range;
   range.f_hi = frequency_of_eigenvalue(system.eigenvalue_bound() * 1.001);

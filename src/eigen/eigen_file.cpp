@@ -44,6 +44,9 @@ void write_contents(hid_t root, const EigenFileRecord& r) {
   put(g, "frequency", r.frequency, {modes}, "Hz");
   h5::write_dataset<std::int64_t>(g, "dof_particle_id", r.dof_particle_id,
                                   {static_cast<hsize_t>(r.dof_particle_id.size())});
+  put(g, "particle_position", r.particle_position, {size(r.particle_radius), 3}, "m");
+  put(g, "particle_radius", r.particle_radius, {size(r.particle_radius)}, "m");
+  put(g, "participation_ratio", r.participation_ratio, {size(r.participation_ratio)});
 
   h5::Group dos = h5::open_or_create_group(g, "dos");
   h5::write_string_attribute(dos.get(), "estimator", r.dos_estimator);

@@ -48,6 +48,19 @@ std::vector<double> largest_peaks(std::span<const double> counts, double lo, dou
   return centres;
 }
 
+double participation_ratio(std::span<const double> vector, std::span<const double> block_mass,
+                           int block_size) {
+  double sum = 0.0, sum_squares = 0.0;
+  for (std::size_t b = 0; b < block_mass.size(); ++b) {
+    const double* u = &vector[b * block_size];
+    const double w = block_mass[b] * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    sum += w;
+    sum_squares += w * w;
+  }
+  if (sum_squares == 0.0) return 0.0;
+  return sum * sum / (static_cast<double>(block_mass.size()) * sum_squares);
+}
+
 DispersionFitter::DispersionFitter(std::span<const double> z, double length, int n_wavenumbers)
     : n_(n_wavenumbers), particles_(z.size()) {
   cos_.resize(n_ * particles_);

@@ -16,7 +16,10 @@ struct EigenFileRecord {
   double wall_seconds = 0.0;
   std::vector<double> eigenvalue, frequency;  // [n_modes], increasing
   std::vector<std::int64_t> dof_particle_id;  // [n_dofs / block_size]
-  std::vector<double> dos_edges, dos_counts;  // [bins + 1], [bins]
+  // The frozen packing, so that a run file can be checked to come from the same one.
+  std::vector<double> particle_position, particle_radius;  // [n_free, 3], [n_free]
+  std::vector<double> participation_ratio;                 // [n_modes]
+  std::vector<double> dos_edges, dos_counts;               // [bins + 1], [bins]
   std::vector<double> check_frequency, check_exact_count, check_estimated_count;
   std::vector<double> kpm_moments;  // method "dos" with the kpm estimator
   int n_wavenumbers = 0;            // dispersion N_l = 1 .. n_wavenumbers

@@ -20,6 +20,13 @@ std::vector<double> bin_edges(double lo, double hi, int bins);
 // higher; a plateau counts once, at its first bin), largest first.
 std::vector<double> largest_peaks(std::span<const double> counts, double lo, double hi, int count);
 
+// Participation ratio of one mode (docs/theory.md "Mode localisation"): with
+// w_i = m_i |u_i|^2 the mass-weighted squared translation of free particle i (the first
+// three DOFs of its block), PR = (sum_i w_i)^2 / (N sum_i w_i^2). 1 when every particle
+// carries the same share, 1/N when one particle carries all; 0 for a zero vector.
+double participation_ratio(std::span<const double> vector, std::span<const double> block_mass,
+                           int block_size);
+
 // Least-squares fit of R1 cos(2 pi N z / L) + R2 sin(2 pi N z / L) to one displacement
 // component of every free particle, for N = 1 .. n_wavenumbers; R = sqrt(R1^2 + R2^2).
 class DispersionFitter {
