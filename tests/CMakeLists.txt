@@ -145,6 +145,11 @@ foreach(ranks 1 2 3 4)
     LABELS "mpi;eigen" TIMEOUT 60 PROCESSORS ${ranks}
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 endforeach()
+# scripts/eigen_compare.py on small bars made by this build's binary (tests/eigen_compare).
+add_test(NAME eigen_compare COMMAND /usr/bin/python3 -m unittest -v test_eigen_compare
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/eigen_compare)
+set_tests_properties(eigen_compare PROPERTIES LABELS "eigen;python" TIMEOUT 300
+  ENVIRONMENT "GRANWAVE_BINARY=$<TARGET_FILE:granwave>;GRANWAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRANWAVE_WORK=${CMAKE_CURRENT_BINARY_DIR}/eigen_compare_work;PYTHONDONTWRITEBYTECODE=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # An ensemble's averages do not depend on how its ranks are grouped.
 granwave_script_test(ensemble_same_for_any_group_size parallel/ensemble_ranks.sh poly_p_wave_da2.toml
   LABELS mpi TIMEOUT 60 PROCESSORS 2)
