@@ -37,6 +37,7 @@ MIN_SHARE = 0.01  # eigen ridge defined: the largest mode holds >= 1 % of the co
 MIN_PEAK = 1e-3  # run ridge defined: column peak >= 1e-3 x the largest column peak ...
 MIN_CONTRAST = 10.0  # ... and >= 10 x the column's median power
 PAD = 8  # zero padding of the time axis for the ridge (peak of the continuous transform)
+SMOOTH_HZ = 1000.0  # running mean of the single run's |F| before the far/near ratio
 PR_FRACTION = 0.5  # localised: binned mean PR below this fraction of the reference median
 
 
@@ -155,10 +156,22 @@ def localisation(e, reference, r, band_edge, derived_layers, ratio):
     dt = r["time"][1] - r["time"][0]
     spectrum = dt * np.abs(np.fft.rfft(r["v_z"], axis=0))  # as the ensemble's |F(f, z)|
     freq = np.fft.rfftfreq(len(r["time"]), dt)
-    edge = float(band_edge(freq, spectrum[:, near], spectrum[:, far], ratio))
+    # Up to just above the highest mode: beyond it both layers hold the same noise floor,
+    # which would count as transmitted (a band reaching 1.05 f_max means "everything").
+    inside = freq <= 1.05 * e["frequency"].max()
+    spectrum, freq = spectrum[inside], freq[inside]
+    raw = float(band_edge(freq, spectrum[:, near], spectrum[:, far], ratio))
+    # One run, not an ensemble: the average over packings that smooths the far/near ratio
+    # is replaced by a running mean of |F| over +-SMOOTH_HZ (single frequencies where the
+    # far layer sits near a node of the ring would otherwise end the band).
+    half = max(int(round(SMOOTH_HZ / freq[1])), 0)
+    kernel = np.ones(2 * half + 1) / (2 * half + 1)
+    near_s, far_s = (np.convolve(spectrum[:, j], kernel, mode="same") for j in (near, far))
+    edge = float(band_edge(freq, near_s, far_s, ratio))
     above = e["frequency"] > edge
     return {"reference_median_pr": ref, "fraction": PR_FRACTION,
             "localisation_frequency_hz": f_loc, "transmitted_band_hz": edge,
+            "transmitted_band_unsmoothed_hz": raw, "smoothing_hz": SMOOTH_HZ,
             "near_layer": int(near), "far_layer": int(far), "ratio": ratio,
             "median_pr_below_band": float(np.median(e["pr"][~above & (e["frequency"] > 0)])),
             "median_pr_above_band": float(np.median(e["pr"][above])) if above.any() else None,
@@ -195,7 +208,8 @@ def print_report(e, r, ridges, dos, loc):
           f"{loc['reference_median_pr']:.3f}) above "
           f"{'none' if np.isnan(f_loc) else f'{f_loc:.0f} Hz'}; transmitted band (far layer "
           f"{loc['far_layer']} / near {loc['near_layer']} >= {loc['ratio']}) up to "
-          f"{loc['transmitted_band_hz']:.0f} Hz")
+          f"{loc['transmitted_band_hz']:.0f} Hz (|F| averaged over +-{loc['smoothing_hz']:.0f} Hz; "
+          f"unsmoothed {loc['transmitted_band_unsmoothed_hz']:.0f} Hz)")
     print(f"    median PR below the band {loc['median_pr_below_band']:.3f}, above "
           f"{loc['median_pr_above_band']}, share localised above {loc['share_localised_above_band']}")
 
