@@ -3,8 +3,8 @@
 # transient runs"): for the regular and the Da = 2 delta 4x4x200 periodic bar, one packing
 # file that both `granwave eigen` (all 9600 modes) and a transient run load, the Bloch
 # branches along z, then scripts/eigen_compare.py with its figures in docs/figures/eigen/.
-# LAYERS (default 200, the thesis's bar) sets the length: all modes cost about 20 min of
-# CPU per 200-layer bar, 2.5 min at 100 layers, 35 s at 50. Jobs run at nice 10, one at a time.
+# LAYERS (default 200, the thesis's bar) sets the length: all modes cost about 10 min of
+# CPU per 200-layer bar, under 2 min at 100 layers, 30 s at 50. Jobs run at nice 10, one at a time.
 # usage: scripts/eigen_compare_runs.sh [BUILD_DIR] [LAYERS]   (from the source tree's root)
 set -euo pipefail
 bin=${1:-build}/bin/granwave
