@@ -1,32 +1,35 @@
 #!/usr/bin/python3
-"""Summarises a `granwave ensemble` file of P waves (docs/validation.md, "Weak polydispersity").
+"""Summarises a `granwave ensemble` file (docs/validation.md, "Weak polydispersity").
 
 Prints the per-realization summaries (coordination number, first-lobe speed, clapping)
-with mean and spread, the transmitted band from the averaged frequency-space diagram
-|F(f, z)|, and the low-frequency speed from the averaged dispersion image |F(f, k)|; with
---figures DIR, writes both images as PNG (thesis Figs. 5.3 and 5.4).
+with mean and spread; on the averaged frequency-space diagram |F(f, z)| the transmitted
+band (far/near >= --ratio) and its knee, and how deep frequencies reach; on the averaged
+dispersion image |F(f, k)| the low-frequency speed and the band gaps by the cut-off method
+(scripts/poly_spectra.py defines each). The same measures on each realization's own images
+(FILE.h5.parts/) give their spread. With --figures DIR, writes the frequency-space diagram,
+the dispersion image with the cut-off dots and the transmission curve (thesis Figs.
+5.3-5.8); with --json, prints every number as one JSON object (for scripts/poly_tables.py).
 
 usage: /usr/bin/python3 scripts/poly_ensemble_report.py FILE.h5 [--near L1] [--far L2]
-                                                         [--figures DIR]
+           [--ratio R] [--fit LO HI] [--k-min K] [--figures DIR [--prefix P]] [--json]
 Without --near/--far the two layers come from the bar's length L as `granwave analyze`
 derives its layer ranges (docs/input-reference.md): near = round(L/20), far = round(3L/10),
 so 10 and 60 on the 200-layer bar.
 """
 import argparse
+import glob
+import json
+import os
 import sys
 
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import poly_spectra as ps  # noqa: E402
 
 MINIMUM_LAYERS = 8  # as granwave analyze (kMinimumAnalysisLayers)
-
-
-def derived_layers(layers):
-    """The default near and far layers of a bar of `layers` layers (at least 3 apart,
-    never the source layer 1)."""
-    near = max(round(layers / 20), 2)
-    return near, max(round(3 * layers / 10), near + 2)
+PROBE_FREQUENCIES = (2e3, 5e3, 8e3, 12e3, 20e3, 30e3, 35e3, 47e3)
 
 
 def refuse(message):
@@ -40,60 +43,7 @@ def kind(f):
     return k.decode() if isinstance(k, bytes) else str(k)
 
 
-def band_edge(freq, near, far, ratio):
-    """Lowest frequency above which the far/near amplitude ratio stays below `ratio`."""
-    transmitted = far >= ratio * near
-    above = np.nonzero(transmitted & (freq > 0))[0]
-    if len(above) == 0:
-        return 0.0
-    # the first frequency after the last contiguous transmitted run starting at low f
-    edge = above[0]
-    while edge + 1 < len(freq) and transmitted[edge + 1]:
-        edge += 1
-    return freq[edge]
-
-
-def ridge_speed(freq, k, image, f_max):
-    """Amplitude-weighted fit w = c k of the ridge f_peak(k) for k > 0 up to f_max."""
-    ks, ws, weights = [], [], []
-    for q in np.nonzero(k > 0)[0]:
-        column = image[:, q]
-        j = int(np.argmax(column[1:])) + 1
-        if freq[j] > f_max:
-            break
-        ks.append(k[q])
-        ws.append(2 * np.pi * freq[j])
-        weights.append(column[j])
-    ks, ws, weights = map(np.asarray, (ks, ws, weights))
-    if len(ks) < 2:
-        return float("nan"), 0
-    # weighted least squares through the origin
-    return float(np.sum(weights * ks * ws) / np.sum(weights * ks * ks)), len(ks)
-
-
-def cutoff_weighted_ridge(freq, k, image, factor, f_lo, f_hi):
-    """Thesis 5.1.3: per frequency, the mean k > 0 weighted by the coefficients above
-    `factor` x the average coefficient; slope of w(k) over [f_lo, f_hi] (through the origin).
-    Returns the slope, the number of frequencies used and those with nothing above the
-    cut-off (band gaps)."""
-    positive = k > 0
-    cut = factor * image[:, positive].mean()
-    ks, ws, gaps = [], [], []
-    for j, f in enumerate(freq):
-        row = image[j, positive]
-        weights = np.where(row > cut, row, 0.0)
-        if weights.sum() == 0:
-            gaps.append(f)
-            continue
-        if f_lo <= f <= f_hi:
-            ks.append(np.sum(weights * k[positive]) / weights.sum())
-            ws.append(2 * np.pi * f)
-    ks, ws = np.asarray(ks), np.asarray(ws)
-    slope = float(np.sum(ks * ws) / np.sum(ks * ks)) if len(ks) >= 2 else float("nan")
-    return slope, len(ks), np.asarray(gaps)
-
-
-def main():
+def parse_args():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("file")
     parser.add_argument("--near", type=int, default=None,
@@ -102,96 +52,168 @@ def main():
                         help="far layer (default round(3L/10): 60 of 200)")
     parser.add_argument("--ratio", type=float, default=0.1,
                         help="far/near amplitude ratio that counts as transmitted (0.1)")
+    parser.add_argument("--factor", type=float, default=6.0,
+                        help="cut-off as a multiple of the mean coefficient (6, thesis 5.1.3)")
+    parser.add_argument("--fit", type=float, nargs=2, default=[2e3, 8e3], metavar=("LO", "HI"),
+                        help="frequency range [Hz] of the cut-off ridge slope (2e3 8e3)")
+    parser.add_argument("--k-min", type=float, default=0.0,
+                        help="only wave numbers above this [rad/m] enter the cut-off (0)")
+    parser.add_argument("--knee-from", type=float, default=1e3,
+                        help="lowest frequency [Hz] of the knee fit (1e3)")
+    parser.add_argument("--gap-check", type=float, nargs=2, default=[18e3, 21e3],
+                        metavar=("LO", "HI"), help="count realizations with a gap here")
     parser.add_argument("--figures", help="directory for PNG figures")
-    args = parser.parse_args()
+    parser.add_argument("--prefix", default="", help="file name prefix of the figures")
+    parser.add_argument("--label", default=None, help="name in the JSON output and titles")
+    parser.add_argument("--json", action="store_true", help="print one JSON object only")
+    return parser.parse_args()
 
-    with h5py.File(args.file, "r") as f:
+
+def read_ensemble(path):
+    with h5py.File(path, "r") as f:
         if kind(f) != "granwave_ensemble":
-            refuse(f"poly_ensemble_report: {args.file} is not an ensemble file (kind "
-                     f"{kind(f) or 'none'}); it reads the files of `granwave ensemble --out` "
-                     f"(granwave_ensemble)")
+            refuse(f"poly_ensemble_report: {path} is not an ensemble file (kind "
+                   f"{kind(f) or 'none'}); it reads the files of `granwave ensemble --out` "
+                   f"(granwave_ensemble)")
         e = f["ensemble"]
         r = e["realizations"]
-        c, speed, clap = r["coordination_number"][:], r["speed"][:], r["clapping"][:]
-        freq, k = e["frequency"][:], e["wavenumber"][:]
-        spec, spec_err = e["spectrum_mean"][:], e["spectrum_stderr"][:]
-        disp = e["dispersion_mean"][:]
-        z = e["layer_z"][:]
-        n = len(c)
-        print(f"{args.file}: {n} realizations, field {f.attrs['field']}")
+        return {
+            "field": f.attrs["field"].decode() if isinstance(f.attrs["field"], bytes)
+            else str(f.attrs["field"]),
+            "columns": {name: r[name][:] for name in r},
+            "freq": e["frequency"][:], "k": e["wavenumber"][:],
+            "spec": e["spectrum_mean"][:], "spec_err": e["spectrum_stderr"][:],
+            "disp": e["dispersion_mean"][:],
+        }
 
-    def stats(name, x, unit=""):
-        sd = np.std(x, ddof=1) if len(x) > 1 else 0.0
-        print(f"  {name}: mean {np.mean(x):.4g}{unit}, std {sd:.3g}, "
-              f"standard error {sd / np.sqrt(len(x)):.2g}, range {np.min(x):.4g} .. {np.max(x):.4g}")
 
-    layers = spec.shape[1]
+def realization_measures(path, freq, k, near, far, settings):
+    """poly_spectra.measure on each realization file of PATH.parts/ (none if removed)."""
+    results = []
+    for part in sorted(glob.glob(path + ".parts/realization_*.h5")):
+        with h5py.File(part, "r") as f:
+            results.append(ps.measure(freq, k, f["spectrum"][:], f["dispersion"][:], near,
+                                      far, settings))
+    return results
+
+
+def spread(values):
+    x = np.asarray([v for v in values if np.isfinite(v)])
+    if len(x) == 0:
+        return {"mean": float("nan"), "std": float("nan"), "n": 0}
+    return {"mean": float(x.mean()), "std": float(x.std(ddof=1)) if len(x) > 1 else 0.0,
+            "min": float(x.min()), "max": float(x.max()), "n": int(len(x))}
+
+
+def choose_layers(args, layers):
     if layers < MINIMUM_LAYERS:
         refuse(f"poly_ensemble_report: {args.file}: the bar has {layers} layers, too short "
                f"for --near/--far (at least {MINIMUM_LAYERS} needed)")
-    near_default, far_default = derived_layers(layers)
-    args.near = near_default if args.near is None else args.near
-    args.far = far_default if args.far is None else args.far
-    for name, layer in (("--near", args.near), ("--far", args.far)):
+    near_default, far_default = ps.derived_layers(layers)
+    near = near_default if args.near is None else args.near
+    far = far_default if args.far is None else args.far
+    for name, layer in (("--near", near), ("--far", far)):
         if not 0 <= layer < layers:
-            refuse(f"poly_ensemble_report: {name} {layer} is outside the bar's {layers} layers "
-                   f"(0 .. {layers - 1})")
-    if args.near >= args.far:
-        refuse(f"poly_ensemble_report: --near {args.near} must come before --far {args.far}")
+            refuse(f"poly_ensemble_report: {name} {layer} is outside the bar's {layers} "
+                   f"layers (0 .. {layers - 1})")
+    if near >= far:
+        refuse(f"poly_ensemble_report: --near {near} must come before --far {far}")
+    return near, far
 
-    stats("coordination number", c)
-    stats("first-lobe speed", speed, " m/s")
-    stats("clapping contacts by the end", clap)
-    near, far = spec[:, args.near], spec[:, args.far]
-    edge = band_edge(freq, near, far, args.ratio)
-    print(f"  transmitted band (|F| at layer {args.far} >= {args.ratio} x layer {args.near}): "
-          f"up to {edge / 1e3:.2f} kHz")
-    for target in (2e3, 5e3, 8e3, 12e3, 20e3, 30e3):
+
+def summarise(args):
+    d = read_ensemble(args.file)
+    freq, k, spec, disp = d["freq"], d["k"], d["spec"], d["disp"]
+    near, far = choose_layers(args, spec.shape[1])
+    settings = {"ratio": args.ratio, "factor": args.factor, "k_min": args.k_min,
+                "fit": tuple(args.fit), "gap_range": (1e3, freq.max()),
+                "knee_from": args.knee_from}
+    ens = ps.measure(freq, k, spec, disp, near, far, settings)
+    each = realization_measures(args.file, freq, k, near, far, settings)
+    lo, hi = args.gap_check
+    with_gap = sum(any(g[0] <= hi and g[1] >= lo for g in m["gaps"]) for m in each)
+    depth = ps.penetration(spec, near, args.ratio)
+    probes = []
+    for target in PROBE_FREQUENCIES:
         j = int(np.argmin(np.abs(freq - target)))
-        print(f"    f = {freq[j] / 1e3:5.1f} kHz: far/near = {far[j] / near[j]:.3f} "
-              f"(+- {spec_err[j, args.far] / near[j]:.3f})")
-    v, used, gaps = cutoff_weighted_ridge(freq, k, disp, 6.0, 2e3, 8e3)
-    print(f"  low-frequency speed, cut-off (6 x mean) weighted ridge over 2-8 kHz: {v:.4g} m/s "
-          f"({used} frequencies)")
-    below = gaps[gaps <= 40e3]
-    print(f"  frequencies below 40 kHz with no coefficient above the cut-off: "
-          f"{', '.join(f'{g / 1e3:.1f}' for g in below) or 'none'} kHz")
-    c_ridge, points = ridge_speed(freq, k, disp, edge)
-    print(f"  low-frequency speed from the dispersion ridge below {edge / 1e3:.2f} kHz: "
-          f"{c_ridge:.4g} m/s ({points} wavenumbers, amplitude-weighted)")
+        probes.append({"f": float(freq[j]), "ratio": float(spec[j, far] / spec[j, near]),
+                       "stderr": float(d["spec_err"][j, far] / spec[j, near]),
+                       "depth": int(depth[j])})
+    beyond = np.nonzero(freq > ens["band_edge"])[0]
+    deepest = int(beyond[np.argmax(depth[beyond])]) if len(beyond) else None
+    ridge, points = ps.ridge_speed(freq, k, disp, ens["band_edge"])
+    c = d["columns"]
+    out = {
+        "label": args.label or os.path.basename(args.file), "file": args.file,
+        "field": d["field"], "realizations": int(len(c["coordination_number"])),
+        "near": near, "far": far, "ratio": args.ratio, "fit": list(args.fit),
+        "k_min": args.k_min, "factor": args.factor,
+        "coordination": spread(c["coordination_number"]),
+        "relax_steps": spread(c["relax_steps"]),
+        "first_lobe_speed": spread(c["speed"]), "clapping": spread(c["clapping"]),
+        "band_edge": ens["band_edge"], "knee": ens["knee"], "knee_slopes": ens["knee_slopes"],
+        "cutoff_speed": ens["cutoff_speed"], "cutoff_frequencies": ens["cutoff_frequencies"],
+        "gaps": ens["gaps"], "peak_ridge_speed": ridge, "peak_ridge_points": points,
+        "per_realization": {name: spread([m[name] for m in each])
+                            for name in ("band_edge", "knee", "cutoff_speed")},
+        "gap_check": {"range": [lo, hi], "realizations_with_gap": int(with_gap),
+                      "of": len(each)},
+        "probes": probes,
+        "deepest_above_band": {"f": float(freq[deepest]) if deepest is not None else None,
+                               "depth": int(depth[deepest]) if deepest is not None else None},
+    }
+    return out, d, ens
 
+
+def print_summary(o):
+    def line(name, s, unit=""):
+        print(f"  {name}: mean {s['mean']:.4g}{unit}, std {s['std']:.3g}, n {s['n']}"
+              + (f", range {s['min']:.4g} .. {s['max']:.4g}" if s["n"] else ""))
+
+    print(f"{o['file']}: {o['realizations']} realizations, field {o['field']}")
+    line("coordination number", o["coordination"])
+    line("first-lobe speed", o["first_lobe_speed"], " m/s")
+    line("clapping contacts by the end", o["clapping"])
+    print(f"  transmitted band (|F| at layer {o['far']} >= {o['ratio']} x layer {o['near']}): "
+          f"up to {o['band_edge'] / 1e3:.2f} kHz; knee {o['knee'] / 1e3:.2f} kHz")
+    for p in o["probes"]:
+        print(f"    f = {p['f'] / 1e3:5.1f} kHz: far/near = {p['ratio']:.3f} "
+              f"(+- {p['stderr']:.3f}), below {o['ratio']} of layer {o['near']} "
+              f"from layer {p['depth']}")
+    deep = o["deepest_above_band"]
+    if deep["f"] is not None:
+        print(f"  deepest above the band: {deep['f'] / 1e3:.1f} kHz, below {o['ratio']} of "
+              f"layer {o['near']} from layer {deep['depth']}")
+    print(f"  low-frequency speed, cut-off ({o['factor']:g} x mean, k > {o['k_min']:g}) "
+          f"weighted ridge over {o['fit'][0] / 1e3:g}-{o['fit'][1] / 1e3:g} kHz: "
+          f"{o['cutoff_speed']:.4g} m/s ({o['cutoff_frequencies']} frequencies)")
+    gaps = ", ".join(f"{a / 1e3:.1f}-{b / 1e3:.1f}" if b > a else f"{a / 1e3:.1f}"
+                     for a, b in o["gaps"] if a <= 40e3)
+    print(f"  band gaps (no coefficient above the cut-off) below 40 kHz: {gaps or 'none'} kHz")
+    g = o["gap_check"]
+    print(f"  realizations with a gap in {g['range'][0] / 1e3:g}-{g['range'][1] / 1e3:g} kHz: "
+          f"{g['realizations_with_gap']} of {g['of']}")
+    for name, s in o["per_realization"].items():
+        line(f"per realization, {name}", s)
+    print(f"  low-frequency speed from the dispersion peak ridge below the band edge: "
+          f"{o['peak_ridge_speed']:.4g} m/s ({o['peak_ridge_points']} wave numbers)")
+
+
+def main():
+    args = parse_args()
+    out, data, ens = summarise(args)
     if args.figures:
-        import os
+        import poly_figures
 
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        os.makedirs(args.figures, exist_ok=True)
-        fmax = 60e3
-        jm = freq <= fmax
-        def log_image(a):
-            # grey scale over the data's own range: the fixed layers' zeros would swamp it
-            logs = np.log10(np.where(a > 0, a, np.nan))
-            lo, hi = np.nanpercentile(logs, [5, 99.9])
-            return np.nan_to_num(logs, nan=lo), lo, hi
-
-        fig, ax = plt.subplots(figsize=(6, 4))
-        image, lo, hi = log_image(spec[jm])
-        ax.pcolormesh(np.arange(len(z)), freq[jm] / 1e3, image, vmin=lo, vmax=hi,
-                      shading="auto", cmap="gray_r")
-        ax.set_xlabel("layer")
-        ax.set_ylabel("f [kHz]")
-        ax.set_title(f"<|F(f, z)|>, {n} realizations")
-        fig.savefig(os.path.join(args.figures, "frequency_space.png"), dpi=120)
-        fig, ax = plt.subplots(figsize=(6, 4))
-        image, lo, hi = log_image(disp[jm])
-        ax.pcolormesh(k, freq[jm] / 1e3, image, vmin=lo, vmax=hi, shading="auto",
-                      cmap="gray_r")
-        ax.set_xlabel("k [rad/m]")
-        ax.set_ylabel("f [kHz]")
-        ax.set_title(f"<|F(f, k)|>, {n} realizations")
-        fig.savefig(os.path.join(args.figures, "dispersion.png"), dpi=120)
-        print(f"  figures in {args.figures}/")
+        title = f"{out['label']}, {out['realizations']} realizations"
+        out["figures"] = poly_figures.write(args.figures, args.prefix, title, data, ens,
+                                            out["near"], out["far"], args.ratio)
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print_summary(out)
+        if args.figures:
+            print(f"  figures: {', '.join(out['figures'])}")
 
 
 if __name__ == "__main__":

@@ -14,3 +14,8 @@ foreach(name open netcdf plot)
     TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;GRANWAVE_TEST_FILES=${_files};GRANWAVE_PLOT=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/granwave-plot")
 endforeach()
+# scripts/poly_spectra.py (the polydisperse ensemble measures) on synthetic images
+add_test(NAME python_poly_spectra
+         COMMAND /usr/bin/python3 -m unittest -v test_poly_spectra
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python_poly_spectra PROPERTIES LABELS python TIMEOUT 120)
