@@ -56,6 +56,9 @@ def parse_args():
                         help="cut-off as a multiple of the mean coefficient (6, thesis 5.1.3)")
     parser.add_argument("--fit", type=float, nargs=2, default=[2e3, 8e3], metavar=("LO", "HI"),
                         help="frequency range [Hz] of the cut-off ridge slope (2e3 8e3)")
+    parser.add_argument("--cut-fmax", type=float, default=100e3,
+                        help="frequencies up to this [Hz] enter the cut-off's mean (100e3, "
+                        "twice the bar's highest; 'inf' for the whole image)")
     parser.add_argument("--k-min", type=float, default=0.0,
                         help="only wave numbers above this [rad/m] enter the cut-off (0)")
     parser.add_argument("--knee-from", type=float, default=1e3,
@@ -126,6 +129,7 @@ def summarise(args):
     freq, k, spec, disp = d["freq"], d["k"], d["spec"], d["disp"]
     near, far = choose_layers(args, spec.shape[1])
     settings = {"ratio": args.ratio, "factor": args.factor, "k_min": args.k_min,
+                "cut_fmax": args.cut_fmax,
                 "fit": tuple(args.fit), "gap_range": (1e3, freq.max()),
                 "knee_from": args.knee_from}
     ens = ps.measure(freq, k, spec, disp, near, far, settings)
@@ -147,15 +151,17 @@ def summarise(args):
         "label": args.label or os.path.basename(args.file), "file": args.file,
         "field": d["field"], "realizations": int(len(c["coordination_number"])),
         "near": near, "far": far, "ratio": args.ratio, "fit": list(args.fit),
-        "k_min": args.k_min, "factor": args.factor,
+        "k_min": args.k_min, "factor": args.factor, "cut_fmax": args.cut_fmax,
         "coordination": spread(c["coordination_number"]),
         "relax_steps": spread(c["relax_steps"]),
         "first_lobe_speed": spread(c["speed"]), "clapping": spread(c["clapping"]),
         "band_edge": ens["band_edge"], "knee": ens["knee"], "knee_slopes": ens["knee_slopes"],
         "cutoff_speed": ens["cutoff_speed"], "cutoff_frequencies": ens["cutoff_frequencies"],
+        "cutoff_speed_whole_image": ens["cutoff_speed_whole_image"],
         "gaps": ens["gaps"], "peak_ridge_speed": ridge, "peak_ridge_points": points,
         "per_realization": {name: spread([m[name] for m in each])
-                            for name in ("band_edge", "knee", "cutoff_speed")},
+                            for name in ("band_edge", "knee", "cutoff_speed",
+                                         "cutoff_speed_whole_image")},
         "gap_check": {"range": [lo, hi], "realizations_with_gap": int(with_gap),
                       "of": len(each)},
         "probes": probes,
@@ -184,9 +190,11 @@ def print_summary(o):
     if deep["f"] is not None:
         print(f"  deepest above the band: {deep['f'] / 1e3:.1f} kHz, below {o['ratio']} of "
               f"layer {o['near']} from layer {deep['depth']}")
-    print(f"  low-frequency speed, cut-off ({o['factor']:g} x mean, k > {o['k_min']:g}) "
-          f"weighted ridge over {o['fit'][0] / 1e3:g}-{o['fit'][1] / 1e3:g} kHz: "
-          f"{o['cutoff_speed']:.4g} m/s ({o['cutoff_frequencies']} frequencies)")
+    print(f"  low-frequency speed, cut-off ({o['factor']:g} x mean up to "
+          f"{o['cut_fmax'] / 1e3:g} kHz, k > {o['k_min']:g}) weighted ridge over "
+          f"{o['fit'][0] / 1e3:g}-{o['fit'][1] / 1e3:g} kHz: {o['cutoff_speed']:.4g} m/s "
+          f"({o['cutoff_frequencies']} frequencies); cut-off from the whole image "
+          f"{o['cutoff_speed_whole_image']:.4g} m/s")
     gaps = ", ".join(f"{a / 1e3:.1f}-{b / 1e3:.1f}" if b > a else f"{a / 1e3:.1f}"
                      for a, b in o["gaps"] if a <= 40e3)
     print(f"  band gaps (no coefficient above the cut-off) below 40 kHz: {gaps or 'none'} kHz")

@@ -6,7 +6,9 @@
 # Resumable: an ensemble whose file exists is not run again (a half-done one resumes from its
 # .parts/), nor a Da-sweep packing whose analysis JSON exists, nor a finished step.
 # usage: [REALIZATIONS=16] [ONLY="lin_p fric_s da coordination ..."] [MPIRUN="mpirun -n 2"]
-#        [SETS="--set key=value ..."] [FIGURES=DIR] scripts/poly_ensembles.sh [OUT=results/poly]
+#        [SETS="--set key=value ..."] [FIGURES=DIR] [REPORT_ONLY=1]
+#        scripts/poly_ensembles.sh [OUT=results/poly]
+# REPORT_ONLY=1 runs nothing new: it reports on, and tabulates, what OUT already holds.
 # Writes OUT/LABEL.h5 (ensembles), OUT/LABEL.json (their reports), OUT/tables.md,
 # OUT/da/daX_sN.json and OUT/speed_vs_da.md, OUT/coordination_kt02.md, and
 # docs/figures/poly_LABEL_*.png, docs/figures/poly_speed_vs_da.png.
@@ -34,11 +36,13 @@ cases=(
   "lin_p_8x8|poly_p_wave_da2|--set packing.nx=8 --set packing.ny=8"
 )
 wanted() { [[ -z "${ONLY:-}" || " $ONLY " == *" $1 "* ]]; }
+report_only=${REPORT_ONLY:-}
 
 for entry in "${cases[@]}"; do
   IFS='|' read -r label input extra <<< "$entry"
   wanted "$label" || continue
   file=$out/$label.h5
+  [[ -n $report_only && ! -f $file ]] && continue
   if [[ ! -f $file ]]; then
     echo "poly_ensembles: $label ($input $extra)"
     eval "nice -n 10 $mpirun \"$granwave\" ensemble \"$repo/inputs/$input.toml\" \
@@ -58,7 +62,7 @@ done
 # crystal: one packing)
 da_run() {  # Da/delta seed
   local json=$out/da/da$1_s$2.json run=$out/da/da$1_s$2.h5
-  [[ -f $json ]] && return 0
+  [[ -f $json || -n $report_only ]] && return 0
   nice -n 10 "$granwave" run "$repo/inputs/poly_p_wave_da2.toml" --quiet \
     --set packing.polydispersity.half_width="$1e-6" --set packing.polydispersity.seed="$2" \
     $sets --out "$run" &&
@@ -68,14 +72,14 @@ da_run() {  # Da/delta seed
 }
 if wanted da; then
   export -f da_run
-  export out repo granwave sets
+  export out repo granwave sets report_only
   { echo "0 1"; for da in 0.5 1 1.5 2; do for s in $(seq 1 "$n"); do echo "$da $s"; done; done; } |
     xargs -P 2 -L 1 bash -c 'da_run "$0" "$1"'
   "$python" "$repo/scripts/poly_speed_vs_da.py" "$out"/da/da*_s*.json \
     --figure "$figures/poly_speed_vs_da.png" > "$out/speed_vs_da.md"
 fi
 
-if wanted coordination && [[ ! -f $out/coordination_kt02.md ]]; then
+if wanted coordination && [[ -z $report_only && ! -f $out/coordination_kt02.md ]]; then
   INPUTS=poly_p_wave_da2_kt02 nice -n 10 "$repo/scripts/poly_coordination.sh" 8 $sets \
     > "$out/coordination_kt02.md.partial"
   mv "$out/coordination_kt02.md.partial" "$out/coordination_kt02.md"

@@ -48,12 +48,14 @@ def knee(freq, near, far, f_lo, f_hi):
     return best[1], best[2], best[3]
 
 
-def cutoff_ridge(freq, k, image, factor, k_min=0.0):
+def cutoff_ridge(freq, k, image, factor, k_min=0.0, f_mean_max=np.inf):
     """Thesis 5.1.3: per frequency, the mean wave number k > k_min weighted by the
-    coefficients above `factor` x the average coefficient of those wave numbers (the cut-off).
+    coefficients above the cut-off, `factor` x the average coefficient of those wave numbers
+    at frequencies up to f_mean_max (the whole image by default: then the cut-off depends on
+    the sampling rate, since the empty frequencies above the bar's highest enter the mean).
     Returns (mean k per frequency, NaN where nothing is above the cut-off; the cut-off)."""
     columns = k > k_min
-    cut = factor * image[:, columns].mean()
+    cut = factor * image[freq <= f_mean_max][:, columns].mean()
     rows = image[:, columns]
     weights = np.where(rows > cut, rows, 0.0)
     total = weights.sum(axis=1)
@@ -116,19 +118,25 @@ def ridge_speed(freq, k, image, f_max):
 
 def measure(freq, k, spec, disp, near, far, settings):
     """Every measure above for one pair of images; `settings` holds ratio, factor, k_min,
-    fit (f_lo, f_hi), gap_range (f_lo, f_hi) and knee_from (lowest f of the knee fit).
-    The knee fit runs up to twice the band edge at the ratio threshold."""
+    cut_fmax (f_mean_max of the cut-off), fit (f_lo, f_hi), gap_range (f_lo, f_hi) and
+    knee_from. The knee fit runs from knee_from to the first frequency past the band edge
+    at the ratio threshold: the plateau and the fall to the threshold, not the floor beyond.
+    cutoff_speed_whole_image is the slope with the cut-off from the whole image."""
     s = settings
     edge = band_edge(freq, spec[:, near], spec[:, far], s["ratio"])
-    f_knee, below, above = knee(freq, spec[:, near], spec[:, far], s["knee_from"], 2 * edge)
-    mean_k, cut = cutoff_ridge(freq, k, disp, s["factor"], s["k_min"])
+    past = freq[min(int(np.searchsorted(freq, edge)) + 1, len(freq) - 1)]
+    f_knee, below, above = knee(freq, spec[:, near], spec[:, far], s["knee_from"], past)
+    mean_k, cut = cutoff_ridge(freq, k, disp, s["factor"], s["k_min"], s["cut_fmax"])
     speed, used = ridge_slope(freq, mean_k, *s["fit"])
+    whole, _ = ridge_slope(freq, cutoff_ridge(freq, k, disp, s["factor"], s["k_min"])[0],
+                           *s["fit"])
     return {
         "band_edge": edge,
         "knee": f_knee,
         "knee_slopes": [below, above],
         "cutoff_speed": speed,
         "cutoff_frequencies": used,
+        "cutoff_speed_whole_image": whole,
         "cutoff": float(cut),
         "gaps": gap_intervals(freq, mean_k, *s["gap_range"]),
         "mean_k": mean_k,

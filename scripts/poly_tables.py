@@ -47,13 +47,15 @@ def thesis_row(label):
 
 def main(paths):
     results = [json.load(open(p)) for p in paths]
-    print("| case | R | C | V cut-off, mean image [m/s] | V cut-off, per realization | thesis V "
-          "| fit [kHz] |")
-    print("|---|---|---|---|---|---|---|")
+    print("| case | R | C | V cut-off, mean image [m/s] | V cut-off, per realization "
+          "| the same, cut-off from the whole image | thesis V | fit [kHz] |")
+    print("|---|---|---|---|---|---|---|---|")
     for o in results:
         name, speed, *_ = thesis_row(o["label"])
+        each = o["per_realization"]
         print(f"| {name} | {o['realizations']} | {pm(o['coordination'], 3)} "
-              f"| {o['cutoff_speed']:.1f} | {pm(o['per_realization']['cutoff_speed'])} "
+              f"| {o['cutoff_speed']:.1f} | {pm(each['cutoff_speed'])} "
+              f"| {o['cutoff_speed_whole_image']:.1f}; {pm(each['cutoff_speed_whole_image'])} "
               f"| {speed} | {o['fit'][0] / 1e3:g}-{o['fit'][1] / 1e3:g} |")
     print()
     print("| case | band, far/near ≥ 0.1 [kHz] (mean image; per realization) | knee [kHz] "

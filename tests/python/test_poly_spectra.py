@@ -54,6 +54,19 @@ class Knee(unittest.TestCase):
         self.assertEqual(ps.band_edge(FREQ, near, far, 0.1), 12e3)
         self.assertEqual(ps.band_edge(FREQ, near, far, 0.01), 15e3)
 
+    def test_measure_fits_the_knee_up_to_the_band_edge_not_the_floor_beyond(self):
+        near, far = transmission(8e3, 1 / 2)
+        far = np.maximum(far, 0.02 * near)  # a floor from 11.5 kHz on, as scattering leaves
+        spec = np.column_stack([near, far])
+        k = np.array([-1.0, 1.0])
+        settings = {"ratio": 0.1, "factor": 6.0, "k_min": 0.0, "cut_fmax": np.inf,
+                    "fit": (2e3, 8e3), "gap_range": (1e3, 40e3), "knee_from": 1e3}
+        m = ps.measure(FREQ, k, spec, np.ones((len(FREQ), 2)), 0, 1, settings)
+        self.assertEqual(m["band_edge"], 10e3)
+        self.assertEqual(m["knee"], 8e3)
+        # over 1 .. 2 x 10 kHz the floor pulls the break away from 8 kHz
+        self.assertNotEqual(ps.knee(FREQ, near, far, 1e3, 20e3)[0], 8e3)
+
     def test_too_few_frequencies_give_nan(self):
         near, far = transmission(9e3, 1 / 3)
         self.assertTrue(np.isnan(ps.knee(FREQ, near, far, 1e3, 2e3)[0]))
@@ -81,6 +94,14 @@ class CutoffMethod(unittest.TestCase):
         image = dispersion_image(174.0, self.K, gaps=[(38e3, 45e3)])
         mean_k, _ = ps.cutoff_ridge(FREQ, self.K, image, 6.0)
         self.assertEqual(ps.gap_intervals(FREQ, mean_k, 1e3, 40e3), [(38e3, 40e3)])
+
+    def test_cut_off_from_a_band_of_frequencies_is_higher_than_from_the_whole_image(self):
+        image = dispersion_image(174.0, self.K)
+        image[FREQ > 50e3] = 0.1  # nothing propagates there: only a low floor
+        _, whole = ps.cutoff_ridge(FREQ, self.K, image, 6.0)
+        _, band = ps.cutoff_ridge(FREQ, self.K, image, 6.0, f_mean_max=50e3)
+        self.assertAlmostEqual(band, 6.0 * image[FREQ <= 50e3][:, self.K > 0].mean())
+        self.assertGreater(band, whole)
 
     def test_k_min_leaves_out_the_long_waves(self):
         image = dispersion_image(174.0, self.K)
