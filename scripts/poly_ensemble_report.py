@@ -143,9 +143,12 @@ def summarise(args):
         probes.append({"f": float(freq[j]), "ratio": float(spec[j, far] / spec[j, near]),
                        "stderr": float(d["spec_err"][j, far] / spec[j, near]),
                        "depth": int(depth[j])})
-    beyond = np.nonzero(freq > ens["band_edge"])[0]
+    beyond = np.nonzero((freq > ens["band_edge"]) & (freq <= args.cut_fmax))[0]
     deepest = int(beyond[np.argmax(depth[beyond])]) if len(beyond) else None
     ridge, points = ps.ridge_speed(freq, k, disp, ens["band_edge"])
+    # the top of the spectrum near the source: |F| at the near layer above 0.1 of its peak
+    # (the threshold of the band; 1 % gives 72 and 57 kHz for linear P and S)
+    strong = np.nonzero(spec[:, near] >= args.ratio * spec[:, near].max())[0]
     c = d["columns"]
     out = {
         "label": args.label or os.path.basename(args.file), "file": args.file,
@@ -164,7 +167,7 @@ def summarise(args):
                                          "cutoff_speed_whole_image")},
         "gap_check": {"range": [lo, hi], "realizations_with_gap": int(with_gap),
                       "of": len(each)},
-        "probes": probes,
+        "probes": probes, "spectrum_top": float(freq[strong[-1]]),
         "deepest_above_band": {"f": float(freq[deepest]) if deepest is not None else None,
                                "depth": int(depth[deepest]) if deepest is not None else None},
     }
@@ -186,6 +189,8 @@ def print_summary(o):
         print(f"    f = {p['f'] / 1e3:5.1f} kHz: far/near = {p['ratio']:.3f} "
               f"(+- {p['stderr']:.3f}), below {o['ratio']} of layer {o['near']} "
               f"from layer {p['depth']}")
+    print(f"  spectrum at layer {o['near']} above {o['ratio']} of its peak up to "
+          f"{o['spectrum_top'] / 1e3:.1f} kHz")
     deep = o["deepest_above_band"]
     if deep["f"] is not None:
         print(f"  deepest above the band: {deep['f'] / 1e3:.1f} kHz, below {o['ratio']} of "
