@@ -29,6 +29,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import poly_spectra as ps  # noqa: E402
 
 MINIMUM_LAYERS = 8  # as granwave analyze (kMinimumAnalysisLayers)
+CLAPPING_TIMES = (0.1e-3, 0.5e-3, 1.0e-3, 1.5e-3)  # s
 PROBE_FREQUENCIES = (2e3, 5e3, 8e3, 12e3, 20e3, 30e3, 35e3, 47e3)
 
 
@@ -87,6 +88,7 @@ def read_ensemble(path):
             "freq": e["frequency"][:], "k": e["wavenumber"][:],
             "spec": e["spectrum_mean"][:], "spec_err": e["spectrum_stderr"][:],
             "disp": e["dispersion_mean"][:],
+            "time": e["time"][:], "clapping": e["clapping_mean"][:],
         }
 
 
@@ -167,6 +169,8 @@ def summarise(args):
                                          "cutoff_speed_whole_image")},
         "gap_check": {"range": [lo, hi], "realizations_with_gap": int(with_gap),
                       "of": len(each)},
+        "clapping_at": [[float(d["time"][j]), float(d["clapping"][j])] for j in
+                        (int(np.argmin(np.abs(d["time"] - t))) for t in CLAPPING_TIMES)],
         "probes": probes, "spectrum_top": float(freq[strong[-1]]),
         "deepest_above_band": {"f": float(freq[deepest]) if deepest is not None else None,
                                "depth": int(depth[deepest]) if deepest is not None else None},
@@ -182,7 +186,9 @@ def print_summary(o):
     print(f"{o['file']}: {o['realizations']} realizations, field {o['field']}")
     line("coordination number", o["coordination"])
     line("first-lobe speed", o["first_lobe_speed"], " m/s")
-    line("clapping contacts by the end", o["clapping"])
+    line("clapping events (openings and closings) by the end", o["clapping"])
+    print("  mean clapping events by t = " + ", ".join(f"{t * 1e3:.1f} ms: {c:.1f}"
+                                                    for t, c in o["clapping_at"]))
     print(f"  transmitted band (|F| at layer {o['far']} >= {o['ratio']} x layer {o['near']}): "
           f"up to {o['band_edge'] / 1e3:.2f} kHz; knee {o['knee'] / 1e3:.2f} kHz")
     for p in o["probes"]:

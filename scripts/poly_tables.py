@@ -70,16 +70,18 @@ def main(paths):
               f"| {o['knee'] / 1e3:.1f}; {pm(o['per_realization']['knee'], 1, 1e3)} "
               f"| {band} | {gaps(o)} | {g['realizations_with_gap']} of {g['of']} | {gap} |")
     print()
-    print("| case | clapping events by the end (mean ± std; range) | thesis (contacts) | "
+    print("| case | clapping events by the end (mean ± std; range) | mean events by "
+          "0.1 / 0.5 ms | thesis (contacts) | "
           "first-lobe speed [m/s] | spectrum top, layer near [kHz] "
           "| deepest frequency above the band: f, layer |")
-    print("|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|")
     for o in results:
         name, *_, clap = thesis_row(o["label"])
         c = o["clapping"]
         deep = o["deepest_above_band"]
         where = f"{deep['f'] / 1e3:.1f} kHz, {deep['depth']}" if deep["f"] else "-"
-        print(f"| {name} | {pm(c, 1)}; {c['min']:.0f}-{c['max']:.0f} | {clap} "
+        early = " / ".join(f"{v:.1f}" for _, v in o["clapping_at"][:2])
+        print(f"| {name} | {pm(c, 1)}; {c['min']:.0f}-{c['max']:.0f} | {early} | {clap} "
               f"| {pm(o['first_lobe_speed'])} | {o['spectrum_top'] / 1e3:.1f} | {where} |")
 
 
