@@ -10,6 +10,9 @@ dispersion image |F(f, k)| the low-frequency speed and the band gaps by the cut-
 the dispersion image with the cut-off dots and the transmission curve (thesis Figs.
 5.3-5.8); with --json, prints every number as one JSON object (for scripts/poly_tables.py).
 
+An ensemble still running or stopped (no FILE.h5 yet) is read from the realizations done
+in FILE.h5.parts/ (their mean).
+
 usage: /usr/bin/python3 scripts/poly_ensemble_report.py FILE.h5 [--near L1] [--far L2]
            [--ratio R] [--fit LO HI] [--k-min K] [--figures DIR [--prefix P]] [--json]
 Without --near/--far the two layers come from the bar's length L as `granwave analyze`
@@ -92,6 +95,42 @@ def read_ensemble(path):
         }
 
 
+def read_parts(path):
+    """The same as read_ensemble from the realization files of an ensemble still running or
+    stopped (PATH.parts/realization_*.h5): the mean over the realizations done so far, with
+    frequencies and wave numbers as docs/file-format.md defines them for the ensemble file."""
+    parts = sorted(glob.glob(path + ".parts/realization_*.h5"))
+    if not parts:
+        refuse(f"poly_ensemble_report: neither {path} nor realization files in {path}.parts/")
+    spec, disp, claps, columns = [], [], [], {n: [] for n in ("coordination_number", "relax_steps",
+                                                   "speed", "clapping", "seed")}
+    for part in parts:
+        with h5py.File(part, "r") as f:
+            spec.append(f["spectrum"][:])
+            disp.append(f["dispersion"][:])
+            samples, layers = f["signal"].shape
+            dt, dz = float(f.attrs["interval"]), float(f.attrs["layer_spacing"])
+            field = f.attrs["field"]
+            relax = f["relax"].attrs
+            columns["coordination_number"].append(float(relax["coordination_number"]))
+            columns["relax_steps"].append(float(relax["steps"]))
+            columns["speed"].append(float(f.attrs["speed"]))
+            columns["clapping"].append(float(f.attrs["final_clapping"]))
+            columns["seed"].append(float(f.attrs["seed"]))
+            time = f["time"][:]
+            claps.append(f["clapping"][:])
+    spec, disp = np.asarray(spec), np.asarray(disp)
+    return {
+        "field": field.decode() if isinstance(field, bytes) else str(field),
+        "columns": {n: np.asarray(v) for n, v in columns.items()},
+        "freq": np.arange(spec.shape[1]) / (samples * dt),
+        "k": 2 * np.pi * (np.arange(layers) - layers // 2) / (layers * dz),
+        "spec": spec.mean(axis=0), "spec_err": spec.std(axis=0, ddof=1) / np.sqrt(len(spec))
+        if len(spec) > 1 else np.zeros_like(spec[0]),
+        "disp": disp.mean(axis=0), "time": time, "clapping": np.mean(claps, axis=0),
+    }
+
+
 def realization_measures(path, freq, k, near, far, settings):
     """poly_spectra.measure on each realization file of PATH.parts/ (none if removed)."""
     results = []
@@ -127,7 +166,7 @@ def choose_layers(args, layers):
 
 
 def summarise(args):
-    d = read_ensemble(args.file)
+    d = read_ensemble(args.file) if os.path.exists(args.file) else read_parts(args.file)
     freq, k, spec, disp = d["freq"], d["k"], d["spec"], d["disp"]
     near, far = choose_layers(args, spec.shape[1])
     settings = {"ratio": args.ratio, "factor": args.factor, "k_min": args.k_min,

@@ -8,7 +8,8 @@
 # usage: [REALIZATIONS=16] [ONLY="lin_p fric_s da coordination ..."] [MPIRUN="mpirun -n 2"]
 #        [SETS="--set key=value ..."] [FIGURES=DIR] [REPORT_ONLY=1]
 #        scripts/poly_ensembles.sh [OUT=results/poly]
-# REPORT_ONLY=1 runs nothing new: it reports on, and tabulates, what OUT already holds.
+# REPORT_ONLY=1 runs nothing new: it reports on, and tabulates, what OUT already holds (an
+# ensemble stopped half-way from its finished realizations).
 # Writes OUT/LABEL.h5 (ensembles), OUT/LABEL.json (their reports), OUT/tables.md,
 # OUT/da/daX_sN.json and OUT/speed_vs_da.md, OUT/coordination_kt02.md, and
 # docs/figures/poly_LABEL_*.png, docs/figures/poly_speed_vs_da.png.
@@ -42,7 +43,8 @@ for entry in "${cases[@]}"; do
   IFS='|' read -r label input extra <<< "$entry"
   wanted "$label" || continue
   file=$out/$label.h5
-  [[ -n $report_only && ! -f $file ]] && continue
+  # an unfinished ensemble is reported from the realizations it has done
+  [[ -n $report_only && ! -f $file && ! -d $file.parts ]] && continue
   if [[ ! -f $file ]]; then
     echo "poly_ensembles: $label ($input $extra)"
     eval "nice -n 10 $mpirun \"$granwave\" ensemble \"$repo/inputs/$input.toml\" \
