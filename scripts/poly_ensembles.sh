@@ -45,7 +45,7 @@ for entry in "${cases[@]}"; do
   file=$out/$label.h5
   # an unfinished ensemble is reported from the realizations it has done
   [[ -n $report_only && ! -f $file && ! -d $file.parts ]] && continue
-  if [[ ! -f $file ]]; then
+  if [[ ! -f $file && -z $report_only ]]; then
     echo "poly_ensembles: $label ($input $extra)"
     eval "nice -n 10 $mpirun \"$granwave\" ensemble \"$repo/inputs/$input.toml\" \
       --realizations $n --ranks-per-realization 1 $extra $sets --out \"$file\"" > "$out/$label.log"
