@@ -9,10 +9,4 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build}"
-cmake --build "$build" -j2 --target test_physics
-out="$root/docs/figures"
-mkdir -p "$out"
-"$build/bin/test_physics" --gtest_also_run_disabled_tests \
-  --gtest_filter='AlongX.DISABLED_TableAlongX' | tee "$out/along_x_speeds.log"
-grep '^along-x: ' "$out/along_x_speeds.log" | sed 's/^along-x: //; s/ /,/g' > "$out/along_x_speeds.csv"
-rm "$out/along_x_speeds.log"
+"$root/scripts/disabled_test_table.sh" "$build" 'AlongX.DISABLED_TableAlongX' along-x "$root/docs/figures/along_x_speeds.csv"

@@ -7,11 +7,5 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build}"
-cmake --build "$build" -j2 --target test_physics
-out="$root/docs/figures"
-mkdir -p "$out"
-"$build/bin/test_physics" --gtest_also_run_disabled_tests \
-  --gtest_filter='LatticeSpeeds.DISABLED_TableAgainstTangentialStiffness' | tee "$out/lattice_speeds.log"
-grep '^speed-table: ' "$out/lattice_speeds.log" | sed 's/^speed-table: //; s/ /,/g' > "$out/lattice_speeds.csv"
-rm "$out/lattice_speeds.log"
-/usr/bin/python3 "$root/scripts/plot_lattice_speeds.py" "$out/lattice_speeds.csv" "$out/lattice_speeds.png"
+"$root/scripts/disabled_test_table.sh" "$build" 'LatticeSpeeds.DISABLED_TableAgainstTangentialStiffness' speed-table "$root/docs/figures/lattice_speeds.csv"
+/usr/bin/python3 "$root/scripts/plot_lattice_speeds.py" "$root/docs/figures/lattice_speeds.csv" "$root/docs/figures/lattice_speeds.png"
