@@ -20,7 +20,7 @@ branches). docs/validation.md ("Eigenmodes against transient runs") defines ever
 - localisation: the participation ratio of every mode (docs/theory.md) binned against
   frequency, the frequency above which it stays below a fraction of the regular bar's
   median, against the run's transmitted band (far/near amplitude ratio >= 0.1, the
-  definition of scripts/poly_ensemble_report.py).
+  definition of scripts/poly_spectra.py).
 Exit status: 0 compared, 2 a file that is not what it must be (message on stderr).
 """
 import argparse
@@ -85,9 +85,10 @@ def largest_peaks(values, centres, count=3):
 
 
 def band_definition():
-    """scripts/poly_ensemble_report.py's transmitted band and default layers (reused)."""
-    here = os.path.join(os.path.dirname(os.path.realpath(__file__)), "poly_ensemble_report.py")
-    spec = importlib.util.spec_from_file_location("poly_ensemble_report", here)
+    """scripts/poly_spectra.py's transmitted band and default layers (the definitions of the
+    polydisperse ensembles, reused)."""
+    here = os.path.join(os.path.dirname(os.path.realpath(__file__)), "poly_spectra.py")
+    spec = importlib.util.spec_from_file_location("poly_spectra", here)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module.band_edge, module.derived_layers
