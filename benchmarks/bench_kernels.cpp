@@ -247,7 +247,7 @@ class OneSlabCommunicator final : public granwave::Communicator {
   void abort(int) override {}
   int count_failed_ranks(bool failed, double) override { return failed ? 1 : 0; }
   void distribute(granwave::ParticleStore&, granwave::ContactList*, const granwave::Box&,
-                  const std::vector<double>&, double) override {}
+                  const std::vector<double>&, const std::vector<std::int64_t>&, double) override {}
   const granwave::SlabDecomposition* decomposition() const override { return &slabs_; }
   void migrate_and_rebuild_halo(granwave::ParticleStore&, granwave::ContactList&) override {}
   void update_halo(granwave::ParticleStore&) override {}

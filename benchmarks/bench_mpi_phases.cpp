@@ -72,8 +72,8 @@ class TimingCommunicator final : public Communicator {
   void abort(int s) override { inner_.abort(s); }
   int count_failed_ranks(bool f, double w) override { return inner_.count_failed_ranks(f, w); }
   void distribute(ParticleStore& p, ContactList* c, const Box& b, const std::vector<double>& z,
-                  double h) override {
-    inner_.distribute(p, c, b, z, h);
+                  const std::vector<std::int64_t>& per_layer, double h) override {
+    inner_.distribute(p, c, b, z, per_layer, h);
   }
   void migrate_and_rebuild_halo(ParticleStore& p, ContactList& c) override {
     timed(kMigrate, [&] { inner_.migrate_and_rebuild_halo(p, c); });

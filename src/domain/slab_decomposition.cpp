@@ -52,6 +52,12 @@ int SlabDecomposition::rank_of_z(double z) const {
   return ranks() - 1;
 }
 
+std::vector<std::int64_t> count_per_layer(const std::vector<std::int32_t>& layer, int n_layers) {
+  std::vector<std::int64_t> counts(n_layers, 0);
+  for (std::int32_t l : layer) ++counts.at(l);
+  return counts;
+}
+
 std::vector<HaloRange> halo_ranges(const SlabDecomposition& decomposition, int rank, double width,
                                    bool periodic_z, double box_z_lo, double box_z_hi) {
   const Slab& own = decomposition.slab(rank);

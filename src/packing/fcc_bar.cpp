@@ -41,28 +41,42 @@ std::vector<bool> fixed_flags(const FccBarSpec& spec) {
 
 }  // namespace
 
-Packing build_fcc_bar(const FccBarSpec& spec) {
+Packing fcc_bar_frame(const FccBarSpec& spec) {
   if (spec.nx < 1 || spec.ny < 1 || spec.layers < 2)
     throw std::invalid_argument("FCC bar needs nx, ny >= 1 and at least 2 layers");
   if (spec.periodic[2] && spec.layers % 2 != 0)
     throw std::invalid_argument("periodic z needs an even number of layers");
   const double s = 2.0 * spec.radius - spec.overlap;
   const LayerGeometry geometry = layer_geometry(spec.axis, s);
-  const double spacing = geometry.spacing;
-
   Packing out;
   out.n_layers = spec.layers;
-  out.layer_spacing = spacing;
+  out.layer_spacing = geometry.spacing;
   out.box.lo = {0.0, 0.0, 0.0};
-  out.box.hi = {spec.nx * geometry.cell[0], spec.ny * geometry.cell[1], spec.layers * spacing};
+  out.box.hi = {spec.nx * geometry.cell[0], spec.ny * geometry.cell[1],
+                spec.layers * geometry.spacing};
   out.box.periodic = spec.periodic;
-  const std::vector<bool> fixed = fixed_flags(spec);
+  for (int l = 0; l < spec.layers; ++l) out.layer_z.push_back((l + 0.5) * geometry.spacing);
+  return out;
+}
 
+Packing build_fcc_bar(const FccBarSpec& spec) { return build_fcc_bar_layers(spec, 0, spec.layers); }
+
+Packing build_fcc_bar_layers(const FccBarSpec& spec, int first_layer, int end_layer) {
+  Packing out = fcc_bar_frame(spec);
+  if (first_layer < 0 || end_layer > spec.layers || first_layer > end_layer)
+    throw std::invalid_argument("FCC bar: layer range outside the bar");
+  const LayerGeometry geometry = layer_geometry(spec.axis, 2.0 * spec.radius - spec.overlap);
+  const std::vector<bool> fixed = fixed_flags(spec);
+  const std::int64_t per_layer = std::int64_t{spec.nx} * spec.ny;
+
+  // One radius draw per particle in id order: skipping the draws of the layers below
+  // makes a slab's radii those of the whole bar, whoever builds it.
   std::mt19937_64 rng(spec.seed);
-  GlobalId id = 0;
-  for (int l = 0; l < spec.layers; ++l) {
-    const double z = (l + 0.5) * spacing;
-    out.layer_z.push_back(z);
+  const bool polydisperse = spec.radius_half_width > 0.0;
+  if (polydisperse) rng.discard(static_cast<unsigned long long>(first_layer * per_layer));
+  GlobalId id = first_layer * per_layer;
+  for (int l = first_layer; l < end_layer; ++l) {
+    const double z = out.layer_z[l];
     for (int j = 0; j < spec.ny; ++j)
       for (int i = 0; i < spec.nx; ++i) {
         ParticleSpec p;
@@ -70,8 +84,7 @@ Packing build_fcc_bar(const FccBarSpec& spec) {
         p.layer = l;
         p.fixed = fixed[l];
         p.radius = spec.radius;
-        if (spec.radius_half_width > 0.0)
-          p.radius += spec.radius_half_width * (2.0 * uniform_unit(rng()) - 1.0);
+        if (polydisperse) p.radius += spec.radius_half_width * (2.0 * uniform_unit(rng()) - 1.0);
         p.density = spec.density;
         const std::array<double, 2> xy = geometry.at(spec.axis, l, i, j);
         p.position = {xy[0], xy[1], z};

@@ -54,12 +54,12 @@ std::unique_ptr<Communicator> MpiCommunicator::split(int color) {
 int MpiCommunicator::owner_of(double z) const { return decomposition_->rank_of_z(box_.wrap(2, z)); }
 
 void MpiCommunicator::distribute(ParticleStore& particles, ContactList* contacts, const Box& box,
-                                 const std::vector<double>& layer_z, double halo_width) {
+                                 const std::vector<double>& layer_z,
+                                 const std::vector<std::int64_t>& particles_per_layer,
+                                 double halo_width) {
   box_ = box;
   halo_width_ = halo_width;
-  std::vector<std::int64_t> per_layer(layer_z.size(), 0);
-  for (std::size_t i = 0; i < particles.n_local(); ++i) ++per_layer[particles.layer[i]];
-  decomposition_.emplace(per_layer, layer_z, box.lo.z, box.hi.z, size_);
+  decomposition_.emplace(particles_per_layer, layer_z, box.lo.z, box.hi.z, size_);
   std::vector<std::uint8_t> keep(particles.n_local());
   for (std::size_t i = 0; i < particles.n_local(); ++i)
     keep[i] = owner_of(particles.r[2][i]) == rank_;

@@ -78,7 +78,9 @@ void Simulation::restore(const CheckpointRecord& c) {
   packing_.particles = particles_from_state(c);
   // The saved entries carry the history; the neighbour build matches them by ids.
   ContactList saved = contacts_from_state(c);
+  // Every rank read the whole checkpoint: its counts per layer are the whole bar's.
   communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z,
+                           count_per_layer(packing_.particles.layer, packing_.n_layers),
                            halo_width());
   // Every owned side counted its entries' changes; the total is what matters.
   const std::int64_t changes = communicator_.rank() == 0 ? c.entry_state_changes : 0;

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "granwave/core/message_text.hpp"
+#include "granwave/domain/slab_decomposition.hpp"
 #include "granwave/simulation/packing_state.hpp"
 
 namespace granwave {
@@ -40,17 +42,18 @@ double physical_memory_bytes() {
   return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
 }
 
-// Refuses, before anything is allocated, a bar that cannot fit in this machine's memory.
-void check_memory(const Input& input) {
+// Refuses, before anything is allocated, a bar whose share per rank cannot fit in this
+// machine's memory.
+void check_memory(const Input& input, int ranks) {
   const PackingInput& p = input.packing;
   const double particles = double(p.nx) * double(p.ny) * double(p.layers);
-  const double need = particles * kBytesPerParticle, have = physical_memory_bytes();
+  const double need = particles / ranks * kBytesPerParticle, have = physical_memory_bytes();
   if (have <= 0.0 || need <= have) return;
   std::ostringstream msg;
   msg << "packing.nx x packing.ny x packing.layers = " << p.nx << " x " << p.ny << " x " << p.layers
-      << " = " << particles << " particles need about " << need / 1e9 << " GB on every rank ("
-      << kBytesPerParticle / 1e3 << " kB per particle), more than the " << have / 1e9
-      << " GB of this machine";
+      << " = " << particles << " particles need about " << need / 1e9 << " GB on each of "
+      << count_text(ranks, "rank") << " (" << kBytesPerParticle / 1e3
+      << " kB per particle of its share), more than the " << have / 1e9 << " GB of this machine";
   const std::string key = p.layers >= p.nx * std::int64_t{p.ny} ? "packing.layers" : "packing.nx";
   throw input.error(key, msg.str());
 }
@@ -173,17 +176,10 @@ void check_available(const Input& input) {
         "a standing wave needs a bar periodic along z: add \"z\" to packing.periodic");
 }
 
-Packing build_packing(const Input& input) {
-  check_available(input);
+namespace {
+
+FccBarSpec fcc_spec(const Input& input) {
   const PackingInput& p = input.packing;
-  if (p.type == "file") {
-    try {
-      return packing_from_file(read_packing_file(p.path));
-    } catch (const std::runtime_error& e) {
-      throw input.error("packing.path", e.what());
-    }
-  }
-  check_memory(input);
   FccBarSpec spec;
   spec.axis = p.orientation == "x" ? CrystalAxis::x : CrystalAxis::z;
   spec.nx = p.nx;
@@ -198,27 +194,58 @@ Packing build_packing(const Input& input) {
     spec.radius_half_width = p.polydispersity.half_width;
     spec.seed = p.polydispersity.seed;
   }
-  Packing packing;
+  return spec;
+}
+
+// The frame of the FCC bar the input asks for, checked: nearest-image pairs need a
+// periodic length of at least twice the interaction range.
+Packing checked_fcc_frame(const Input& input, const FccBarSpec& spec) {
+  Packing frame;
   try {
-    packing = build_fcc_bar(spec);
+    frame = fcc_bar_frame(spec);
   } catch (const std::invalid_argument& e) {
     throw input.error("packing.layers", e.what());
   }
-  // Nearest-image pairs need a periodic length of at least twice the interaction range.
+  const PackingInput& p = input.packing;
   const double skin = input.neighbor.skin.value_or(0.1 * p.radius);
   const double range = 2.0 * (p.radius + spec.radius_half_width) + skin;
   const char* count_key[3] = {"packing.nx", "packing.ny", "packing.layers"};
   for (int d = 0; d < 3; ++d)
-    if (packing.box.periodic[d] && packing.box.length(d) < 2.0 * range) {
+    if (frame.box.periodic[d] && frame.box.length(d) < 2.0 * range) {
       std::ostringstream msg;
       msg << "the periodic box along "
-          << "xyz"[d] << " (" << packing.box.length(d)
+          << "xyz"[d] << " (" << frame.box.length(d)
           << " m) is shorter than twice the interaction range (" << 2.0 * range
           << " m); use more particles along "
           << "xyz"[d];
       throw input.error(count_key[d], msg.str());
     }
-  return packing;
+  return frame;
+}
+
+}  // namespace
+
+Packing build_packing(const Input& input) { return build_packing_share(input, 0, 1); }
+
+Packing build_packing_share(const Input& input, int rank, int ranks) {
+  check_available(input);
+  const PackingInput& p = input.packing;
+  if (p.type == "file") {
+    try {
+      return packing_from_file(read_packing_file(p.path));
+    } catch (const std::runtime_error& e) {
+      throw input.error("packing.path", e.what());
+    }
+  }
+  check_memory(input, ranks);
+  const FccBarSpec spec = fcc_spec(input);
+  const Packing frame = checked_fcc_frame(input, spec);
+  if (ranks > frame.n_layers)
+    throw input.error("packing.layers", "cannot split " + count_text(frame.n_layers, "layer") +
+                                            " over " + count_text(ranks, "rank"));
+  const std::vector<std::int64_t> per_layer(frame.n_layers, std::int64_t{spec.nx} * spec.ny);
+  const SlabDecomposition slabs(per_layer, frame.layer_z, frame.box.lo.z, frame.box.hi.z, ranks);
+  return build_fcc_bar_layers(spec, slabs.slab(rank).first_layer, slabs.slab(rank).end_layer);
 }
 
 }  // namespace granwave

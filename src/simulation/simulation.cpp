@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <utility>
 
 #include "granwave/core/message_text.hpp"
@@ -17,10 +18,6 @@ namespace granwave {
 
 namespace {
 
-double smallest_mass(const ParticleStore& p) {
-  return p.size() ? *std::min_element(p.mass.begin(), p.mass.end()) : 1.0;
-}
-
 Integrator make_integrator(const Input& input, const Packing& packing, double dt,
                            Communicator& comm) {
   const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
@@ -29,30 +26,40 @@ Integrator make_integrator(const Input& input, const Packing& packing, double dt
                     comm);
 }
 
-double smallest_radius(const ParticleStore& p) {
-  return p.size() ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
-}
-
 double layer_volume(const Packing& packing) {
   return packing.box.length(0) * packing.box.length(1) * packing.layer_spacing;
 }
 
 }  // namespace
 
+Simulation::Extremes Simulation::extremes_of(const ParticleStore& p, Communicator& comm) {
+  // Every rank holds particles (there are at least as many layers as ranks); the
+  // reductions run on every rank alike.
+  const double big = std::numeric_limits<double>::max();
+  double m = big, small_r = big, large_r = 0.0;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    m = std::min(m, p.mass[i]);
+    small_r = std::min(small_r, p.radius[i]);
+    large_r = std::max(large_r, p.radius[i]);
+  }
+  Extremes out{-comm.max_all(-m), -comm.max_all(-small_r), comm.max_all(large_r)};
+  if (out.smallest_mass == big) out = {1.0, 0.0, 0.0};  // no particle anywhere
+  return out;
+}
+
 Simulation::Simulation(const Input& input, Communicator& communicator)
     : input_(input),
       communicator_(communicator),
-      packing_(build_packing(input)),
-      time_step_(choose_time_step(input, smallest_mass(packing_.particles))),
+      packing_(build_packing_share(input, communicator.rank(), communicator.size())),
+      extremes_(extremes_of(packing_.particles, communicator)),
+      time_step_(choose_time_step(input, extremes_.smallest_mass)),
       integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
       probe_(packing_.n_layers, layer_volume(packing_)),
-      // Every rank holds the whole bar here: the same limits everywhere.
-      monitor_(monitor_limits(input, smallest_radius(packing_.particles))) {
+      monitor_(monitor_limits(input, extremes_.smallest_radius)) {
   if (!time_step_.warning.empty() && communicator_.rank() == 0)
     std::fprintf(stderr, "granwave: warning: %s\n", time_step_.warning.c_str());
-  const ParticleStore& p = packing_.particles;
-  const double max_radius = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
-  halo_width_ = 2.0 * max_radius + input_.neighbor.skin.value_or(0.1 * input_.packing.radius);
+  halo_width_ =
+      2.0 * extremes_.largest_radius + input_.neighbor.skin.value_or(0.1 * input_.packing.radius);
   if (communicator_.size() > packing_.n_layers)
     throw input_.error("packing.layers", "cannot split " + count_text(packing_.n_layers, "layer") +
                                              " over " + count_text(communicator_.size(), "rank"));
@@ -60,16 +67,19 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
     load_packing_file(input_.packing.path);
     return;
   }
-  // Every rank built the same whole bar; keep this rank's slab.
+  // Each rank built the layers of its own slab of the bar.
+  const std::int64_t per_layer = std::int64_t{input_.packing.nx} * input_.packing.ny;
   communicator_.distribute(packing_.particles, nullptr, packing_.box, packing_.layer_z,
-                           halo_width_);
+                           std::vector<std::int64_t>(packing_.n_layers, per_layer), halo_width_);
 }
 
 void Simulation::load_packing_file(const std::string& path) {
   // Every rank read the same whole file (build_packing); the contact history comes along.
   const PackingFileRecord file = read_packing_file(path);
   ContactList saved = contacts_from_state(file.state);
-  communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z, halo_width_);
+  communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z,
+                           count_per_layer(packing_.particles.layer, packing_.n_layers),
+                           halo_width_);
   integrator_.adopt_contacts(std::move(saved));
   relax_ = file.relax;
   from_rest_ = true;

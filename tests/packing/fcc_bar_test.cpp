@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "granwave/neighbor/neighbor_list.hpp"
 
@@ -67,6 +68,47 @@ TEST(FccBar, PolydisperseRadiiAreSeededAndBounded) {
   EXPECT_GE(lo, 1e-3 - 2e-6);
   EXPECT_LE(hi, 1e-3 + 2e-6);
   EXPECT_GT(hi - lo, 3e-6);
+}
+
+// What each rank builds of a split bar must be, column by column, bit by bit, the whole
+// bar's particles of those layers: polydisperse radii included, in both orientations.
+TEST(FccBar, LayerRangesRebuildTheWholeBarBitwise) {
+  for (const CrystalAxis axis : {CrystalAxis::z, CrystalAxis::x}) {
+    FccBarSpec spec;
+    spec.axis = axis;
+    spec.nx = 3;
+    spec.ny = 2;
+    spec.layers = 23;
+    spec.radius_half_width = 2e-6;
+    spec.seed = 7;
+    spec.fixed_layers = {0, 5, -1};
+    const Packing whole = build_fcc_bar(spec);
+    const ParticleStore& w = whole.particles;
+    for (const std::vector<int>& cuts :
+         {std::vector<int>{0, 23}, std::vector<int>{0, 1, 23}, std::vector<int>{0, 8, 9, 17, 23}}) {
+      std::size_t next = 0;
+      for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+        const Packing part = build_fcc_bar_layers(spec, cuts[c], cuts[c + 1]);
+        EXPECT_EQ(part.layer_z, whole.layer_z);
+        EXPECT_EQ(part.box.hi[2], whole.box.hi[2]);
+        const ParticleStore& p = part.particles;
+        ASSERT_EQ(p.size(), std::size_t(6 * (cuts[c + 1] - cuts[c])));
+        for (std::size_t i = 0; i < p.size(); ++i, ++next) {
+          ASSERT_EQ(p.id[i], w.id[next]);
+          EXPECT_EQ(p.layer[i], w.layer[next]);
+          EXPECT_EQ(p.fixed[i], w.fixed[next]);
+          EXPECT_EQ(p.radius[i], w.radius[next]);
+          EXPECT_EQ(p.mass[i], w.mass[next]);
+          for (int d = 0; d < 3; ++d) EXPECT_EQ(p.r[d][i], w.r[d][next]);
+        }
+      }
+      EXPECT_EQ(next, w.size());
+    }
+  }
+  FccBarSpec spec;
+  EXPECT_THROW(build_fcc_bar_layers(spec, 5, 201), std::invalid_argument);
+  EXPECT_THROW(build_fcc_bar_layers(spec, 6, 5), std::invalid_argument);
+  EXPECT_EQ(build_fcc_bar_layers(spec, 4, 4).particles.size(), 0u);
 }
 
 TEST(FccBar, RejectsOddLayersWithPeriodicZ) {

@@ -101,7 +101,8 @@ void check_halo(const HaloCase& c) {
   const Packing whole = build_fcc_bar(spec);
   Packing mine = whole;
   const double width = c.width_in_radii * spec.radius;
-  comm.distribute(mine.particles, nullptr, mine.box, mine.layer_z, width);
+  comm.distribute(mine.particles, nullptr, mine.box, mine.layer_z,
+                  count_per_layer(mine.particles.layer, mine.n_layers), width);
   const SlabDecomposition& slabs = *comm.decomposition();
 
   // Every particle moves (its owner moves it), then is tagged by the rank that holds it.

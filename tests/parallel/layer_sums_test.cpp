@@ -34,6 +34,7 @@ struct Slab {
     spec.layers = kLayers;
     packing = build_fcc_bar(spec);
     comm.distribute(packing.particles, nullptr, packing.box, packing.layer_z,
+                    count_per_layer(packing.particles.layer, packing.n_layers),
                     2.2 * packing.particles.radius[0]);
   }
 };

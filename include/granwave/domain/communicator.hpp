@@ -40,11 +40,15 @@ class Communicator {
   // one: the caller must abort); a negative wait_seconds waits for as long as it takes.
   virtual int count_failed_ranks(bool failed, double wait_seconds) = 0;
 
-  // Once, after every rank built the same whole packing: keep this rank's slab (and, when
-  // given, the contact entries of the particles kept). `halo_width` is the interaction
-  // range 2 a_max + skin; layer_z the nominal z of each layer (increasing).
+  // Once, after each rank built its share of the packing (its own slab, or the same whole
+  // packing everywhere): keep this rank's slab (and, when given, the contact entries of the
+  // particles kept). The slabs follow particles_per_layer, the counts of the whole bar
+  // (the same on every rank); layer_z is the nominal z of each layer (increasing) and
+  // `halo_width` the interaction range 2 a_max + skin.
   virtual void distribute(ParticleStore& particles, ContactList* contacts, const Box& box,
-                          const std::vector<double>& layer_z, double halo_width) = 0;
+                          const std::vector<double>& layer_z,
+                          const std::vector<std::int64_t>& particles_per_layer,
+                          double halo_width) = 0;
   // The slabs of distribute(), one per rank in rank order; null while this process holds
   // the whole bar (one process, or before distribute()).
   virtual const SlabDecomposition* decomposition() const = 0;
@@ -103,7 +107,7 @@ class SerialCommunicator final : public Communicator {
   void abort(int) override {}
   int count_failed_ranks(bool failed, double) override { return failed ? 1 : 0; }
   void distribute(ParticleStore&, ContactList*, const Box&, const std::vector<double>&,
-                  double) override {}
+                  const std::vector<std::int64_t>&, double) override {}
   const SlabDecomposition* decomposition() const override { return nullptr; }
   void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) override;
   void update_halo(ParticleStore&) override {}

@@ -31,6 +31,9 @@ class SlabDecomposition {
   std::vector<Slab> slabs_;
 };
 
+// How many of `layer` (each in [0, n_layers)) fall in each layer.
+std::vector<std::int64_t> count_per_layer(const std::vector<std::int32_t>& layer, int n_layers);
+
 struct HaloRange {
   int from_rank = -1;  // who owns the particles
   double z_lo = 0.0;   // receive owned particles with z in [z_lo, z_hi) of that rank ...

@@ -46,6 +46,11 @@ struct Packing {
 // second layer shifted by (s/2, s/sqrt 2). A particle touches 2 particles in its own
 // layer, 4 in each neighbouring layer and 1 in each layer two away.
 Packing build_fcc_bar(const FccBarSpec& spec);
+// Layers [first_layer, end_layer) only, exactly as build_fcc_bar makes them (ids, radii,
+// positions): what one rank builds of a bar split along z.
+Packing build_fcc_bar_layers(const FccBarSpec& spec, int first_layer, int end_layer);
+// Box, layer heights and spacing of the bar, without its particles.
+Packing fcc_bar_frame(const FccBarSpec& spec);
 
 // Uniform double in [0, 1) from a 64-bit engine, the same on every platform.
 double uniform_unit(std::uint64_t bits);

@@ -27,7 +27,8 @@ class MpiCommunicator final : public Communicator {
   void abort(int exit_status) override { MPI_Abort(comm_, exit_status); }
   int count_failed_ranks(bool failed, double wait_seconds) override;
   void distribute(ParticleStore& particles, ContactList* contacts, const Box& box,
-                  const std::vector<double>& layer_z, double halo_width) override;
+                  const std::vector<double>& layer_z,
+                  const std::vector<std::int64_t>& particles_per_layer, double halo_width) override;
   void migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) override;
   void update_halo(ParticleStore& particles) override;
   const HaloBinning& binning() const override { return binning_; }

@@ -33,6 +33,11 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass);
 // Refuses (InputError) what the parser accepts but this version cannot run yet.
 void check_available(const Input& input);
 
+// The whole packing the input asks for (an FCC bar, or the packing file's).
 Packing build_packing(const Input& input);
+// What rank `rank` of `ranks` builds of it: the layers of its slab (SlabDecomposition,
+// balanced by particle count) of an FCC bar, so that no rank holds the whole bar; the whole
+// packing of a file (every rank reads it, then Communicator::distribute keeps its slab).
+Packing build_packing_share(const Input& input, int rank, int ranks);
 
 }  // namespace granwave

@@ -131,7 +131,13 @@ class Simulation {
 
   Input input_;
   Communicator& communicator_;
-  Packing packing_;
+  Packing packing_;  // this rank's share
+  // Of the whole packing, the same on every rank.
+  struct Extremes {
+    double smallest_mass = 1.0, smallest_radius = 0.0, largest_radius = 0.0;
+  };
+  static Extremes extremes_of(const ParticleStore& particles, Communicator& communicator);
+  Extremes extremes_;
   ContactRecord record_;
   TimeStepChoice time_step_;
   Integrator integrator_;

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Peak resident memory of every rank of a short run of a long bar (10 steps, a checkpoint
+# at every sample), for several rank counts: the numbers of docs/performance.md, "Memory
+# per rank". Oversubscribed ranks are fine: memory does not depend on the cores.
+#   bash scripts/memory_per_rank.sh [BUILD_DIR] [LAYERS] [RANKS ...]
+# defaults: build 62500 (the 4x4x62500 bar, 1M particles) 1 2 4
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+layers=${2:-62500}
+shift $(($# < 2 ? $# : 2))
+ranks=("$@")
+[ ${#ranks[@]} -gt 0 ] || ranks=(1 2 4)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+echo "4x4x$layers bar ($((16 * layers)) particles), fcc_p_wave.toml, 10 steps, checkpoint every sample"
+echo "ranks | peak RSS of each rank (MB, sorted) | largest | largest / 1-rank | file MB"
+one=""
+for p in "${ranks[@]}"; do
+  rm -f "$work"/m.h5*
+  mpirun --oversubscribe -np "$p" /usr/bin/time -f "granwave-rss-kb %M" \
+    "$build/bin/granwave" run inputs/fcc_p_wave.toml --out "$work/m.h5" \
+    --set packing.layers="$layers" --set run.duration=2e-6 --set output.progress=false \
+    --set output.checkpoint_every=1 --quiet 2>"$work/err" >/dev/null ||
+    { cat "$work/err" >&2; exit 1; }
+  mapfile -t kb < <(grep -o 'granwave-rss-kb [0-9]*' "$work/err" | awk '{print $2}' | sort -n)
+  largest=$(printf '%s\n' "${kb[@]}" | sort -n | tail -1)
+  [ -n "$one" ] || one=$largest
+  list=$(printf '%s\n' "${kb[@]}" | awk '{printf "%s%.0f", (NR>1?" ":""), $1/1024}')
+  size=$(du -m "$work/m.h5" | cut -f1)
+  awk -v p="$p" -v l="$list" -v m="$largest" -v o="$one" -v s="$size" \
+    'BEGIN{printf "%d | %s | %.0f | %.2f | %s\n", p, l, m/1024, m/o, s}'
+done
