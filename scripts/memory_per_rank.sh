@@ -18,13 +18,16 @@ echo "4x4x$layers bar ($((16 * layers)) particles), fcc_p_wave.toml, 10 steps, c
 echo "ranks | peak RSS of each rank (MB, sorted) | largest | largest / 1-rank | file MB"
 one=""
 for p in "${ranks[@]}"; do
-  rm -f "$work"/m.h5*
-  mpirun --oversubscribe -np "$p" /usr/bin/time -f "granwave-rss-kb %M" \
+  rm -f "$work"/m.h5* "$work"/rss.*
+  # Each rank's peak into a file of its own (Open MPI names the rank in the environment).
+  mpirun --oversubscribe -np "$p" sh -c \
+    '/usr/bin/time -f "%M" -o "$0/rss.$OMPI_COMM_WORLD_RANK" "$@"' "$work" \
     "$build/bin/granwave" run inputs/fcc_p_wave.toml --out "$work/m.h5" \
     --set packing.layers="$layers" --set run.duration=2e-6 --set output.progress=false \
     --set output.checkpoint_every=1 --quiet 2>"$work/err" >/dev/null ||
     { cat "$work/err" >&2; exit 1; }
-  mapfile -t kb < <(grep -o 'granwave-rss-kb [0-9]*' "$work/err" | awk '{print $2}' | sort -n)
+  mapfile -t kb < <(cat "$work"/rss.* | sort -n)
+  [ ${#kb[@]} -eq "$p" ] || { echo "expected $p memory figures, got ${#kb[@]}" >&2; exit 1; }
   largest=$(printf '%s\n' "${kb[@]}" | sort -n | tail -1)
   [ -n "$one" ] || one=$largest
   list=$(printf '%s\n' "${kb[@]}" | awk '{printf "%s%.0f", (NR>1?" ":""), $1/1024}')

@@ -112,7 +112,13 @@ void flush(hid_t file) { h5::check_status(H5Fflush(file, H5F_SCOPE_GLOBAL), file
 }  // namespace
 
 void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record) {
-  const hid_t file = static_cast<hid_t>(writer.file_id());  // throws once the writer is finished
+  // file_id() throws once the writer is finished.
+  write_checkpoint_into(writer.file_id(), H5P_DEFAULT, record);
+}
+
+void write_checkpoint_into(std::int64_t file_id, std::int64_t transfer,
+                           const CheckpointRecord& record) {
+  const hid_t file = static_cast<hid_t>(file_id);
   const h5::ScopedErrorSilence silence;
   // Checked before anything is touched, so a bad record leaves the previous checkpoint.
   check_record(h5::describe_location(file), record);
@@ -128,7 +134,7 @@ void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record) {
     h5::write_int64_attribute(g, "samples_written", record.samples_written);
     h5::write_int64_attribute(g, "snapshots_written", record.snapshots_written);
     h5::write_int64_attribute(g, "entry_state_changes", record.entry_state_changes);
-    write_state_arrays(g, record);
+    write_state_arrays(g, record, static_cast<hid_t>(transfer));
   }
   // The new checkpoint is on disk in full before the old one goes: from here on a crash
   // leaves one or the other, and /checkpoint never names a partial group.
@@ -168,14 +174,17 @@ CheckpointRecord read_checkpoint(const std::string& path) {
   return read_or_refuse(path, [&] { return read_checkpoint_unguarded(path); });
 }
 
-void write_state_arrays(hid_t g, const CheckpointRecord& record) {
+void write_state_arrays(hid_t g, const CheckpointRecord& record, hid_t transfer) {
   check_record(h5::describe_location(g), record);
   h5::write_int_attribute(g, "history_size", record.history_size);
   const hsize_t particles = record.id.size();
   const hsize_t entries = record.owner_id.size();
   for_each_array(record, [&](const char* name, const auto& values, const Shape& shape) {
     using T = typename std::remove_cvref_t<decltype(values)>::value_type;
-    h5::write_dataset<T>(g, name, std::span<const T>(values), dims_of(shape, particles, entries));
+    const RowWindow& rows =
+        shape.rows == Rows::kParticles ? record.particle_rows : record.entry_rows;
+    h5::write_dataset_rows<T>(g, name, std::span<const T>(values),
+                              dims_of(shape, particles, entries), rows, transfer);
   });
 }
 

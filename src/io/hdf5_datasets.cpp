@@ -71,23 +71,52 @@ std::vector<hsize_t> dataset_dims(hid_t dataset) {
 template <class T>
 Dataset write_dataset(hid_t parent, const std::string& name, std::span<const T> values,
                       const std::vector<hsize_t>& dims) {
-  if (element_count(dims) != values.size()) {
+  return write_dataset_rows<T>(parent, name, values, dims, RowWindow{}, H5P_DEFAULT);
+}
+
+template <class T>
+Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<const T> values,
+                           const std::vector<hsize_t>& dims, const RowWindow& window,
+                           hid_t transfer) {
+  if (element_count(dims) != values.size() || (dims.empty() && !window.whole())) {
     throw std::invalid_argument(describe_location(parent) + ": dataset '" + name + "' has " +
                                 std::to_string(values.size()) +
                                 " values, which does not match its shape");
   }
+  std::vector<hsize_t> whole = dims;
+  if (!window.whole()) whole[0] = static_cast<hsize_t>(window.total);
+  if (!window.whole() && (window.first < 0 || window.first + dims[0] > whole[0]))
+    throw std::invalid_argument(describe_location(parent) + ": rows of dataset '" + name +
+                                "' outside the table");
   remove_link_if_present(parent, name);
   // Contiguous layout; a zero-sized dataspace is valid and gives an empty dataset.
-  Dataspace space(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+  Dataspace space(check_id(H5Screate_simple(static_cast<int>(whole.size()), whole.data(), nullptr),
                            parent, "create the dataspace of '" + name + "'"));
   Dataset dataset(check_id(H5Dcreate2(parent, name.c_str(), TypeOf<T>::file(), space.get(),
                                       H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                            parent, "create dataset '" + name + "'"));
-  if (!values.empty()) {
-    check_status(
-        H5Dwrite(dataset.get(), TypeOf<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-        parent, "write dataset '" + name + "'");
+  if (window.whole()) {
+    if (!values.empty())
+      check_status(
+          H5Dwrite(dataset.get(), TypeOf<T>::memory(), H5S_ALL, H5S_ALL, transfer, values.data()),
+          parent, "write dataset '" + name + "'");
+    return dataset;
   }
+  if (element_count(whole) == 0) return dataset;  // nothing anywhere: every process skips
+  // Every process writes, with an empty selection if it holds no rows (collective I/O).
+  Dataspace memory(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                            parent, "create the memory dataspace of '" + name + "'"));
+  std::vector<hsize_t> start(dims.size(), 0);
+  start[0] = static_cast<hsize_t>(window.first);
+  const bool none = values.empty();
+  check_status(none ? H5Sselect_none(space.get())
+                    : H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                          dims.data(), nullptr),
+               parent, "select the rows of '" + name + "'");
+  if (none) check_status(H5Sselect_none(memory.get()), parent, "select no rows of '" + name + "'");
+  check_status(H5Dwrite(dataset.get(), TypeOf<T>::memory(), memory.get(), space.get(), transfer,
+                        none ? nullptr : values.data()),
+               parent, "write rows of dataset '" + name + "'");
   return dataset;
 }
 
@@ -173,9 +202,11 @@ void append_rows(hid_t dataset, hsize_t first_row, hsize_t rows, std::span<const
                dataset, "write rows from " + std::to_string(first_row));
 }
 
-#define GRANWAVE_INSTANTIATE_DATASET_IO(T)                                         \
-  template Dataset write_dataset<T>(hid_t, const std::string&, std::span<const T>, \
-                                    const std::vector<hsize_t>&);                  \
+#define GRANWAVE_INSTANTIATE_DATASET_IO(T)                                                      \
+  template Dataset write_dataset<T>(hid_t, const std::string&, std::span<const T>,              \
+                                    const std::vector<hsize_t>&);                               \
+  template Dataset write_dataset_rows<T>(hid_t, const std::string&, std::span<const T>,         \
+                                         const std::vector<hsize_t>&, const RowWindow&, hid_t); \
   template std::vector<T> read_dataset<T>(hid_t, const std::string&, std::vector<hsize_t>*);
 
 GRANWAVE_INSTANTIATE_DATASET_IO(double)

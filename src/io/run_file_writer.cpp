@@ -7,6 +7,7 @@
 
 #include "granwave/io/file_kind.hpp"
 #include "granwave/io/hdf5_io.hpp"
+#include "granwave/io/packing_groups.hpp"
 #include "granwave/io/run_file.hpp"
 #include "perf_timing.hpp"
 #include "run_file_layout.hpp"
@@ -131,51 +132,15 @@ void RunFileWriter::append_samples(std::span<const double> times,
 }
 
 void RunFileWriter::write_packing(const PackingRecord& packing) {
-  Impl& impl = *impl_;
-  impl.require_open();
-  const std::size_t n = packing.id.size();
-  if (packing.radius.size() != n || packing.position0.size() != 3 * n ||
-      packing.layer.size() != n || packing.fixed.size() != n) {
-    throw std::invalid_argument(impl.path + ": packing arrays of inconsistent lengths");
-  }
-  const h5::ScopedErrorSilence silence;
-  h5::Group group = h5::open_or_create_group(impl.file.get(), "packing");
-  const hid_t g = group.get();
-  h5::write_dataset<std::int64_t>(g, "id", packing.id, {n});
-  write_units(h5::write_dataset<double>(g, "radius", packing.radius, {n}).get(), "m");
-  write_units(h5::write_dataset<double>(g, "position0", packing.position0, {n, 3}).get(), "m");
-  h5::write_dataset<std::int32_t>(g, "layer", packing.layer, {n});
-  h5::write_dataset<std::uint8_t>(g, "fixed", packing.fixed, {n});
-  h5::write_double_attribute(g, "coordination_number", packing.coordination_number);
-  h5::write_int64_attribute(g, "n_contacts", packing.n_contacts);
-  h5::write_double_attribute(g, "volume_fraction", packing.volume_fraction);
-  h5::write_double_array_attribute(g, "box_lo", packing.box_lo);
-  h5::write_double_array_attribute(g, "box_hi", packing.box_hi);
-  h5::write_double_attribute(g, "layer_spacing", packing.layer_spacing);
-  for (const char* name : {"box_lo", "box_hi", "layer_spacing"})
-    write_attribute_units(g, name, "m");
-  impl.flush();
+  impl_->require_open();
+  write_packing_group(impl_->file.get(), H5P_DEFAULT, packing);
+  impl_->flush();
 }
 
 void RunFileWriter::write_contacts(const ContactNetworkRecord& contacts) {
-  Impl& impl = *impl_;
-  impl.require_open();
-  const std::size_t c = contacts.overlap.size();
-  if (contacts.pairs.size() != 2 * c || contacts.normal.size() != 3 * c ||
-      contacts.branch.size() != 3 * c || contacts.kn.size() != c || contacts.kt.size() != c) {
-    throw std::invalid_argument(impl.path + ": contact arrays of inconsistent lengths");
-  }
-  const h5::ScopedErrorSilence silence;
-  h5::Group packing = h5::open_or_create_group(impl.file.get(), "packing");
-  h5::Group group = h5::open_or_create_group(packing.get(), "contacts");
-  const hid_t g = group.get();
-  h5::write_dataset<std::int64_t>(g, "pairs", contacts.pairs, {c, 2});
-  h5::write_dataset<double>(g, "normal", contacts.normal, {c, 3});
-  write_units(h5::write_dataset<double>(g, "branch", contacts.branch, {c, 3}).get(), "m");
-  write_units(h5::write_dataset<double>(g, "overlap", contacts.overlap, {c}).get(), "m");
-  write_units(h5::write_dataset<double>(g, "kn", contacts.kn, {c}).get(), "N/m");
-  write_units(h5::write_dataset<double>(g, "kt", contacts.kt, {c}).get(), "N/m");
-  impl.flush();
+  impl_->require_open();
+  write_contacts_group(impl_->file.get(), H5P_DEFAULT, contacts);
+  impl_->flush();
 }
 
 void RunFileWriter::write_snapshot(const SnapshotRecord& snapshot) {

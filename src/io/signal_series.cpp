@@ -136,6 +136,9 @@ std::int64_t SignalSeriesWriter::samples() const {
   return static_cast<std::int64_t>(impl_->samples);
 }
 
+std::int64_t SignalSeriesWriter::file_id() const { return impl_->file.get(); }
+std::int64_t SignalSeriesWriter::transfer() const { return impl_->transfer; }
+
 void SignalSeriesWriter::append(int count, std::span<const double> time,
                                 std::span<const double> layers, std::span<const double> globals) {
   Impl& impl = *impl_;

@@ -12,8 +12,9 @@
 namespace granwave {
 
 // Writes history_size and every array into `group`; throws std::invalid_argument for
-// arrays of inconsistent lengths before writing anything.
-void write_state_arrays(hid_t group, const CheckpointRecord& record);
+// arrays of inconsistent lengths before writing anything. With the record's row windows
+// and a collective `transfer`, every rank writes its rows of one shared file.
+void write_state_arrays(hid_t group, const CheckpointRecord& record, hid_t transfer = H5P_DEFAULT);
 // Reads them back into `record` (its scalars other than history_size are left alone),
 // checking types and shapes (FileError naming `origin`); the values are the caller's to
 // check (validate_state), since only it knows the bar's number of layers.

@@ -22,7 +22,7 @@ std::vector<std::vector<double>*> checkpoint_arrays(CheckpointRecord& c) {
 }  // namespace
 
 CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
-                                               std::int64_t snapshots_written) {
+                                               std::int64_t snapshots_written, bool shared) {
   const ParticleStore& p = packing_.particles;
   const ContactList& list = integrator_.contacts();
   const int h = list.history_size();
@@ -40,10 +40,12 @@ CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
       entries.doubles.insert(entries.doubles.end(), list.history.begin() + k * h,
                              list.history.begin() + (k + 1) * h);
     }
-  const Table all_particles = gather_sorted(communicator_, particles);
-  const Table all_entries = gather_sorted(communicator_, entries);
-
   CheckpointRecord c;
+  const Table all_particles = shared ? share_sorted(communicator_, particles, c.particle_rows)
+                                     : gather_sorted(communicator_, particles);
+  const Table all_entries = shared ? share_sorted(communicator_, entries, c.entry_rows)
+                                   : gather_sorted(communicator_, entries);
+
   c.step = integrator_.steps();
   c.time = time();
   c.samples_written = samples_written;

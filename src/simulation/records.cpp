@@ -1,16 +1,18 @@
 // What a Simulation hands to the run file: packing, contact network, snapshots. Each is
-// collective: rank 0 receives the whole bar, ordered by ids.
+// collective: rank 0 receives the whole bar, ordered by ids, or each rank keeps its rows
+// for a file all ranks write together (share_sorted).
 #include <cmath>
 #include <numbers>
 
 #include "granwave/contact/pair_kernel.hpp"
 #include "granwave/contact/registry.hpp"
+#include "granwave/core/exact_sum.hpp"
 #include "granwave/simulation/gathered_table.hpp"
 #include "granwave/simulation/simulation.hpp"
 
 namespace granwave {
 
-PackingRecord Simulation::packing_record() {
+PackingRecord Simulation::packing_record(bool shared) {
   const ParticleStore& p = packing_.particles;
   const ContactList& contacts = integrator_.contacts();
   Table local{3, 4, {}, {}};
@@ -27,10 +29,19 @@ PackingRecord Simulation::packing_record() {
     }
   }
   communicator_.sum_all(counts);
-  const Table all = gather_sorted(communicator_, local);
+  // Exact, so that the volume fraction does not depend on who summed what.
+  ExactSum solid;
+  for (std::size_t i = 0; i < p.n_local(); ++i)
+    solid.add(4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3));
+  solid.normalize();
+  std::vector<std::int64_t> words(solid.words().begin(), solid.words().end());
+  communicator_.sum_all(words);
+  std::copy(words.begin(), words.end(), solid.words().begin());
+  const double total_solid = solid.round();
 
   PackingRecord out;
-  double total_solid = 0.0;
+  const Table all =
+      shared ? share_sorted(communicator_, local, out.rows) : gather_sorted(communicator_, local);
   for (std::size_t r = 0; r < all.rows(); ++r) {
     out.id.push_back(all.ints[3 * r]);
     out.layer.push_back(static_cast<std::int32_t>(all.ints[3 * r + 1]));
@@ -38,7 +49,6 @@ PackingRecord Simulation::packing_record() {
     const double* d = all.doubles.data() + 4 * r;
     out.radius.push_back(d[0]);
     out.position0.insert(out.position0.end(), d + 1, d + 4);
-    total_solid += 4.0 / 3.0 * std::numbers::pi * std::pow(d[0], 3);
   }
   const Box& box = packing_.box;
   const double volume = box.length(0) * box.length(1) * box.length(2);
@@ -53,7 +63,7 @@ PackingRecord Simulation::packing_record() {
   return out;
 }
 
-ContactNetworkRecord Simulation::contact_network() {
+ContactNetworkRecord Simulation::contact_network(bool shared) {
   const ParticleStore& p = packing_.particles;
   const ContactList& contacts = integrator_.contacts();
   Table local{2, 9, {}, {}};
@@ -81,8 +91,9 @@ ContactNetworkRecord Simulation::contact_network() {
           }
       },
       integrator_.law());
-  const Table all = gather_sorted(communicator_, local);
   ContactNetworkRecord out;
+  const Table all =
+      shared ? share_sorted(communicator_, local, out.rows) : gather_sorted(communicator_, local);
   out.pairs = all.ints;
   for (std::size_t r = 0; r < all.rows(); ++r) {
     const double* d = all.doubles.data() + 9 * r;

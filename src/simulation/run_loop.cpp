@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "granwave/build_info.hpp"
+#include "granwave/io/packing_groups.hpp"
 #include "granwave/io/stop_record.hpp"
 #include "granwave/simulation/debug_failure.hpp"
 #include "granwave/simulation/run_output.hpp"
@@ -49,8 +50,10 @@ class SampleRecorder {
       ++snapshots_;
     }
     if (checkpoint) {
-      const CheckpointRecord state = sim_.checkpoint_record(samples_, snapshots_);
-      output_.on_root([&](RunFileWriter& writer) { write_checkpoint(writer, state); });
+      const CheckpointRecord state = sim_.checkpoint_record(samples_, snapshots_, output_.shared());
+      output_.write_together([&](std::int64_t file, std::int64_t transfer) {
+        write_checkpoint_into(file, transfer, state);
+      });
     }
   }
 
@@ -77,18 +80,18 @@ class SampleRecorder {
 void Simulation::create_run_file(RunOutput& output, const std::string& out_path,
                                  const RunFileHeader& header) {
   prepare();
-  const PackingRecord packing = packing_record();
-  const ContactNetworkRecord network = contact_network();
+  const PackingRecord packing = packing_record(output.shared());
+  const ContactNetworkRecord network = contact_network(output.shared());
   if (communicator_.rank() == 0) {
     const auto parent = std::filesystem::path(out_path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
   }
   output.create(header, SignalLayout{layer_field_names(), global_field_names(), layer_z_},
-                [&](RunFileWriter& writer) {
-                  writer.write_packing(packing);
-                  writer.write_contacts(network);
-                  write_relax_record(writer, relax_);
-                });
+                [&](RunFileWriter& writer) { write_relax_record(writer, relax_); });
+  output.write_together([&](std::int64_t file, std::int64_t transfer) {
+    write_packing_group(file, transfer, packing);
+    write_contacts_group(file, transfer, network);
+  });
 }
 
 void Simulation::run(const std::string& out_path, const ProgressFn& progress, bool resume) {
@@ -156,8 +159,12 @@ void Simulation::finish_run_file(RunOutput& output, long steps_run, std::int64_t
                                  std::int64_t snapshots) {
   const std::int64_t particles = particle_count();
   speed_ = wall_seconds_ > 0.0 ? double(particles) * double(steps_run) / wall_seconds_ : 0.0;
-  std::optional<CheckpointRecord> final_state;
-  if (input_.output.checkpoint_every > 0) final_state = checkpoint_record(samples, snapshots);
+  if (input_.output.checkpoint_every > 0) {
+    const CheckpointRecord final_state = checkpoint_record(samples, snapshots, output.shared());
+    output.write_together([&](std::int64_t file, std::int64_t transfer) {
+      write_checkpoint_into(file, transfer, final_state);
+    });
+  }
   PerfRecord perf;
   perf.steps = steps_run;
   perf.particles = particles;
@@ -167,10 +174,7 @@ void Simulation::finish_run_file(RunOutput& output, long steps_run, std::int64_t
   perf.timing = timing_breakdown(communicator_, integrator_.timer().seconds(), wall_seconds_,
                                  relaxed_ ? std::optional(relax_.wall_seconds) : std::nullopt);
   timing_ = perf.timing;
-  output.finish([&](RunFileWriter& writer) {
-    if (final_state) write_checkpoint(writer, *final_state);
-    writer.write_perf(perf);
-  });
+  output.finish([&](RunFileWriter& writer) { writer.write_perf(perf); });
 }
 
 }  // namespace granwave

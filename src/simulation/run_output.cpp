@@ -107,6 +107,19 @@ void RunOutput::on_root(const RootWrite& write) {
   }
 }
 
+void RunOutput::write_together(const SharedWrite& write) {
+  if (!shared_) {
+    on_root([&](RunFileWriter& writer) {
+      write(writer.file_id(), 0 /* H5P_DEFAULT */);
+      writer.flush();
+    });
+    return;
+  }
+  debug_jitter();  // every call below is collective
+  write(series_->file_id(), series_->transfer());
+  series_->flush();
+}
+
 void RunOutput::write_snapshot(const SnapshotRecord& snapshot) {
   on_root([&](RunFileWriter& writer) { writer.write_snapshot(snapshot); });
   ++snapshots_;

@@ -32,9 +32,9 @@ namespace {
 // More steps than a run could take in a year at 3e7 steps per second: a mistyped duration.
 constexpr double kMostSteps = 1e15;
 
-// Peak resident memory per particle of a run, contacts, history, output buffers and the
-// whole-bar build every rank still does included: 5.8-6.5 kB measured on 100k and 400k
-// particles (docs/performance.md, "Memory per particle").
+// Peak resident memory of a rank per particle of its share of the bar, contacts, history
+// and output buffers included: 5.5-6.5 kB measured on 100k-1M particles at 1-4 ranks
+// (docs/performance.md, "Memory per rank").
 constexpr double kBytesPerParticle = 6.0e3;
 
 double physical_memory_bytes() {

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Exits 0 when two granwave run files hold bitwise identical /signals and /packing (and
 /snapshots when either has them; with --checkpoint also the final /checkpoint state when
-either has one).
+either has one), datasets and attributes alike.
 Usage: compare_run_files.py [--checkpoint] A.h5 B.h5"""
 import sys
 
@@ -9,13 +9,27 @@ import h5py
 import numpy as np
 
 
+# Dimension-scale attributes hold object references: file addresses, not values.
+ADDRESS_ATTRIBUTES = {"DIMENSION_LIST", "REFERENCE_LIST"}
+
+
+def attributes(item, path):
+    for name, value in item.attrs.items():
+        if name not in ADDRESS_ATTRIBUTES:
+            yield f"{path}@{name}", np.asarray(value)
+
+
 def datasets(group, prefix=""):
+    """Every dataset under the group, and every attribute of it and of what is under it
+    (as PATH@NAME, but for dimension-scale references), as arrays."""
+    yield from attributes(group, prefix)
     for name, item in group.items():
         path = f"{prefix}/{name}"
         if isinstance(item, h5py.Group):
             yield from datasets(item, path)
         else:
             yield path, item[()]
+            yield from attributes(item, path)
 
 
 def main(a_path, b_path, checkpoint=False):

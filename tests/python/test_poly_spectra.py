@@ -49,14 +49,15 @@ class Knee(unittest.TestCase):
         self.assertLessEqual(abs(f_knee - 12.5e3), 500.0)
 
     def test_band_edge_lies_where_the_ratio_crosses_the_threshold(self):
-        near, far = transmission(9e3, 1 / 3)
-        # ratio 10^(-(f - 9 kHz)/3 kHz) >= 0.1 up to 12 kHz exactly
+        near, far = transmission(9e3, 0.3)
+        # ratio 10^(-0.3 (f - 9 kHz)/kHz) crosses 0.1 at 12.33 kHz and 0.01 at 15.67 kHz,
+        # between grid points (a crossing on one would be decided by the last bit)
         self.assertEqual(ps.band_edge(FREQ, near, far, 0.1), 12e3)
-        self.assertEqual(ps.band_edge(FREQ, near, far, 0.01), 15e3)
+        self.assertEqual(ps.band_edge(FREQ, near, far, 0.01), 15.5e3)
 
     def test_measure_fits_the_knee_up_to_the_band_edge_not_the_floor_beyond(self):
-        near, far = transmission(8e3, 1 / 2)
-        far = np.maximum(far, 0.02 * near)  # a floor from 11.5 kHz on, as scattering leaves
+        near, far = transmission(8e3, 0.45)  # crosses 0.1 at 10.22 kHz, off the grid
+        far = np.maximum(far, 0.02 * near)  # a floor from 11.8 kHz on, as scattering leaves
         spec = np.column_stack([near, far])
         k = np.array([-1.0, 1.0])
         settings = {"ratio": 0.1, "factor": 6.0, "k_min": 0.0, "cut_fmax": np.inf,

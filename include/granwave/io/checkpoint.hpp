@@ -36,6 +36,8 @@ struct CheckpointRecord {
   std::vector<double> shift;                       // [E,3]
   std::vector<std::uint8_t> touching;              // [E]
   std::vector<double> history;                     // [E * history_size]
+  // Which rows of the whole state the arrays hold (the scalars are the whole state's).
+  RowWindow particle_rows, entry_rows;
 };
 
 // Writes /checkpoint into the writer's open file, replacing a previous one so that a crash
@@ -44,6 +46,11 @@ struct CheckpointRecord {
 // Throws std::invalid_argument for arrays of inconsistent lengths (nothing is written),
 // std::logic_error after writer.finish().
 void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record);
+// The same into an open file (an hid_t): by one process with the whole record (transfer
+// H5P_DEFAULT), or by every rank together into a file opened with MPI-IO, each with its
+// rows (the record's windows, scalars alike everywhere) and the collective transfer list.
+void write_checkpoint_into(std::int64_t file, std::int64_t transfer,
+                           const CheckpointRecord& record);
 
 // Reads /checkpoint of a run file; throws std::runtime_error naming the file if there is
 // none or it is inconsistent.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "granwave/io/hdf5_handles.hpp"
+#include "granwave/io/row_window.hpp"
 
 namespace granwave::h5 {
 
@@ -66,6 +67,14 @@ std::vector<std::int64_t> read_int64_array_attribute(hid_t object, const std::st
 template <class T>
 Dataset write_dataset(hid_t parent, const std::string& name, std::span<const T> values,
                       const std::vector<hsize_t>& dims);
+// The same for a table that processes write together into one shared file: `values` are
+// rows [window.first, window.first + dims[0]) of a dataset of window.total_or(dims[0])
+// rows. Every process calls it alike (creation is collective), an empty share included;
+// `transfer` is the collective transfer list (H5P_DEFAULT for one process).
+template <class T>
+Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<const T> values,
+                           const std::vector<hsize_t>& dims, const RowWindow& window,
+                           hid_t transfer);
 // Reads the whole dataset, converting to T; the shape goes to *dims if given.
 template <class T>
 std::vector<T> read_dataset(hid_t parent, const std::string& name,

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "granwave/io/row_window.hpp"
+
 namespace granwave {
 
 struct RunFileHeader {
@@ -34,6 +36,7 @@ struct PackingRecord {
   double box_lo[3] = {0, 0, 0};
   double box_hi[3] = {0, 0, 0};
   double layer_spacing = 0.0;
+  RowWindow rows;  // which particles' rows the arrays hold (scalars are the whole bar's)
 };
 
 // The contact network at excitation time, one row per contact (i < j by id).
@@ -44,6 +47,7 @@ struct ContactNetworkRecord {
   std::vector<double> overlap;      // [C]
   std::vector<double> kn;           // [C] normal stiffness (tangent, at the current overlap)
   std::vector<double> kt;           // [C] tangential stiffness
+  RowWindow rows;                   // which contacts' rows the arrays hold
 };
 
 // Names of the per-layer fields and of the global fields, in storage order.

@@ -8,9 +8,11 @@
 // time and global series while the others select nothing. Without one, a single process
 // opens the file with the sec2 driver (unit tests, and the same code path in one process).
 //
-// Only the series are touched: everything else in the run file (packing, snapshots,
-// checkpoint, perf, the `complete` attribute) stays RunFileWriter's, which must not have the
-// file open at the same time.
+// The writer itself touches only the series. The groups that grow with the particle count
+// (/packing, /packing/contacts, /checkpoint) are written into its open file by every
+// process together (file_id, transfer; granwave/io/packing_groups.hpp, write_checkpoint_into);
+// the rest (snapshots, perf, the `complete` attribute) stays RunFileWriter's, which must not
+// have the file open at the same time.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -51,6 +53,10 @@ class SignalSeriesWriter {
   int layer_fields() const;
   int global_fields() const;
   std::int64_t samples() const;
+  // The open file and the transfer list of its writes (collective with a SharedFileAccess),
+  // for groups that every process writes its rows of; stay owned here.
+  std::int64_t file_id() const;
+  std::int64_t transfer() const;
 
   // Appends `count` samples: time [count]; layers [count][layer fields][layer_count] (this
   // process's layers, field-major per sample); globals [count][global fields]. Time and

@@ -3,11 +3,13 @@
 // (sec2 driver) holds the file throughout. Several ranks: the /signals series are written
 // collectively with parallel HDF5 (SignalSeriesWriter on collective_file_access), every
 // rank its own layers, so nothing on the per-sample path grows with the bar on one rank.
-// The root-only parts (packing, contacts, snapshots, checkpoint, perf, `complete`) are
-// written by rank 0's RunFileWriter between collective phases: the ranks close the shared
-// file, rank 0 reopens it alone (RunFileWriter::reopen with everything written so far
-// kept), writes, closes, and the ranks open it together again. Those are rare (once, and
-// every snapshot_every / checkpoint_every samples). Every call is collective.
+// The parts that grow with the particle count (packing, contacts, checkpoint) are written
+// the same way, into the shared file, every rank its own rows (write_together), so that no
+// rank gathers the bar. The root-only parts (snapshots, relaxation record, perf,
+// `complete`) are written by rank 0's RunFileWriter between collective phases: the ranks
+// close the shared file, rank 0 reopens it alone (RunFileWriter::reopen with everything
+// written so far kept), writes, closes, and the ranks open it together again. Those are
+// rare (once, and every snapshot_every samples). Every call is collective.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -23,6 +25,8 @@ namespace granwave {
 class RunOutput {
  public:
   using RootWrite = std::function<void(RunFileWriter&)>;
+  // Gets the open file and the transfer list (HDF5 identifiers as integers).
+  using SharedWrite = std::function<void(std::int64_t file, std::int64_t transfer)>;
 
   RunOutput(std::string path, Communicator& communicator, int n_layers);
   ~RunOutput();
@@ -38,6 +42,13 @@ class RunOutput {
   void write_snapshot(const SnapshotRecord& snapshot);  // complete on rank 0
   // Root-only data: `write` runs on rank 0 with the run file's writer.
   void on_root(const RootWrite& write);
+  // Whether the ranks write one shared file: then the records handed to write_together
+  // hold each rank's rows (share_sorted), else rank 0's hold them all.
+  bool shared() const { return shared_ != nullptr; }
+  // Data every rank holds its rows of: `write` runs on every rank with the shared file
+  // (several ranks) or on rank 0 with its writer's file (one process), then the file is
+  // flushed.
+  void write_together(const SharedWrite& write);
   // Sets complete = 1 after `last` (root-only, e.g. /perf) and closes the file.
   void finish(const RootWrite& last);
   // Closes the file after `last` (root-only) with complete = 0: a run that was stopped.

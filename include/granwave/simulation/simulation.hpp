@@ -94,9 +94,11 @@ class Simulation {
   using ProgressFn = std::function<void(long step, long steps, double wall_seconds)>;
   void run(const std::string& out_path, const ProgressFn& progress, bool resume = false);
 
-  // The restart state after the current step, and its inverse.
-  // Collective; complete on rank 0 only.
-  CheckpointRecord checkpoint_record(std::int64_t samples_written, std::int64_t snapshots_written);
+  // The restart state after the current step, and its inverse. Collective; complete on
+  // rank 0 only, or with `shared` each rank's rows for a file all ranks write together
+  // (share_sorted; the scalars are the whole state's on every rank).
+  CheckpointRecord checkpoint_record(std::int64_t samples_written, std::int64_t snapshots_written,
+                                     bool shared = false);
   void restore(const CheckpointRecord& record);
 
   double last_wall_seconds() const { return wall_seconds_; }
@@ -105,9 +107,10 @@ class Simulation {
   // The timing breakdown of the last run() over the ranks (/perf/timing), on rank 0.
   const std::vector<PhaseTiming>& last_timing() const { return timing_; }
 
-  // Collective; complete on rank 0 only (ordered by ids), empty elsewhere.
-  PackingRecord packing_record();
-  ContactNetworkRecord contact_network();
+  // Collective; complete on rank 0 only (ordered by ids), empty elsewhere; with `shared`
+  // each rank's rows as checkpoint_record's.
+  PackingRecord packing_record(bool shared = false);
+  ContactNetworkRecord contact_network(bool shared = false);
   SnapshotRecord snapshot();
   std::vector<double> measured_layer_z() const;   // mean z of each layer now
   std::vector<double> reference_layer_z() const;  // ... in the reference state
