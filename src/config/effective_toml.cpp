@@ -76,6 +76,18 @@ struct ToNode {
   }
 };
 
+// False for a key of the random_loose lattice in another packing type's record, and for
+// a gaussian key with other radii.
+bool recorded_for_packing(std::string_view key, const PackingInput& p) {
+  if (key == "packing.lattice_spacing" || key == "packing.velocity_std" ||
+      key == "packing.velocity_seed")
+    return p.type == "random_loose";
+  if (key == "packing.polydispersity.std_dev" || key == "packing.polydispersity.min_radius" ||
+      key == "packing.polydispersity.max_radius")
+    return p.polydispersity.distribution == "gaussian";
+  return true;
+}
+
 }  // namespace
 
 std::string effective_toml(const Input& in) {
@@ -88,6 +100,8 @@ std::string effective_toml(const Input& in) {
       continue;
     // The default orientation is left out, so inputs from before the key read the same.
     if (field.key == "packing.orientation" && in.packing.orientation == "z") continue;
+    // Likewise the keys that only one packing type or radius distribution reads.
+    if (!recorded_for_packing(field.key, in.packing)) continue;
     std::visit(ToNode{root, field.key}, field.target);
   }
   std::ostringstream text;

@@ -1,60 +1,17 @@
-// Every range and consistency rule of the input, in one place. Types are already checked
-// (schema.cpp); here each rule names the key the user should change. The contact laws'
-// rules are declared by their parts (contact/registry.hpp) and phrased here.
+// Every range and consistency rule of the input but the [packing] table's (packing_rules.cpp).
+// Types are already checked (schema.cpp); here each rule names the key the user should
+// change. The contact laws' rules are declared by their parts (contact/registry.hpp) and
+// phrased here.
+#include "rules.hpp"
+
 #include <algorithm>
-#include <filesystem>
 #include <span>
 #include <vector>
 
-#include "detail.hpp"
 #include "granwave/contact/registry.hpp"
 
 namespace granwave::config_detail {
 namespace {
-
-class Rules {
- public:
-  explicit Rules(const Diagnostics& diag) : diag_(diag) {}
-
-  // `requirement` says what must hold; the offending value is appended to the message.
-  void require(std::string_view key, bool holds, const std::string& requirement,
-               std::string_view locate_by = {}) const {
-    if (!holds) diag_.reject(key, requirement, locate_by);
-  }
-  // For a key that must be given: no value is appended, since there may be none.
-  void need(std::string_view key, bool holds, const std::string& problem,
-            std::string_view locate_by) const {
-    if (!holds) diag_.fail(key, problem, nullptr, locate_by);
-  }
-  void one_of(std::string_view key, const std::string& value,
-              const std::vector<std::string_view>& allowed) const {
-    if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
-    std::string list;
-    for (std::string_view name : allowed) {
-      list += (list.empty() ? "\"" : ", \"") + std::string(name) + "\"";
-    }
-    diag_.reject(key, "must be one of " + list);
-  }
-  // Range check of every entry of an integer list, reported at the offending entry.
-  void each_in(std::string_view key, const std::vector<int>& values, int lo, int hi,
-               const std::string& why) const {
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (values[i] >= lo && values[i] <= hi) continue;
-      const toml::node* list = diag_.find(key);
-      const toml::node* entry =
-          list != nullptr && list->is_array() ? list->as_array()->get(i) : nullptr;
-      diag_.fail(key,
-                 "entry " + std::to_string(values[i]) + " is outside [" + std::to_string(lo) +
-                     ", " + std::to_string(hi) + "]" + why,
-                 entry);
-    }
-  }
-
- private:
-  const Diagnostics& diag_;
-};
-
-std::string num(double value) { return format_number(value); }
 
 // A contact-law key's rule, phrased as the other rules ("must be > contact.k1 (2)").
 void check_law_key(const Rules& r, const LawKey& key, const LawParameters& values,
@@ -116,36 +73,6 @@ void validate_contact(const Rules& r, const ContactInput& c) {
                  " for the \"" + std::string(tangential.name) + "\" tangential law");
 }
 
-void validate_packing(const Rules& r, const PackingInput& p) {
-  const PolydispersityInput& poly = p.polydispersity;
-  const std::string layers = " for packing.layers = " + std::to_string(p.layers);
-  r.one_of("packing.type", p.type, {"fcc", "file", "random_loose"});
-  if (p.type == "file") {
-    // Reported against packing.type's line when path is missing: that is what asked for it.
-    r.need("packing.path", !p.path.empty(), "is required when packing.type = \"file\"",
-           "packing.type");
-    std::error_code error;
-    r.require("packing.path", std::filesystem::is_regular_file(p.path, error),
-              "must name an existing packing file");
-  }
-  r.one_of("packing.orientation", p.orientation, {"z", "x"});
-  r.require("packing.orientation", p.orientation == "z" || p.type == "fcc",
-            "must be \"z\" unless packing.type = \"fcc\" (it turns the built crystal)");
-  r.require("packing.radius", p.radius > 0, "must be > 0");
-  r.require("packing.nx", p.nx >= 1, "must be >= 1");
-  r.require("packing.ny", p.ny >= 1, "must be >= 1");
-  r.require("packing.layers", p.layers >= 2, "must be >= 2");
-  r.require("packing.overlap", p.overlap >= 0, "must be >= 0");
-  r.require("packing.overlap", p.overlap < p.radius,
-            "must be < packing.radius (" + num(p.radius) + ")");
-  r.each_in("packing.fixed_layers", p.fixed_layers, -p.layers, p.layers - 1, layers);
-
-  r.one_of("packing.polydispersity.distribution", poly.distribution, {"uniform"});
-  r.require("packing.polydispersity.half_width", poly.half_width >= 0, "must be >= 0");
-  r.require("packing.polydispersity.half_width", poly.half_width < p.radius,
-            "must be < packing.radius (" + num(p.radius) + ")");
-}
-
 void validate_eigen(const Rules& r, const EigenInput& e, const Diagnostics& diag) {
   r.one_of("eigen.method", e.method, {"all", "interval", "dos"});
   r.one_of("eigen.dos_estimator", e.dos_estimator, {"kpm", "inertia"});
@@ -200,7 +127,7 @@ void validate(const Input& in, const Diagnostics& diag) {
 
   r.require("particles.density", in.particles.density > 0, "must be > 0");
 
-  validate_packing(r, p);
+  validate_packing(r, p, diag);
   validate_contact(r, c);
 
   r.require("background.gamma_b", in.background.gamma_b >= 0, "must be >= 0");
@@ -229,7 +156,7 @@ void validate(const Input& in, const Diagnostics& diag) {
     const bool excites_layer = s.type == "velocity_pulse";
     const bool fixed = std::any_of(p.fixed_layers.begin(), p.fixed_layers.end(),
                                    [&](int f) { return (f < 0 ? p.layers + f : f) == *s.layer; });
-    if (p.type == "fcc" && excites_layer)
+    if (p.type != "file" && excites_layer)
       r.require("source.layer", !fixed,
                 "layer " + std::to_string(*s.layer) +
                     " is held fixed (packing.fixed_layers), so the source would move nothing");

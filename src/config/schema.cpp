@@ -1,5 +1,6 @@
-// The accepted keys and their types. Adding an input key means one line in fields_of()
-// (plus a rule in rules.cpp if it has a range); unknown-key checking follows automatically.
+// The accepted keys and their types. Adding an input key means one line in fields_of() or,
+// for [packing], packing_fields() (plus a rule in rules.cpp or packing_rules.cpp if it has a
+// range); unknown-key checking follows automatically.
 // A contact law's keys are declared by its parts instead and come from the registry.
 #include <algorithm>
 #include <cmath>
@@ -138,6 +139,34 @@ void insert_contact_law_fields(std::vector<Field>& fields, ContactInput& c) {
   fields.insert(normal + 1, law_fields.begin(), law_fields.end());
 }
 
+// The [packing] keys and its [packing.polydispersity] table's.
+std::vector<Field> packing_fields(PackingInput& p) {
+  PolydispersityInput& poly = p.polydispersity;
+  return {
+      {"packing.type", &p.type},
+      {"packing.path", &p.path},
+      {"packing.orientation", &p.orientation},
+      {"packing.radius", &p.radius},
+      {"packing.nx", &p.nx},
+      {"packing.ny", &p.ny},
+      {"packing.layers", &p.layers},
+      {"packing.overlap", &p.overlap},
+      {"packing.periodic", &p.periodic},
+      {"packing.fixed_layers", &p.fixed_layers},
+      {"packing.lattice_spacing", &p.lattice_spacing},
+      {"packing.velocity_std", &p.velocity_std},
+      {"packing.velocity_seed", &p.velocity_seed},
+      // Lets --set switch off a [packing.polydispersity] table written in the file.
+      {"packing.polydispersity.enabled", &poly.enabled},
+      {"packing.polydispersity.distribution", &poly.distribution},
+      {"packing.polydispersity.half_width", &poly.half_width},
+      {"packing.polydispersity.std_dev", &poly.std_dev},
+      {"packing.polydispersity.min_radius", &poly.min_radius},
+      {"packing.polydispersity.max_radius", &poly.max_radius},
+      {"packing.polydispersity.seed", &poly.seed},
+  };
+}
+
 }  // namespace
 
 const std::vector<std::string>& contact_law_key_names() {
@@ -151,26 +180,10 @@ const std::vector<std::string>& contact_law_key_names() {
 }
 
 std::vector<Field> fields_of(Input& in) {
-  PackingInput& p = in.packing;
   ContactInput& c = in.contact;
   SourceInput& s = in.source;
   std::vector<Field> fields = {
       {"particles.density", &in.particles.density},
-      {"packing.type", &p.type},
-      {"packing.path", &p.path},
-      {"packing.orientation", &p.orientation},
-      {"packing.radius", &p.radius},
-      {"packing.nx", &p.nx},
-      {"packing.ny", &p.ny},
-      {"packing.layers", &p.layers},
-      {"packing.overlap", &p.overlap},
-      {"packing.periodic", &p.periodic},
-      {"packing.fixed_layers", &p.fixed_layers},
-      // Lets --set switch off a [packing.polydispersity] table written in the file.
-      {"packing.polydispersity.enabled", &p.polydispersity.enabled},
-      {"packing.polydispersity.distribution", &p.polydispersity.distribution},
-      {"packing.polydispersity.half_width", &p.polydispersity.half_width},
-      {"packing.polydispersity.seed", &p.polydispersity.seed},
       {"contact.normal", &c.normal},
       {"contact.lever_arm", &c.lever_arm},
       {"background.gamma_b", &in.background.gamma_b},
@@ -227,6 +240,8 @@ std::vector<Field> fields_of(Input& in) {
       {"analysis.noise_floor", &in.analysis.noise_floor},
       {"analysis.arrival_threshold", &in.analysis.arrival_threshold},
   };
+  const std::vector<Field> packing = packing_fields(in.packing);
+  fields.insert(fields.begin() + 1, packing.begin(), packing.end());
   insert_contact_law_fields(fields, c);
   return fields;
 }

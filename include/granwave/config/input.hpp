@@ -37,9 +37,13 @@ struct ParticlesInput {
 };
 
 struct PolydispersityInput {
-  bool enabled = false;  // true when [packing.polydispersity] is present
-  std::string distribution = "uniform";
-  double half_width = 0.0;
+  bool enabled = false;                  // true when [packing.polydispersity] is present
+  std::string distribution = "uniform";  // | "gaussian" (packing.type = "random_loose")
+  double half_width = 0.0;               // uniform
+  // gaussian: the normal's standard deviation, and the cut outside which a radius is drawn
+  // again; required with it (no default cut would suit every mean).
+  double std_dev = 0.0;
+  double min_radius = 0.0, max_radius = 0.0;
   std::uint64_t seed = 1;
 };
 
@@ -56,6 +60,11 @@ struct PackingInput {
   std::array<bool, 3> periodic{true, true, false};
   std::vector<int> fixed_layers{0, -1};  // negative counts from the end
   PolydispersityInput polydispersity;
+  // random_loose only: the cubic lattice's spacing (unset: 2.2 x the largest possible
+  // radius) and the Gaussian initial velocities.
+  std::optional<double> lattice_spacing;
+  double velocity_std = 0.0;  // [m/s], each component
+  std::uint64_t velocity_seed = 1;
 };
 
 struct ContactInput {
