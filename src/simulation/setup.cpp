@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "granwave/simulation/packing_state.hpp"
+#include "granwave/simulation/random_loose_setup.hpp"
 
 namespace granwave {
 
@@ -160,7 +161,8 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
 }
 
 void check_available(const Input& input) {
-  if (input.packing.type != "fcc" && input.packing.type != "file")
+  const std::string& packing = input.packing.type;
+  if (packing != "fcc" && packing != "file" && packing != "random_loose")
     throw input.error("packing.type",
                       "packing type '" + input.packing.type + "' is not available in this version");
   const std::string& source = input.source.type;
@@ -184,6 +186,7 @@ Packing build_packing(const Input& input) {
     }
   }
   check_memory(input);
+  if (p.type == "random_loose") return build_random_loose_packing(input);
   FccBarSpec spec;
   spec.axis = p.orientation == "x" ? CrystalAxis::x : CrystalAxis::z;
   spec.nx = p.nx;

@@ -254,9 +254,25 @@ TEST(CliInputErrors, PackingPathThatIsNotAPackingFile) {
   EXPECT_TRUE(std::filesystem::exists(packing));  // the input packing is left alone
 }
 
-TEST(CliInputErrors, PackingTypeRandomLooseNotAvailableInRun) {
-  expect_file_case({"random_loose", "type = \"fcc\"", "type = \"random_loose\"", "packing.type",
-                    "type = \"random_loose\"", "not available in this version"});
+TEST(CliInputErrors, RandomLooseSpacingThatLetsParticlesTouch) {
+  expect_file_case({"random_loose spacing", "type = \"fcc\"",
+                    "type = \"random_loose\"\nlattice_spacing = 1.9e-3", "packing.lattice_spacing",
+                    "lattice_spacing = 1.9e-3", "must be > 0.002 m, the largest diameter"});
+}
+
+TEST(CliInputErrors, RandomLoosePeriodicSideShorterThanTheInteractionRange) {
+  // One site across x: 2.2 mm of periodic box against twice the 2.1 mm interaction range.
+  const TempDir dir;
+  std::string text = with_line(reference_input(), "type = \"fcc\"", "type = \"random_loose\"");
+  text = with_line(text, "nx = 4", "nx = 1");
+  const std::string input = dir.write("in.toml", text);
+  const std::string out = dir.path("out.h5");
+  const Outcome o = run_granwave(dir, {"run", input, "--out", out});
+  EXPECT_INPUT_ERROR(o, dir, out, input, line_number(text, "nx = 1"), "packing.nx");
+  EXPECT_TRUE(Contains(o.err,
+                       "the periodic box along x (0.0022 m) is shorter than twice the "
+                       "interaction range (0.0042 m)"))
+      << o;
 }
 
 TEST(CliInputErrors, SourceWallCosineNotAvailableInRun) {
