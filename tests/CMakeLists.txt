@@ -162,6 +162,11 @@ granwave_script_test(modes_same_for_any_group_size parallel/modes_ranks.sh stand
 granwave_script_test(packing_file_bitwise_2_ranks parallel/packing_file_ranks.sh poly_p_wave_da2_kt02.toml
   LABELS mpi TIMEOUT 60 PROCESSORS 2)
 
+# A random_loose gas (issue 17): contacts form and particles cross slabs, the same bits on
+# 1 and 3 ranks.
+granwave_script_test(random_loose_bitwise_1_and_3_ranks parallel/random_loose_ranks.sh random_loose_gas.toml
+  LABELS mpi TIMEOUT 60 PROCESSORS 3)
+
 # Rank-count matrix, random-sleep variants and failures on one rank (issue 14).
 include(${CMAKE_CURRENT_SOURCE_DIR}/parallel/rank_matrix.cmake)
 
