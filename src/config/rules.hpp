@@ -10,6 +10,8 @@
 
 namespace granwave::config_detail {
 
+// Each failed check throws the InputError that points at its key (Diagnostics), so a rule
+// is one line.
 class Rules {
  public:
   explicit Rules(const Diagnostics& diag) : diag_(diag) {}

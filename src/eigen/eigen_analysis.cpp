@@ -190,6 +190,10 @@ EigenFileRecord analyse_modes(const Input& input, const Packing& packing, MPI_Co
   MPI_Comm_size(comm, &ranks);
 
   const FrozenNetwork net = freeze_network(packing, model);
+  // A loose gas (random_loose before any compression) has nothing to vibrate.
+  if (net.n_contacts == 0)
+    throw input.error("packing.type", "the packing (packing.type = \"" + input.packing.type +
+                                          "\") has no contacts: every mode has zero frequency");
   if (net.n_blocks() < ranks)
     throw input.error("packing.fixed_layers",
                       "fewer free particles (" + std::to_string(net.n_blocks()) + ") than ranks");

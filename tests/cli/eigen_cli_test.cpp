@@ -53,5 +53,17 @@ TEST(EigenCli, BadEigenInputIsRefusedWithoutOutput) {
   EXPECT_TRUE(Contains(no_out.err, "--out")) << no_out;
 }
 
+TEST(EigenCli, LooseGasWithoutContactsIsRefused) {
+  const TempDir dir;
+  const std::string input = std::string(GRANWAVE_SOURCE_DIR) + "/inputs/random_loose_gas.toml";
+  const Outcome o = run_granwave(dir, {"eigen", input, "--out", "modes.h5"});
+  EXPECT_EQ(o.status, 2) << o;
+  EXPECT_TRUE(Contains(o.err,
+                       "key 'packing.type': the packing (packing.type = \"random_loose\") "
+                       "has no contacts"))
+      << o;
+  EXPECT_FALSE(fs::exists(dir.path("modes.h5")));
+}
+
 }  // namespace
 }  // namespace granwave::cli_test
