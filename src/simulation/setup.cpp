@@ -12,6 +12,7 @@
 #include "granwave/core/message_text.hpp"
 #include "granwave/domain/slab_decomposition.hpp"
 #include "granwave/simulation/packing_state.hpp"
+#include "granwave/simulation/random_loose_setup.hpp"
 
 namespace granwave {
 
@@ -163,7 +164,8 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass) {
 }
 
 void check_available(const Input& input) {
-  if (input.packing.type != "fcc" && input.packing.type != "file")
+  const std::string& packing = input.packing.type;
+  if (packing != "fcc" && packing != "file" && packing != "random_loose")
     throw input.error("packing.type",
                       "packing type '" + input.packing.type + "' is not available in this version");
   const std::string& source = input.source.type;
@@ -236,6 +238,11 @@ Packing build_packing_share(const Input& input, int rank, int ranks) {
     } catch (const std::runtime_error& e) {
       throw input.error("packing.path", e.what());
     }
+  }
+  if (p.type == "random_loose") {
+    // Every rank builds the whole loose packing (Simulation keeps its slab).
+    check_memory(input, 1);
+    return build_random_loose_packing(input);
   }
   check_memory(input, ranks);
   const FccBarSpec spec = fcc_spec(input);

@@ -67,10 +67,13 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
     load_packing_file(input_.packing.path);
     return;
   }
-  // Each rank built the layers of its own slab of the bar.
+  // Each rank built the layers of its own slab of an FCC bar, or the whole of another packing.
   const std::int64_t per_layer = std::int64_t{input_.packing.nx} * input_.packing.ny;
   communicator_.distribute(packing_.particles, nullptr, packing_.box, packing_.layer_z,
-                           std::vector<std::int64_t>(packing_.n_layers, per_layer), halo_width_);
+                           input_.packing.type == "fcc"
+                               ? std::vector<std::int64_t>(packing_.n_layers, per_layer)
+                               : count_per_layer(packing_.particles.layer, packing_.n_layers),
+                           halo_width_);
 }
 
 void Simulation::load_packing_file(const std::string& path) {
