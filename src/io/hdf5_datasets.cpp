@@ -1,8 +1,16 @@
 // Whole datasets and time-growing datasets of granwave/io/hdf5_io.hpp.
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 #include "granwave/io/hdf5_io.hpp"
 
@@ -43,6 +51,38 @@ void remove_link_if_present(hid_t parent, const std::string& name) {
     check_status(H5Ldelete(parent, name.c_str(), H5P_DEFAULT), parent,
                  "replace dataset '" + name + "'");
   }
+}
+
+// The name of the file that holds `location` (empty if HDF5 cannot tell).
+std::string file_path_of(hid_t location) {
+  const ssize_t length = H5Fget_name(location, nullptr, 0);
+  if (length <= 0) return {};
+  std::string path(static_cast<std::size_t>(length) + 1, '\0');
+  H5Fget_name(location, path.data(), path.size());
+  path.resize(static_cast<std::size_t>(length));
+  return path;
+}
+
+// Why writing `bytes` to the file at `path` may have failed when the driver gives no
+// reason (MPI-IO reports a short write without an errno): the process's file-size limit or
+// a full file system; empty if neither.
+std::string write_failure_reason(const std::string& path, std::uint64_t bytes) {
+  if (path.empty()) return {};
+  struct stat file {};
+  const std::uint64_t size = ::stat(path.c_str(), &file) == 0 ? std::uint64_t(file.st_size) : 0;
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      size + bytes >= limit.rlim_cur)
+    return std::string(std::strerror(EFBIG)) + " (the file-size limit, ulimit -f, is " +
+           std::to_string(limit.rlim_cur) + " bytes)";
+  const std::size_t slash = path.rfind('/');
+  const std::string directory = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+  struct statvfs space {};
+  if (::statvfs(directory.c_str(), &space) == 0 &&
+      std::uint64_t(space.f_bavail) * space.f_frsize < bytes)
+    return std::string(std::strerror(ENOSPC)) + " (" +
+           std::to_string(std::uint64_t(space.f_bavail) * space.f_frsize) + " bytes free)";
+  return {};
 }
 
 }  // namespace
@@ -114,9 +154,14 @@ Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<cons
                                           dims.data(), nullptr),
                parent, "select the rows of '" + name + "'");
   if (none) check_status(H5Sselect_none(memory.get()), parent, "select no rows of '" + name + "'");
-  check_status(H5Dwrite(dataset.get(), TypeOf<T>::memory(), memory.get(), space.get(), transfer,
-                        none ? nullptr : values.data()),
-               parent, "write rows of dataset '" + name + "'");
+  // Asked before the write: any HDF5 call after a failure would clear its error stack.
+  const std::string path = file_path_of(parent);
+  const herr_t written = H5Dwrite(dataset.get(), TypeOf<T>::memory(), memory.get(), space.get(),
+                                  transfer, none ? nullptr : values.data());
+  std::string reason;
+  if (written < 0) reason = write_failure_reason(path, element_count(whole) * sizeof(T));
+  check_status(written, parent,
+               "write rows of dataset '" + name + "'" + (reason.empty() ? "" : ": " + reason));
   return dataset;
 }
 

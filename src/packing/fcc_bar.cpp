@@ -5,6 +5,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "granwave/packing/fixed_layers.hpp"
+
 namespace granwave {
 
 double uniform_unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
@@ -26,17 +28,6 @@ struct LayerGeometry {
 LayerGeometry layer_geometry(CrystalAxis axis, double s) {
   if (axis == CrystalAxis::z) return {s / std::sqrt(2.0), {s, s}};
   return {0.5 * s, {s, std::sqrt(2.0) * s}};
-}
-
-std::vector<bool> fixed_flags(const FccBarSpec& spec) {
-  std::vector<bool> fixed(spec.layers, false);
-  for (int l : spec.fixed_layers) {
-    const int layer = l < 0 ? spec.layers + l : l;
-    if (layer < 0 || layer >= spec.layers)
-      throw std::invalid_argument("fixed layer index out of range");
-    fixed[layer] = true;
-  }
-  return fixed;
 }
 
 }  // namespace
@@ -66,7 +57,7 @@ Packing build_fcc_bar_layers(const FccBarSpec& spec, int first_layer, int end_la
   if (first_layer < 0 || end_layer > spec.layers || first_layer > end_layer)
     throw std::invalid_argument("FCC bar: layer range outside the bar");
   const LayerGeometry geometry = layer_geometry(spec.axis, 2.0 * spec.radius - spec.overlap);
-  const std::vector<bool> fixed = fixed_flags(spec);
+  const std::vector<bool> fixed = fixed_layer_flags(spec.layers, spec.fixed_layers);
   const std::int64_t per_layer = std::int64_t{spec.nx} * spec.ny;
 
   // One radius draw per particle in id order: skipping the draws of the layers below

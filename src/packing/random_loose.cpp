@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "granwave/packing/fixed_layers.hpp"
+
 namespace granwave {
 namespace {
 
@@ -12,17 +14,6 @@ std::uint64_t velocity_stream_seed(std::uint64_t seed) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
-}
-
-std::vector<bool> fixed_flags(const RandomLooseSpec& spec) {
-  std::vector<bool> fixed(spec.layers, false);
-  for (int l : spec.fixed_layers) {
-    const int layer = l < 0 ? spec.layers + l : l;
-    if (layer < 0 || layer >= spec.layers)
-      throw std::invalid_argument("fixed layer index out of range");
-    fixed[layer] = true;
-  }
-  return fixed;
 }
 
 // Removes the mass-weighted mean velocity of the mobile particles, summed in id order.
@@ -51,7 +42,7 @@ Packing build_random_loose(const RandomLooseSpec& spec) {
     throw std::invalid_argument("the loose lattice spacing must exceed the largest diameter");
   RadiusSampler radii(spec.radii, spec.radius_seed);
   NormalDeviates velocities(velocity_stream_seed(spec.velocity_seed));
-  const std::vector<bool> fixed = fixed_flags(spec);
+  const std::vector<bool> fixed = fixed_layer_flags(spec.layers, spec.fixed_layers);
 
   Packing out;
   out.n_layers = spec.layers;

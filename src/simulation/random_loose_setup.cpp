@@ -1,7 +1,8 @@
 #include "granwave/simulation/random_loose_setup.hpp"
 
-#include <sstream>
 #include <stdexcept>
+
+#include "granwave/simulation/setup.hpp"
 
 namespace granwave {
 namespace {
@@ -21,22 +22,6 @@ RadiusDistribution radius_distribution(const PackingInput& p) {
     radii.half_width = poly.half_width;
   }
   return radii;
-}
-
-// Nearest-image pairs need a periodic length of at least twice the interaction range.
-void check_periodic_lengths(const Input& input, const Box& box, double largest_radius) {
-  const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
-  const double range = 2.0 * largest_radius + skin;
-  const char* count_key[3] = {"packing.nx", "packing.ny", "packing.layers"};
-  for (int d = 0; d < 3; ++d) {
-    if (!box.periodic[d] || box.length(d) >= 2.0 * range) continue;
-    std::ostringstream msg;
-    msg << "the periodic box along "
-        << "xyz"[d] << " (" << box.length(d) << " m) is shorter than twice the interaction range ("
-        << 2.0 * range << " m); use more particles along "
-        << "xyz"[d] << " or a wider packing.lattice_spacing";
-    throw input.error(count_key[d], msg.str());
-  }
 }
 
 }  // namespace
@@ -67,7 +52,8 @@ Packing build_random_loose_packing(const Input& input) {
     // Reached only with inputs that skipped load_input's checks.
     throw input.error("packing.type", e.what());
   }
-  check_periodic_lengths(input, packing.box, spec.radii.largest());
+  check_periodic_lengths(input, packing.box, spec.radii.largest(),
+                         " or a wider packing.lattice_spacing");
   return packing;
 }
 

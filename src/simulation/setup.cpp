@@ -199,8 +199,7 @@ FccBarSpec fcc_spec(const Input& input) {
   return spec;
 }
 
-// The frame of the FCC bar the input asks for, checked: nearest-image pairs need a
-// periodic length of at least twice the interaction range.
+// The frame of the FCC bar the input asks for, checked against the interaction range.
 Packing checked_fcc_frame(const Input& input, const FccBarSpec& spec) {
   Packing frame;
   try {
@@ -208,24 +207,28 @@ Packing checked_fcc_frame(const Input& input, const FccBarSpec& spec) {
   } catch (const std::invalid_argument& e) {
     throw input.error("packing.layers", e.what());
   }
-  const PackingInput& p = input.packing;
-  const double skin = input.neighbor.skin.value_or(0.1 * p.radius);
-  const double range = 2.0 * (p.radius + spec.radius_half_width) + skin;
-  const char* count_key[3] = {"packing.nx", "packing.ny", "packing.layers"};
-  for (int d = 0; d < 3; ++d)
-    if (frame.box.periodic[d] && frame.box.length(d) < 2.0 * range) {
-      std::ostringstream msg;
-      msg << "the periodic box along "
-          << "xyz"[d] << " (" << frame.box.length(d)
-          << " m) is shorter than twice the interaction range (" << 2.0 * range
-          << " m); use more particles along "
-          << "xyz"[d];
-      throw input.error(count_key[d], msg.str());
-    }
+  check_periodic_lengths(input, frame.box, input.packing.radius + spec.radius_half_width, "");
   return frame;
 }
 
 }  // namespace
+
+void check_periodic_lengths(const Input& input, const Box& box, double largest_radius,
+                            const std::string& hint) {
+  // Nearest-image pairs need a periodic length of at least twice the interaction range.
+  const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
+  const double range = 2.0 * largest_radius + skin;
+  const char* count_key[3] = {"packing.nx", "packing.ny", "packing.layers"};
+  for (int d = 0; d < 3; ++d) {
+    if (!box.periodic[d] || box.length(d) >= 2.0 * range) continue;
+    std::ostringstream msg;
+    msg << "the periodic box along "
+        << "xyz"[d] << " (" << box.length(d) << " m) is shorter than twice the interaction range ("
+        << 2.0 * range << " m); use more particles along "
+        << "xyz"[d] << hint;
+    throw input.error(count_key[d], msg.str());
+  }
+}
 
 Packing build_packing(const Input& input) { return build_packing_share(input, 0, 1); }
 

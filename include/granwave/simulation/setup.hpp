@@ -33,6 +33,11 @@ TimeStepChoice choose_time_step(const Input& input, double smallest_mass);
 // Refuses (InputError) what the parser accepts but this version cannot run yet.
 void check_available(const Input& input);
 
+// Refuses (InputError naming packing.nx, .ny or .layers) a periodic side of `box` shorter
+// than twice the interaction range 2 largest_radius + skin; `hint` ends the message.
+void check_periodic_lengths(const Input& input, const Box& box, double largest_radius,
+                            const std::string& hint);
+
 // The whole packing the input asks for (an FCC bar, or the packing file's).
 Packing build_packing(const Input& input);
 // What rank `rank` of `ranks` builds of it: the layers of its slab (SlabDecomposition,
