@@ -107,6 +107,8 @@ T read_scalar_attribute(hid_t object, const std::string& name, hid_t memory_type
 
 }  // namespace
 
+std::string file_name_of(hid_t location) { return name_of(location, file_name_getter); }
+
 std::string describe_location(hid_t location) {
   const std::string file = name_of(location, file_name_getter);
   const std::string object = name_of(location, object_name_getter);

@@ -53,16 +53,6 @@ void remove_link_if_present(hid_t parent, const std::string& name) {
   }
 }
 
-// The name of the file that holds `location` (empty if HDF5 cannot tell).
-std::string file_path_of(hid_t location) {
-  const ssize_t length = H5Fget_name(location, nullptr, 0);
-  if (length <= 0) return {};
-  std::string path(static_cast<std::size_t>(length) + 1, '\0');
-  H5Fget_name(location, path.data(), path.size());
-  path.resize(static_cast<std::size_t>(length));
-  return path;
-}
-
 // Why writing `bytes` to the file at `path` may have failed when the driver gives no
 // reason (MPI-IO reports a short write without an errno): the process's file-size limit or
 // a full file system; empty if neither.
@@ -155,7 +145,7 @@ Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<cons
                parent, "select the rows of '" + name + "'");
   if (none) check_status(H5Sselect_none(memory.get()), parent, "select no rows of '" + name + "'");
   // Asked before the write: any HDF5 call after a failure would clear its error stack.
-  const std::string path = file_path_of(parent);
+  const std::string path = file_name_of(parent);
   const herr_t written = H5Dwrite(dataset.get(), TypeOf<T>::memory(), memory.get(), space.get(),
                                   transfer, none ? nullptr : values.data());
   std::string reason;

@@ -20,6 +20,8 @@ namespace granwave::h5 {
 // ---- errors -------------------------------------------------------------------------
 // "<file>:<object path>" for an open identifier, for messages.
 std::string describe_location(hid_t location);
+// The name of the file that holds an open identifier (empty if HDF5 cannot tell).
+std::string file_name_of(hid_t location);
 // Throws "<context>: failed to <what>: <HDF5 detail>"; reads HDF5's error stack first.
 [[noreturn]] void throw_error(const std::string& context, const std::string& what);
 [[noreturn]] void throw_error_at(hid_t location, const std::string& what);
