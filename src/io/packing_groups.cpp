@@ -1,10 +1,12 @@
-// /packing and /packing/contacts of the run file (see granwave/io/packing_groups.hpp).
+// /packing, /packing/contacts and the snapshots of the run file (see
+// granwave/io/packing_groups.hpp).
 #include "granwave/io/packing_groups.hpp"
 
 #include <stdexcept>
 
 #include "granwave/io/hdf5_io.hpp"
 #include "run_file_layout.hpp"
+#include "xdmf.hpp"
 
 namespace granwave {
 using io_detail::write_attribute_units;
@@ -69,6 +71,71 @@ void write_contacts_group(std::int64_t file_id, std::int64_t transfer_id,
   write("overlap", contacts.overlap, 1, "m");
   write("kn", contacts.kn, 1, "N/m");
   write("kt", contacts.kt, 1, "N/m");
+}
+
+namespace {
+
+// The XDMF vertex list 0..N-1 of a snapshot: a hard link to the previous snapshot's when
+// that has as many particles (so that it is stored once), else this rank's rows of a new one.
+void write_connectivity(hid_t snapshots, hid_t group, int index, std::size_t held,
+                        const RowWindow& rows, hid_t transfer) {
+  const auto total = static_cast<hsize_t>(rows.total_or(static_cast<std::int64_t>(held)));
+  if (h5::has_link(group, "connectivity"))  // left by an earlier failed attempt
+    h5::check_status(H5Ldelete(group, "connectivity", H5P_DEFAULT), group,
+                     "replace the XDMF connectivity");
+  const std::string previous = index > 0 ? io_detail::snapshot_group_name(index - 1) : "";
+  if (!previous.empty() && h5::has_link(snapshots, previous)) {
+    h5::Group before = h5::open_group(snapshots, previous);
+    if (h5::has_link(before.get(), "connectivity")) {
+      h5::Dataset vertices(h5::check_id(H5Dopen2(before.get(), "connectivity", H5P_DEFAULT),
+                                        before.get(), "open the XDMF connectivity"));
+      const std::vector<hsize_t> dims = h5::dataset_dims(vertices.get());
+      if (dims.size() == 1 && dims[0] == total) {
+        h5::check_status(H5Lcreate_hard(before.get(), "connectivity", group, "connectivity",
+                                        H5P_DEFAULT, H5P_DEFAULT),
+                         group, "link the XDMF connectivity");
+        return;
+      }
+    }
+  }
+  std::vector<std::int64_t> vertices(held);
+  for (std::size_t i = 0; i < held; ++i) vertices[i] = rows.first + static_cast<std::int64_t>(i);
+  h5::write_dataset_rows<std::int64_t>(group, "connectivity", vertices, {held}, rows, transfer);
+}
+
+}  // namespace
+
+void write_snapshot_group(std::int64_t file_id, std::int64_t transfer_id, int index,
+                          const SnapshotRecord& snapshot) {
+  const hid_t file = static_cast<hid_t>(file_id), transfer = static_cast<hid_t>(transfer_id);
+  const std::size_t n = snapshot.id.size();
+  if (snapshot.position.size() != 3 * n || snapshot.velocity.size() != 3 * n ||
+      snapshot.angular_velocity.size() != 3 * n || snapshot.force.size() != 3 * n ||
+      snapshot.radius.size() != n) {
+    throw std::invalid_argument(h5::describe_location(file) +
+                                ": snapshot arrays of inconsistent lengths");
+  }
+  const h5::ScopedErrorSilence silence;
+  h5::Group snapshots = h5::open_or_create_group(file, "snapshots");
+  h5::Group group =
+      h5::open_or_create_group(snapshots.get(), io_detail::snapshot_group_name(index));
+  const hid_t g = group.get();
+  h5::write_double_attribute(g, "time", snapshot.time);
+  write_attribute_units(g, "time", "s");
+  const RowWindow& rows = snapshot.rows;
+  write_connectivity(snapshots.get(), g, index, n, rows, transfer);
+  h5::write_dataset_rows<std::int64_t>(g, "id", snapshot.id, {n}, rows, transfer);
+  const auto write = [&](const char* name, std::span<const double> values, hsize_t width,
+                         const char* units) {
+    std::vector<hsize_t> dims{n};
+    if (width > 1) dims.push_back(width);
+    write_units(h5::write_dataset_rows<double>(g, name, values, dims, rows, transfer).get(), units);
+  };
+  write("position", snapshot.position, 3, "m");
+  write("velocity", snapshot.velocity, 3, "m/s");
+  write("angular_velocity", snapshot.angular_velocity, 3, "rad/s");
+  write("force", snapshot.force, 3, "N");
+  write("radius", snapshot.radius, 1, "m");
 }
 
 }  // namespace granwave

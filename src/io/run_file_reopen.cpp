@@ -98,7 +98,7 @@ void RunFileWriter::Impl::open_signals(hsize_t keep) {
   impl.samples = keep;
 }
 
-// Fills in the kept snapshots' entries and connectivity; returns the names of the groups
+// Fills in the kept snapshots' entries; returns the names of the groups
 // to delete. The file is not changed yet.
 std::vector<std::string> RunFileWriter::Impl::find_snapshots(int keep) {
   Impl& impl = *this;
@@ -131,14 +131,6 @@ std::vector<std::string> RunFileWriter::Impl::find_snapshots(int keep) {
     const std::vector<hsize_t> dims = h5::dataset_dims(ids.get());
     const auto particles = static_cast<std::int64_t>(dims.empty() ? 0 : dims[0]);
     impl.snapshots.push_back({index, h5::read_double_attribute(group.get(), "time"), particles});
-    // Any kept snapshot's link names the same dataset as the path the writer remembered.
-    if (h5::has_link(group.get(), "connectivity")) {
-      impl.connectivity_path = "/snapshots/" + name + "/connectivity";
-      impl.connectivity_particles = particles;
-    } else {
-      impl.connectivity_path.clear();
-      impl.connectivity_particles = -1;
-    }
   }
   return doomed;
 }

@@ -30,26 +30,6 @@ void check_field_names(const std::string& path, const std::vector<std::string>& 
 
 }  // namespace
 
-void RunFileWriter::Impl::write_connectivity(hid_t snapshot_group, const std::string& group_path,
-                                             std::size_t n) {
-  const auto particles = static_cast<std::int64_t>(n);
-  if (h5::has_link(snapshot_group, "connectivity")) {  // left by an earlier failed attempt
-    h5::check_status(H5Ldelete(snapshot_group, "connectivity", H5P_DEFAULT), snapshot_group,
-                     "replace the XDMF connectivity");
-  }
-  if (particles == connectivity_particles) {
-    h5::check_status(H5Lcreate_hard(file.get(), connectivity_path.c_str(), snapshot_group,
-                                    "connectivity", H5P_DEFAULT, H5P_DEFAULT),
-                     snapshot_group, "link the XDMF connectivity");
-    return;
-  }
-  std::vector<std::int64_t> vertices(n);
-  for (std::size_t i = 0; i < n; ++i) vertices[i] = static_cast<std::int64_t>(i);
-  h5::write_dataset<std::int64_t>(snapshot_group, "connectivity", vertices, {n});
-  connectivity_path = group_path + "/connectivity";
-  connectivity_particles = particles;
-}
-
 RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& header,
                              const SignalLayout& layout)
     : impl_(std::make_unique<Impl>()) {
@@ -146,34 +126,18 @@ void RunFileWriter::write_contacts(const ContactNetworkRecord& contacts) {
 void RunFileWriter::write_snapshot(const SnapshotRecord& snapshot) {
   Impl& impl = *impl_;
   impl.require_open();
-  const std::size_t n = snapshot.id.size();
-  if (snapshot.position.size() != 3 * n || snapshot.velocity.size() != 3 * n ||
-      snapshot.angular_velocity.size() != 3 * n || snapshot.force.size() != 3 * n ||
-      snapshot.radius.size() != n) {
-    throw std::invalid_argument(impl.path + ": snapshot arrays of inconsistent lengths");
-  }
   const int index = static_cast<int>(impl.snapshots.size());
-  {
-    const h5::ScopedErrorSilence silence;
-    h5::Group snapshots = h5::open_or_create_group(impl.file.get(), "snapshots");
-    h5::Group group =
-        h5::open_or_create_group(snapshots.get(), io_detail::snapshot_group_name(index));
-    const hid_t g = group.get();
-    h5::write_double_attribute(g, "time", snapshot.time);
-    write_attribute_units(g, "time", "s");
-    impl.write_connectivity(g, "/snapshots/" + io_detail::snapshot_group_name(index), n);
-    h5::write_dataset<std::int64_t>(g, "id", snapshot.id, {n});
-    write_units(h5::write_dataset<double>(g, "position", snapshot.position, {n, 3}).get(), "m");
-    write_units(h5::write_dataset<double>(g, "velocity", snapshot.velocity, {n, 3}).get(), "m/s");
-    write_units(
-        h5::write_dataset<double>(g, "angular_velocity", snapshot.angular_velocity, {n, 3}).get(),
-        "rad/s");
-    write_units(h5::write_dataset<double>(g, "force", snapshot.force, {n, 3}).get(), "N");
-    write_units(h5::write_dataset<double>(g, "radius", snapshot.radius, {n}).get(), "m");
-    impl.flush();
-  }
-  impl.snapshots.push_back({index, snapshot.time, static_cast<std::int64_t>(n)});
+  write_snapshot_group(impl.file.get(), H5P_DEFAULT, index, snapshot);
+  impl.flush();
+  impl.snapshots.push_back({index, snapshot.time, static_cast<std::int64_t>(snapshot.id.size())});
   io_detail::write_xdmf_sidecar(impl.path, impl.snapshots);
+}
+
+const std::vector<SnapshotEntry>& RunFileWriter::snapshots() const { return impl_->snapshots; }
+
+void RunFileWriter::write_snapshot_sidecar(const std::string& path,
+                                           std::span<const SnapshotEntry> snapshots) {
+  io_detail::write_xdmf_sidecar(path, snapshots);
 }
 
 void RunFileWriter::flush() {

@@ -22,10 +22,6 @@ struct RunFileWriter::Impl {
   std::vector<h5::Dataset> global_fields;
   hsize_t samples = 0;
   std::vector<io_detail::XdmfSnapshotEntry> snapshots;
-  // The last snapshot's `connectivity` dataset (0..N-1), shared by hard links while the
-  // particle count stays the same, so that it costs storage only once.
-  std::string connectivity_path;
-  std::int64_t connectivity_particles = -1;
   bool finished = false;
 
   void require_open() const {
@@ -33,7 +29,6 @@ struct RunFileWriter::Impl {
   }
   void flush() { h5::check_status(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), file.get(), "flush"); }
   void create_signals();
-  void write_connectivity(hid_t snapshot_group, const std::string& group_path, std::size_t n);
   // For reopen (run_file_reopen.cpp). Both only read the file and fill in the state: the
   // signal layout and series, checked to hold `keep` samples; the entries of snapshots
   // 0..keep-1, checked to exist, returning the names of the later ones to delete.

@@ -6,13 +6,11 @@
 #include <span>
 #include <string>
 
+#include "granwave/io/run_file.hpp"
+
 namespace granwave::io_detail {
 
-struct XdmfSnapshotEntry {
-  int index = 0;      // the NNNNNN of /snapshots/NNNNNN
-  double time = 0.0;  // s
-  std::int64_t particles = 0;
-};
+using XdmfSnapshotEntry = SnapshotEntry;
 
 // The group name of snapshot `index`: six digits, zero padded.
 std::string snapshot_group_name(int index);

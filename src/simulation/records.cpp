@@ -106,15 +106,16 @@ ContactNetworkRecord Simulation::contact_network(bool shared) {
   return out;
 }
 
-SnapshotRecord Simulation::snapshot() {
+SnapshotRecord Simulation::snapshot(bool shared) {
   const ParticleStore& p = packing_.particles;
   Table local{1, 13, {}, {}};
   for (std::size_t i = 0; i < p.n_local(); ++i)
     local.add_row({p.id[i]},
                   {p.r[0][i], p.r[1][i], p.r[2][i], p.v[0][i], p.v[1][i], p.v[2][i], p.w[0][i],
                    p.w[1][i], p.w[2][i], p.f[0][i], p.f[1][i], p.f[2][i], p.radius[i]});
-  const Table all = gather_sorted(communicator_, local);
   SnapshotRecord out;
+  const Table all =
+      shared ? share_sorted(communicator_, local, out.rows) : gather_sorted(communicator_, local);
   out.time = time();
   out.id = all.ints;
   for (std::size_t r = 0; r < all.rows(); ++r) {

@@ -45,7 +45,7 @@ class SampleRecorder {
     const bool checkpoint = checkpoint_every > 0 && sample_index % checkpoint_every == 0;
     if (due > 0 || buffer_.full() || checkpoint) write(due > 0 || checkpoint);
     if (snapshot_every > 0 && sample_index % snapshot_every == 0) {
-      const SnapshotRecord snap = sim_.snapshot();
+      const SnapshotRecord snap = sim_.snapshot(output_.shared());
       output_.write_snapshot(snap);
       ++snapshots_;
     }

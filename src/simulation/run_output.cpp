@@ -4,6 +4,7 @@
 
 #include "granwave/domain/debug_jitter.hpp"
 #include "granwave/domain/layer_reducer.hpp"
+#include "granwave/io/packing_groups.hpp"
 #include "granwave/parallel_io/collective_file_access.hpp"
 
 namespace granwave {
@@ -48,6 +49,7 @@ void RunOutput::reopen(std::int64_t samples, std::int64_t snapshots, const RunFi
   if (comm_.rank() == 0) {
     root_ = RunFileWriter::reopen(path_, samples, snapshots);
     root_->update_header(header);
+    snapshot_list_ = root_->snapshots();
   }
   if (shared_) {
     close_root();
@@ -121,8 +123,23 @@ void RunOutput::write_together(const SharedWrite& write) {
 }
 
 void RunOutput::write_snapshot(const SnapshotRecord& snapshot) {
-  on_root([&](RunFileWriter& writer) { writer.write_snapshot(snapshot); });
+  if (!shared_) {
+    on_root([&](RunFileWriter& writer) { writer.write_snapshot(snapshot); });
+    ++snapshots_;
+    return;
+  }
+  // Every rank its rows; rank 0 lists the snapshot in the XDMF sidecar (a text file: the
+  // run file stays open, so that space freed by replaced checkpoints is reused).
+  const int index = static_cast<int>(snapshots_);
+  write_together([&](std::int64_t file, std::int64_t transfer) {
+    write_snapshot_group(file, transfer, index, snapshot);
+  });
   ++snapshots_;
+  if (comm_.rank() == 0) {
+    const auto held = static_cast<std::int64_t>(snapshot.id.size());
+    snapshot_list_.push_back({index, snapshot.time, snapshot.rows.total_or(held)});
+    RunFileWriter::write_snapshot_sidecar(path_, snapshot_list_);
+  }
 }
 
 void RunOutput::finish(const RootWrite& last) {

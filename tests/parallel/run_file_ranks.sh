@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # The run file of `granwave run` under mpirun -n RANKS equals the one-process file, bit for
-# bit, in /signals, /packing and the final /checkpoint (datasets and attributes), although
-# every rank writes its own rows of the packing, contacts and checkpoint; and it is no
-# larger than the one-process file (checkpoints replaced in place, not piled up).
+# bit, in /signals, /packing, /snapshots and the final /checkpoint (datasets and attributes),
+# although every rank writes its own rows of the packing, contacts, snapshots and
+# checkpoint; and it is no larger than the one-process file (checkpoints replaced in place,
+# not piled up).
 # Usage: run_file_ranks.sh GRANWAVE INPUT RANKS WORKDIR
 set -euo pipefail
 granwave=$1 input=$2 ranks=$3 work=$4
 mkdir -p "$work"
 common=(--set packing.layers=48 --set run.duration=1e-4 --set output.progress=false
-        --set output.checkpoint_every=10)
+        --set output.checkpoint_every=10 --set output.snapshot_every=15)
 "$granwave" run "$input" "${common[@]}" --out "$work/serial.h5" > /dev/null
 mpirun --oversubscribe -n "$ranks" "$granwave" run "$input" "${common[@]}" \
   --out "$work/ranks$ranks.h5" > /dev/null

@@ -1,6 +1,6 @@
 #pragma once
-// /packing and /packing/contacts of the run file, written into an open file (an hid_t,
-// kept as its integer type like RunFileWriter::file_id): by one process holding whole
+// /packing, /packing/contacts and the snapshots of the run file, written into an open file (an
+// hid_t, kept as its integer type like RunFileWriter::file_id): by one process holding whole
 // records with transfer H5P_DEFAULT (RunFileWriter), or by every rank together into a
 // file opened with MPI-IO, each with its rows of the records (their RowWindow, the scalars
 // alike on every rank) and the collective transfer list (granwave/simulation/run_output).
@@ -14,5 +14,8 @@ namespace granwave {
 void write_packing_group(std::int64_t file, std::int64_t transfer, const PackingRecord& packing);
 void write_contacts_group(std::int64_t file, std::int64_t transfer,
                           const ContactNetworkRecord& contacts);
+// /snapshots/NNNNNN for `index` (the XDMF sidecar is RunFileWriter's).
+void write_snapshot_group(std::int64_t file, std::int64_t transfer, int index,
+                          const SnapshotRecord& snapshot);
 
 }  // namespace granwave

@@ -63,6 +63,14 @@ struct SnapshotRecord {
   std::vector<std::int64_t> id;
   std::vector<double> position, velocity, angular_velocity, force;  // [N,3]
   std::vector<double> radius;                                       // [N]
+  RowWindow rows;                                                   // which particles' rows
+};
+
+// What the XDMF sidecar (path + ".xdmf") lists of one snapshot.
+struct SnapshotEntry {
+  int index = 0;      // the NNNNNN of /snapshots/NNNNNN
+  double time = 0.0;  // s
+  std::int64_t particles = 0;
 };
 
 // One row of /perf/timing: a phase's wall time on the ranks (docs/file-format.md).
@@ -116,6 +124,13 @@ class RunFileWriter {
                       std::span<const double> global_values);
   // Stored under /snapshots/NNNNNN; also rewrites the XDMF sidecar (path + ".xdmf").
   void write_snapshot(const SnapshotRecord& snapshot);
+  // The snapshots in the file so far, as the sidecar lists them.
+  const std::vector<SnapshotEntry>& snapshots() const;
+  // Rewrites the sidecar of the run file at `path` for `snapshots` (atomically), for
+  // snapshots that all ranks wrote together (write_snapshot_group) while no writer held
+  // the file.
+  static void write_snapshot_sidecar(const std::string& path,
+                                     std::span<const SnapshotEntry> snapshots);
   void write_perf(const PerfRecord& perf);
   // Replaces the root attributes (a resumed run records its input, version and ranks).
   void update_header(const RunFileHeader& header);

@@ -3,13 +3,13 @@
 // (sec2 driver) holds the file throughout. Several ranks: the /signals series are written
 // collectively with parallel HDF5 (SignalSeriesWriter on collective_file_access), every
 // rank its own layers, so nothing on the per-sample path grows with the bar on one rank.
-// The parts that grow with the particle count (packing, contacts, checkpoint) are written
-// the same way, into the shared file, every rank its own rows (write_together), so that no
-// rank gathers the bar. The root-only parts (snapshots, relaxation record, perf,
-// `complete`) are written by rank 0's RunFileWriter between collective phases: the ranks
-// close the shared file, rank 0 reopens it alone (RunFileWriter::reopen with everything
-// written so far kept), writes, closes, and the ranks open it together again. Those are
-// rare (once, and every snapshot_every samples). Every call is collective.
+// The parts that grow with the particle count (packing, contacts, snapshots, checkpoint)
+// are written the same way, into the shared file, every rank its own rows (write_together),
+// so that no rank gathers the bar; rank 0 alone keeps the snapshots' XDMF sidecar (text).
+// The root-only parts (relaxation record, perf, `complete`) are written by rank 0's RunFileWriter
+// between collective phases: the ranks close the shared file, rank 0 reopens it alone
+// (RunFileWriter::reopen with everything written so far kept), writes, closes, and the ranks open
+// it together again. Those are rare (at the start and the end). Every call is collective.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -39,7 +39,8 @@ class RunOutput {
   // Writes the buffered samples and empties the buffer; `to_disk` also flushes HDF5's
   // buffers to the file (at least once a second, so that a crash loses little).
   void write_samples(SampleBuffer& buffer, bool to_disk);
-  void write_snapshot(const SnapshotRecord& snapshot);  // complete on rank 0
+  // Each rank's rows when shared(), else complete on rank 0.
+  void write_snapshot(const SnapshotRecord& snapshot);
   // Root-only data: `write` runs on rank 0 with the run file's writer.
   void on_root(const RootWrite& write);
   // Whether the ranks write one shared file: then the records handed to write_together
@@ -67,6 +68,7 @@ class RunOutput {
   std::unique_ptr<RunFileWriter> root_;       // rank 0, while it holds the file
   std::unique_ptr<SignalSeriesWriter> series_;
   std::int64_t samples_ = 0, snapshots_ = 0;  // in the file
+  std::vector<SnapshotEntry> snapshot_list_;  // rank 0, of a shared file: for the sidecar
 };
 
 }  // namespace granwave

@@ -111,7 +111,7 @@ class Simulation {
   // each rank's rows as checkpoint_record's.
   PackingRecord packing_record(bool shared = false);
   ContactNetworkRecord contact_network(bool shared = false);
-  SnapshotRecord snapshot();
+  SnapshotRecord snapshot(bool shared = false);
   std::vector<double> measured_layer_z() const;   // mean z of each layer now
   std::vector<double> reference_layer_z() const;  // ... in the reference state
 
