@@ -74,6 +74,7 @@ struct LooseCase {
   int line;
   const char* key;
   const char* message;
+  std::string bad_line;  // names the case
 };
 
 // kLooseGaussian with the line holding `key = ` replaced by `line_text`.
@@ -84,12 +85,15 @@ LooseCase with(const std::string& key, const std::string& line_text, const char*
   text.replace(at, text.find('\n', at) - at, line_text);
   int line = 1;
   for (std::size_t k = 0; k < at; ++k) line += text[k] == '\n';
-  return {text, line, full_key, message};
+  return {text, line, full_key, message, line_text};
 }
 
-// Names the case in test listings (the default prints its bytes, addresses included, which
-// change from build to build).
-void PrintTo(const LooseCase& c, std::ostream* os) { *os << c.key << " line " << c.line; }
+// Names the case in test listings by its bad line, quotes dropped (the default prints its
+// bytes, addresses included, which change from build to build).
+void PrintTo(const LooseCase& c, std::ostream* os) {
+  for (char ch : c.bad_line)
+    if (ch != '"') *os << ch;
+}
 
 class RandomLooseRules : public ::testing::TestWithParam<LooseCase> {};
 

@@ -1,6 +1,8 @@
 // The range rules: one bad value per case, each reported against its own key and line.
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "config/temp_input.hpp"
 #include "granwave/config/input.hpp"
 
@@ -18,6 +20,13 @@ struct RangeCase {
   const char* key;
   const char* message;
 };
+
+// Names the case in test listings by its table and bad line, quotes dropped (the default
+// prints its bytes, addresses included, which change from build to build).
+void PrintTo(const RangeCase& c, std::ostream* os) {
+  for (const char* ch = c.toml; *ch; ++ch)
+    if (*ch != '"') *os << (*ch == '\n' ? ' ' : *ch);
+}
 
 class RangeRules : public ::testing::TestWithParam<RangeCase> {};
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <ostream>
 #include <stdexcept>
 #include <vector>
 
@@ -99,6 +100,16 @@ std::vector<double> draws(const RadiusDistribution& d, std::uint64_t seed, int c
   for (double& r : out) r = sampler.next();
   return out;
 }
+
+}  // namespace
+
+// Names the case in test listings (the default prints its bytes).
+void PrintTo(const RadiusDistribution& d, std::ostream* os) {
+  *os << "mean " << d.mean << " std " << d.std_dev << " cut " << d.min_radius << "-"
+      << d.max_radius;
+}
+
+namespace {
 
 class TruncatedNormal : public ::testing::TestWithParam<RadiusDistribution> {};
 

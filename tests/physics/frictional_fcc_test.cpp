@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 
 #include "wave_run.hpp"
 
@@ -16,6 +17,9 @@ struct FrictionalCase {
   int field;
   bool longitudinal;
 };
+
+// Names the case in test listings by its input (the default prints its bytes).
+void PrintTo(const FrictionalCase& c, std::ostream* os) { *os << c.input; }
 
 class FrictionalFcc : public ::testing::TestWithParam<FrictionalCase> {};
 
