@@ -11,6 +11,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def _save(fig, out, name):
+    path = os.path.join(out, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def _ridges(out, e, curves):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
     f_top = 1.05e-3 * e["frequency"].max()
@@ -29,11 +37,7 @@ def _ridges(out, e, curves):
         ax.set_title(f"{branch}: {'v_z, longitudinal' if branch == 'P' else 'v_x, transverse'}",
                      fontsize=9)
         ax.legend(fontsize=8, loc="lower right")
-    fig.tight_layout()
-    path = os.path.join(out, "ridges.png")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, out, "ridges.png")
 
 
 def _dos(out, dos_curves):
@@ -45,11 +49,7 @@ def _dos(out, dos_curves):
     ax.set_xlabel("frequency [kHz]")
     ax.set_ylabel("share per bin")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = os.path.join(out, "dos_power.png")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, out, "dos_power.png")
 
 
 def _localisation(out, e, loc, loc_curves):
@@ -72,11 +72,7 @@ def _localisation(out, e, loc, loc_curves):
     twin.semilogy(freq[keep] * 1e-3, far_near[keep], color="tab:green", lw=0.8)
     twin.set_ylabel(f"far/near |F| (layers {loc['far_layer']}/{loc['near_layer']})")
     ax.legend(fontsize=8, loc="upper right")
-    fig.tight_layout()
-    path = os.path.join(out, "localisation.png")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, out, "localisation.png")
 
 
 def write_figures(out, e, curves, dos_curves, loc, loc_curves):
