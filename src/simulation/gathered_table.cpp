@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace granwave {
 
 namespace {
 
 // Stable, by (ints[0], ints[1]): the order of every table a run file records.
-Table sorted_by_key(const Table& table) {
+Table sorted_by_key(Table table) {
   const std::size_t n = table.rows();
   const int ni = table.n_ints, nd = table.n_doubles;
   auto key = [&](std::size_t r, int k) { return k < ni ? table.ints[r * ni + k] : 0; };
@@ -37,7 +38,7 @@ Table gather_sorted(Communicator& comm, const Table& local) {
   Table all{local.n_ints, local.n_doubles, comm.gather_to_root(local.ints),
             comm.gather_to_root(local.doubles)};
   if (comm.rank() != 0 || all.rows() < 2) return all;
-  return sorted_by_key(all);
+  return sorted_by_key(std::move(all));
 }
 
 Table share_sorted(Communicator& comm, const Table& local, RowWindow& window) {
