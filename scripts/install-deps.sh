@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3 python3-h5py python3-matplotlib python3-numpy python3-xarray python3-h5netcdf
   lammps
+  time
 )
 
 missing=()
