@@ -19,6 +19,14 @@ void ContactList::reset(const std::vector<GlobalId>& owners) {
   pending_owners_ = owners;
 }
 
+void ContactList::reserve(std::size_t entries) {
+  partner.reserve(entries);
+  partner_id.reserve(entries);
+  for (auto& s : shift) s.reserve(entries);
+  touching.reserve(entries);
+  history.reserve(entries * history_size_);
+}
+
 void ContactList::add_partner(std::uint32_t partner_index, GlobalId partner_gid, const Vec3& s) {
   partner.push_back(partner_index);
   partner_id.push_back(partner_gid);

@@ -47,6 +47,13 @@ void ParticleStore::add_local(const ParticleSpec& p) {
   ++n_local_;
 }
 
+void ParticleStore::shrink_to_fit() {
+  id.shrink_to_fit();
+  layer.shrink_to_fit();
+  fixed.shrink_to_fit();
+  for (Column* c : double_columns()) c->shrink_to_fit();
+}
+
 void ParticleStore::clear_ghosts() {
   const std::size_t n = n_local_;
   id.resize(n);

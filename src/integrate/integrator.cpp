@@ -85,6 +85,7 @@ std::pair<std::size_t, std::size_t> tangential_history(const AnyContactLaw& law)
 void Integrator::initialize(ParticleStore& particles, ContactRecord* record) {
   if (contacts_.history_size() != history_size(law_))
     contacts_.adopt(ContactList(history_size(law_)));
+  particles.shrink_to_fit();
   refresh_neighbors(particles, true);
   // The forces at t = 0 are evaluated, not integrated (physics.md 2): no time has passed,
   // so no tangential spring may move, not even a sliding one shortened to its limit. A
@@ -108,6 +109,7 @@ void Integrator::initialize(ParticleStore& particles, ContactRecord* record) {
 void Integrator::resume(ParticleStore& particles, ContactList contacts, std::int64_t steps,
                         std::int64_t entry_state_changes) {
   contacts_.adopt(std::move(contacts));  // complete: nothing to hand back from
+  particles.shrink_to_fit();
   refresh_neighbors(particles, true);
   steps_ = steps;
   state_changes_ = entry_state_changes;

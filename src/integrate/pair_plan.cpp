@@ -54,6 +54,29 @@ void link_mirrors(const ParticleStore& p, const ContactList& list, PairPlan& pla
     }
 }
 
+// The items that are not in the lo planes: further lo pairs of a particle, and pairs whose
+// lo is a ghost (plan_pairs' loop, counted).
+std::size_t count_general_items(const ContactList& list, const std::vector<double>& sign,
+                                std::size_t n_local, std::size_t planes) {
+  std::size_t general = 0;
+  for (std::size_t i = 0; i < list.n_owners(); ++i) {
+    std::size_t slot = 0;
+    for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
+      const bool owner_is_lo = sign[k] > 0.0;
+      if (!owner_is_lo && list.partner[k] < n_local) continue;
+      if (!(owner_is_lo && slot++ < planes)) ++general;
+    }
+  }
+  return general;
+}
+
+void reserve_items(PairPlan& plan, std::size_t items) {
+  for (auto* v : {&plan.lo, &plan.hi}) v->reserve(items);
+  for (auto* v : {&plan.sx, &plan.sy, &plan.sz, &plan.radius_lo, &plan.radius_hi})
+    v->reserve(items);
+  plan.entry.reserve(items);
+}
+
 }  // namespace
 
 PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
@@ -80,6 +103,8 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
   plan.plane_width = owners;
   plan.plane_stride = plane_stride(owners);
   const std::size_t padded = plan.planes * plan.plane_stride;
+  // Sized once: growing one item at a time would leave up to as much again unused.
+  reserve_items(plan, padded + count_general_items(list, sign, n_local, plan.planes));
   plan.lo.resize(padded);
   plan.hi.resize(padded);
   plan.sx.resize(padded);

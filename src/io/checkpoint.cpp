@@ -1,6 +1,7 @@
 // /checkpoint of the run file (see granwave/io/checkpoint.hpp).
 #include "granwave/io/checkpoint.hpp"
 
+#include <functional>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -116,12 +117,12 @@ void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record) {
   write_checkpoint_into(writer.file_id(), H5P_DEFAULT, record);
 }
 
-void write_checkpoint_into(std::int64_t file_id, std::int64_t transfer,
-                           const CheckpointRecord& record) {
-  const hid_t file = static_cast<hid_t>(file_id);
-  const h5::ScopedErrorSilence silence;
-  // Checked before anything is touched, so a bad record leaves the previous checkpoint.
-  check_record(h5::describe_location(file), record);
+namespace {
+
+// Writes the scalars and, through `write_arrays`, the arrays into /checkpoint_new, which
+// then takes the place of /checkpoint.
+void write_staged(hid_t file, const CheckpointRecord& record,
+                  const std::function<void(hid_t group)>& write_arrays) {
   // A staging group left by a crash during an earlier write is incomplete by definition.
   if (h5::has_link(file, kStaging)) delete_link(file, kStaging);
   {
@@ -134,7 +135,7 @@ void write_checkpoint_into(std::int64_t file_id, std::int64_t transfer,
     h5::write_int64_attribute(g, "samples_written", record.samples_written);
     h5::write_int64_attribute(g, "snapshots_written", record.snapshots_written);
     h5::write_int64_attribute(g, "entry_state_changes", record.entry_state_changes);
-    write_state_arrays(g, record, static_cast<hid_t>(transfer));
+    write_arrays(g);
   }
   // The new checkpoint is on disk in full before the old one goes: from here on a crash
   // leaves one or the other, and /checkpoint never names a partial group.
@@ -143,6 +144,47 @@ void write_checkpoint_into(std::int64_t file_id, std::int64_t transfer,
   h5::check_status(H5Lmove(file, kStaging, file, kGroup, H5P_DEFAULT, H5P_DEFAULT), file,
                    std::string("rename /") + kStaging + " to /" + kGroup);
   flush(file);
+}
+
+}  // namespace
+
+void write_checkpoint_into(std::int64_t file_id, std::int64_t transfer,
+                           const CheckpointRecord& record) {
+  const hid_t file = static_cast<hid_t>(file_id);
+  const h5::ScopedErrorSilence silence;
+  // Checked before anything is touched, so a bad record leaves the previous checkpoint.
+  check_record(h5::describe_location(file), record);
+  write_staged(file, record,
+               [&](hid_t g) { write_state_arrays(g, record, static_cast<hid_t>(transfer)); });
+}
+
+void write_checkpoint_arrays_into(std::int64_t file_id, std::int64_t transfer,
+                                  CheckpointRecord& record, std::size_t particles,
+                                  std::size_t entries, const CheckpointArrayFill& fill) {
+  const hid_t file = static_cast<hid_t>(file_id);
+  const h5::ScopedErrorSilence silence;
+  if (record.history_size < 0)
+    throw std::invalid_argument(h5::describe_location(file) + ": checkpoint history_size " +
+                                std::to_string(record.history_size) + " is negative");
+  write_staged(file, record, [&](hid_t g) {
+    h5::write_int_attribute(g, "history_size", record.history_size);
+    for_each_array(record, [&](const char* name, auto& values, const Shape& shape) {
+      using T = typename std::remove_cvref_t<decltype(values)>::value_type;
+      fill(name, record);
+      const std::vector<hsize_t> dims = dims_of(shape, particles, entries);
+      const hsize_t expected = dims.size() == 2 ? dims[0] * dims[1] : dims[0];
+      // Before the group takes the place of /checkpoint: a wrong length leaves the old one.
+      if (values.size() != expected)
+        throw std::invalid_argument(h5::describe_location(g) + ": checkpoint array '" + name +
+                                    "' has " + std::to_string(values.size()) +
+                                    " values, expected " + std::to_string(expected));
+      const RowWindow& rows =
+          shape.rows == Rows::kParticles ? record.particle_rows : record.entry_rows;
+      h5::write_dataset_rows<T>(g, name, std::span<const T>(values), dims, rows,
+                                static_cast<hid_t>(transfer));
+      std::vector<T>().swap(values);
+    });
+  });
 }
 
 static CheckpointRecord read_checkpoint_unguarded(const std::string& path) {

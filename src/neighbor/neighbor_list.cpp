@@ -30,6 +30,9 @@ void emit(const std::vector<GlobalId>& owner_ids, std::vector<std::vector<Candid
           const ContactList& previous, ContactList& contacts) {
   ContactList fresh(previous.history_size());
   fresh.reset(owner_ids);
+  std::size_t entries = 0;
+  for (const auto& list : found) entries += list.size();
+  fresh.reserve(entries);
   for (auto& list : found) {
     std::sort(list.begin(), list.end(),
               [](const Candidate& a, const Candidate& b) { return a.id < b.id; });

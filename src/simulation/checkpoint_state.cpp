@@ -1,16 +1,18 @@
-// The restart state of a Simulation: to and from the run file's /checkpoint. Gathered on
-// rank 0 in id order on the way out, spread over the slabs on the way in.
+// The restart state of a Simulation: to and from the run file's /checkpoint. Each rank's
+// rows on the way out (arrange_rows), spread over the slabs on the way in.
+#include <algorithm>
+#include <array>
+#include <optional>
 #include <utility>
 
-#include "granwave/simulation/gathered_table.hpp"
 #include "granwave/simulation/packing_state.hpp"
+#include "granwave/simulation/record_columns.hpp"
+#include "granwave/simulation/run_output.hpp"
 #include "granwave/simulation/simulation.hpp"
 
 namespace granwave {
 
 namespace {
-
-constexpr int kColumns = ParticleStore::kDoubleColumns;
 
 // The checkpoint's [N] and [N,3] arrays in ParticleStore::double_columns() order.
 std::vector<std::vector<double>*> checkpoint_arrays(CheckpointRecord& c) {
@@ -19,61 +21,140 @@ std::vector<std::vector<double>*> checkpoint_arrays(CheckpointRecord& c) {
           &c.force,       &c.torque,   &c.position0, &c.rotation};
 }
 
+// Every array of a checkpoint, by dataset name (docs/file-format.md).
+constexpr const char* kCheckpointArrays[] = {"id",
+                                             "layer",
+                                             "fixed",
+                                             "radius",
+                                             "mass",
+                                             "inertia",
+                                             "inv_mass",
+                                             "inv_inertia",
+                                             "position",
+                                             "velocity",
+                                             "angular_velocity",
+                                             "force",
+                                             "torque",
+                                             "position0",
+                                             "rotation",
+                                             "owner_id",
+                                             "partner_id",
+                                             "shift",
+                                             "touching",
+                                             "history"};
+
 }  // namespace
 
-CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
-                                               std::int64_t snapshots_written, bool shared) {
+void Simulation::fill_checkpoint_array(std::string_view name, CheckpointRecord& c) const {
   const ParticleStore& p = packing_.particles;
   const ContactList& list = integrator_.contacts();
-  const int h = list.history_size();
-  Table particles{3, kColumns, {}, {}}, entries{3, 3 + h, {}, {}};
+  const std::size_t n = p.n_local(), entries = list.offset.back();
+  const auto first = [&](const auto& column, std::size_t rows, auto& out) {
+    out.assign(column.begin(), column.begin() + rows);
+  };
+  // checkpoint_arrays' order: five [N] arrays, then seven [N,3].
+  const char* array_names[] = {"radius",      "mass",     "inertia",   "inv_mass",
+                               "inv_inertia", "position", "velocity",  "angular_velocity",
+                               "force",       "torque",   "position0", "rotation"};
+  const std::array<const std::array<ParticleStore::Column, 3>*, 7> vectors{&p.r, &p.v,  &p.w,  &p.f,
+                                                                           &p.t, &p.r0, &p.phi};
   const auto columns = p.double_columns();
-  for (std::size_t i = 0; i < p.n_local(); ++i) {
-    particles.ints.insert(particles.ints.end(), {p.id[i], p.layer[i], p.fixed[i]});
-    for (const auto* c : columns) particles.doubles.push_back((*c)[i]);
+  for (int a = 0; a < 12; ++a) {
+    if (name != array_names[a]) continue;
+    std::vector<double>& out = *checkpoint_arrays(c)[a];
+    if (a < 5) return first(*columns[a], n, out);
+    out = interleaved(*vectors[a - 5], n);
+    return;
   }
-  for (std::size_t o = 0; o < list.n_owners(); ++o)
-    for (std::size_t k = list.begin(o); k < list.end(o); ++k) {
-      entries.ints.insert(entries.ints.end(),
-                          {list.owner_id[o], list.partner_id[k], list.touching[k]});
-      for (int d = 0; d < 3; ++d) entries.doubles.push_back(list.shift[d][k]);
-      entries.doubles.insert(entries.doubles.end(), list.history.begin() + k * h,
-                             list.history.begin() + (k + 1) * h);
-    }
-  CheckpointRecord c;
-  const Table all_particles = shared ? share_sorted(communicator_, particles, c.particle_rows)
-                                     : gather_sorted(communicator_, particles);
-  const Table all_entries = shared ? share_sorted(communicator_, entries, c.entry_rows)
-                                   : gather_sorted(communicator_, entries);
+  if (name == "id") return first(p.id, n, c.id);
+  if (name == "layer") return first(p.layer, n, c.layer);
+  if (name == "fixed") return first(p.fixed, n, c.fixed);
+  if (name == "partner_id") return first(list.partner_id, entries, c.partner_id);
+  if (name == "touching") return first(list.touching, entries, c.touching);
+  if (name == "history") return first(list.history, entries * list.history_size(), c.history);
+  if (name == "shift") {
+    c.shift = interleaved(list.shift, entries);
+  } else if (name == "owner_id") {
+    c.owner_id.clear();
+    c.owner_id.reserve(entries);
+    for (std::size_t o = 0; o < list.n_owners(); ++o)
+      c.owner_id.insert(c.owner_id.end(), list.end(o) - list.begin(o), list.owner_id[o]);
+  }
+}
 
+CheckpointRecord Simulation::checkpoint_scalars(std::int64_t samples_written,
+                                                std::int64_t snapshots_written) {
+  CheckpointRecord c;
+  c.history_size = integrator_.contacts().history_size();
   c.step = integrator_.steps();
   c.time = time();
   c.samples_written = samples_written;
   c.snapshots_written = snapshots_written;
-  c.entry_state_changes = integrator_.entry_state_changes();
-  std::vector<std::int64_t> changes{c.entry_state_changes};
+  std::vector<std::int64_t> changes{integrator_.entry_state_changes()};
   communicator_.sum_all(changes);
   c.entry_state_changes = changes[0];
-  const auto arrays = checkpoint_arrays(c);
-  for (std::size_t r = 0; r < all_particles.rows(); ++r) {
-    c.id.push_back(all_particles.ints[3 * r]);
-    c.layer.push_back(static_cast<std::int32_t>(all_particles.ints[3 * r + 1]));
-    c.fixed.push_back(static_cast<std::uint8_t>(all_particles.ints[3 * r + 2]));
-    const double* row = all_particles.doubles.data() + r * kColumns;
-    for (int a = 0; a < 5; ++a) arrays[a]->push_back(row[a]);
-    for (int a = 5; a < 12; ++a)
-      for (int d = 0; d < 3; ++d) arrays[a]->push_back(row[5 + 3 * (a - 5) + d]);
-  }
-  c.history_size = h;
-  for (std::size_t r = 0; r < all_entries.rows(); ++r) {
-    c.owner_id.push_back(all_entries.ints[3 * r]);
-    c.partner_id.push_back(all_entries.ints[3 * r + 1]);
-    c.touching.push_back(static_cast<std::uint8_t>(all_entries.ints[3 * r + 2]));
-    const double* row = all_entries.doubles.data() + r * (3 + h);
-    c.shift.insert(c.shift.end(), row, row + 3);
-    c.history.insert(c.history.end(), row + 3, row + 3 + h);
-  }
   return c;
+}
+
+CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
+                                               std::int64_t snapshots_written, bool shared) {
+  CheckpointRecord c = checkpoint_scalars(samples_written, snapshots_written);
+  for (const char* name : kCheckpointArrays) fill_checkpoint_array(name, c);
+  const auto arrays = checkpoint_arrays(c);
+  RecordColumns particles{{{&c.id}, {&c.layer}, {&c.fixed}}, {}};
+  for (int a = 0; a < 12; ++a) particles.doubles.push_back({arrays[a], a < 5 ? 1 : 3});
+  RecordColumns entries{{{&c.owner_id}, {&c.partner_id}, {&c.touching}}, {{&c.shift, 3}}};
+  if (c.history_size > 0) entries.doubles.push_back({&c.history, c.history_size});
+  c.particle_rows = arrange_rows(communicator_, particles, shared);
+  c.entry_rows = arrange_rows(communicator_, entries, shared);
+  return c;
+}
+
+void Simulation::write_checkpoint(RunOutput& output, std::int64_t samples_written,
+                                  std::int64_t snapshots_written) {
+  const ParticleStore& p = packing_.particles;
+  const ContactList& list = integrator_.contacts();
+  const std::size_t n = p.n_local(), entries = list.offset.back();
+  // Rows in key order here: the owners (the store's particles, by id) and, per owner, the
+  // partners by id (the list's order). Then each array can go to the file as it is made.
+  const bool in_order = std::is_sorted(p.id.begin(), p.id.begin() + n) &&
+                        std::is_sorted(list.owner_id.begin(), list.owner_id.end());
+  std::optional<RowWindow> particle_rows, entry_rows;
+  if (communicator_.size() == 1 && in_order) {
+    particle_rows = entry_rows = RowWindow{};
+  } else if (output.shared()) {
+    // Both collective on every rank; the windows exist alike everywhere or nowhere.
+    particle_rows =
+        ascending_window(communicator_, n, n ? p.id[0] : 0, n ? p.id[n - 1] : 0, in_order);
+    std::int64_t first_owner = 0, last_owner = 0;
+    bool any = false;
+    for (std::size_t o = 0; o < list.n_owners(); ++o)
+      if (list.end(o) > list.begin(o)) {
+        if (!any) first_owner = list.owner_id[o];
+        last_owner = list.owner_id[o];
+        any = true;
+      }
+    entry_rows = ascending_window(communicator_, entries, first_owner, last_owner, in_order);
+  }
+  if (!particle_rows || !entry_rows) {
+    // Rows that wandered past a neighbour's slab, or a file rank 0 writes alone: the whole
+    // record at once, through rank 0 where needed.
+    const CheckpointRecord state =
+        checkpoint_record(samples_written, snapshots_written, output.shared());
+    output.write_together([&](std::int64_t file, std::int64_t transfer) {
+      write_checkpoint_into(file, transfer, state);
+    });
+    return;
+  }
+  CheckpointRecord state = checkpoint_scalars(samples_written, snapshots_written);
+  state.particle_rows = *particle_rows;
+  state.entry_rows = *entry_rows;
+  output.write_together([&](std::int64_t file, std::int64_t transfer) {
+    write_checkpoint_arrays_into(file, transfer, state, n, entries,
+                                 [&](std::string_view name, CheckpointRecord& record) {
+                                   fill_checkpoint_array(name, record);
+                                 });
+  });
 }
 
 void Simulation::restore(const CheckpointRecord& c) {

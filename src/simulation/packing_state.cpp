@@ -40,6 +40,7 @@ ContactList contacts_from_state(const CheckpointRecord& c) {
   for (GlobalId owner : c.owner_id)
     if (owners.empty() || owners.back() != owner) owners.push_back(owner);
   saved.reset(owners);
+  saved.reserve(c.owner_id.size());
   const int h = c.history_size;
   std::size_t k = 0;
   for (GlobalId owner : owners) {

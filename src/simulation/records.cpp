@@ -1,13 +1,13 @@
 // What a Simulation hands to the run file: packing, contact network, snapshots. Each is
-// collective: rank 0 receives the whole bar, ordered by ids, or each rank keeps its rows
-// for a file all ranks write together (share_sorted).
+// collective: each rank keeps its rows for a file all ranks write together, or rank 0
+// receives the whole bar ordered by ids (arrange_rows).
 #include <cmath>
 #include <numbers>
 
 #include "granwave/contact/pair_kernel.hpp"
 #include "granwave/contact/registry.hpp"
 #include "granwave/core/exact_sum.hpp"
-#include "granwave/simulation/gathered_table.hpp"
+#include "granwave/simulation/record_columns.hpp"
 #include "granwave/simulation/simulation.hpp"
 
 namespace granwave {
@@ -15,11 +15,18 @@ namespace granwave {
 PackingRecord Simulation::packing_record(bool shared) {
   const ParticleStore& p = packing_.particles;
   const ContactList& contacts = integrator_.contacts();
-  Table local{3, 4, {}, {}};
+  PackingRecord out;
+  const std::size_t n = p.n_local();
+  out.id.assign(p.id.begin(), p.id.begin() + n);
+  out.layer.assign(p.layer.begin(), p.layer.begin() + n);
+  out.fixed.assign(p.fixed.begin(), p.fixed.begin() + n);
+  out.radius.assign(p.radius.begin(), p.radius.begin() + n);
+  out.position0 = interleaved(p.r0, n);
+  out.rows = arrange_rows(
+      communicator_,
+      {{{&out.id}, {&out.layer}, {&out.fixed}}, {{&out.radius, 1}, {&out.position0, 3}}}, shared);
   std::int64_t counts[3] = {0, 0, 0};  // touching entries, mobile particles, their entries
-  for (std::size_t i = 0; i < p.n_local(); ++i) {
-    local.add_row({p.id[i], p.layer[i], p.fixed[i]},
-                  {p.radius[i], p.r0[0][i], p.r0[1][i], p.r0[2][i]});
+  for (std::size_t i = 0; i < n; ++i) {
     std::int64_t c = 0;
     for (std::size_t k = contacts.begin(i); k < contacts.end(i); ++k) c += contacts.touching[k];
     counts[0] += c;
@@ -39,17 +46,6 @@ PackingRecord Simulation::packing_record(bool shared) {
   std::copy(words.begin(), words.end(), solid.words().begin());
   const double total_solid = solid.round();
 
-  PackingRecord out;
-  const Table all =
-      shared ? share_sorted(communicator_, local, out.rows) : gather_sorted(communicator_, local);
-  for (std::size_t r = 0; r < all.rows(); ++r) {
-    out.id.push_back(all.ints[3 * r]);
-    out.layer.push_back(static_cast<std::int32_t>(all.ints[3 * r + 1]));
-    out.fixed.push_back(static_cast<std::uint8_t>(all.ints[3 * r + 2]));
-    const double* d = all.doubles.data() + 4 * r;
-    out.radius.push_back(d[0]);
-    out.position0.insert(out.position0.end(), d + 1, d + 4);
-  }
   const Box& box = packing_.box;
   const double volume = box.length(0) * box.length(1) * box.length(2);
   out.coordination_number = counts[1] ? double(counts[2]) / double(counts[1]) : 0.0;
@@ -66,7 +62,14 @@ PackingRecord Simulation::packing_record(bool shared) {
 ContactNetworkRecord Simulation::contact_network(bool shared) {
   const ParticleStore& p = packing_.particles;
   const ContactList& contacts = integrator_.contacts();
-  Table local{2, 9, {}, {}};
+  ContactNetworkRecord out;
+  std::size_t rows = 0;
+  for (std::size_t i = 0; i < p.n_local(); ++i)
+    for (std::size_t k = contacts.begin(i); k < contacts.end(i); ++k)
+      rows += contacts.touching[k] && !(contacts.partner_id[k] < p.id[i]);
+  out.pairs.reserve(2 * rows);
+  for (auto* column : {&out.normal, &out.branch}) column->reserve(3 * rows);
+  for (auto* column : {&out.overlap, &out.kn, &out.kt}) column->reserve(rows);
   const LawParameters& values = input_.contact.parameters;
   const double kt = tangential_law_for(values).tangent_stiffness(values);
   std::visit(
@@ -86,46 +89,42 @@ ContactNetworkRecord Simulation::contact_network(bool shared) {
             const double* h = contacts.history.data() + k * Law::history_size;
             std::copy(h, h + Law::history_size, history.begin());
             const PairOutput c = evaluate_pair(law, in, history.data(), 0.0);
-            local.add_row({p.id[i], p.id[j]}, {c.normal[0], c.normal[1], c.normal[2], in.d[0],
-                                               in.d[1], in.d[2], c.overlap, c.stiffness, kt});
+            out.pairs.insert(out.pairs.end(), {p.id[i], p.id[j]});
+            out.normal.insert(out.normal.end(), c.normal, c.normal + 3);
+            out.branch.insert(out.branch.end(), in.d, in.d + 3);
+            out.overlap.push_back(c.overlap);
+            out.kn.push_back(c.stiffness);
+            out.kt.push_back(kt);
           }
       },
       integrator_.law());
-  ContactNetworkRecord out;
-  const Table all =
-      shared ? share_sorted(communicator_, local, out.rows) : gather_sorted(communicator_, local);
-  out.pairs = all.ints;
-  for (std::size_t r = 0; r < all.rows(); ++r) {
-    const double* d = all.doubles.data() + 9 * r;
-    out.normal.insert(out.normal.end(), d, d + 3);
-    out.branch.insert(out.branch.end(), d + 3, d + 6);
-    out.overlap.push_back(d[6]);
-    out.kn.push_back(d[7]);
-    out.kt.push_back(d[8]);
-  }
+  out.rows = arrange_rows(
+      communicator_,
+      {{{&out.pairs, 2}},
+       {{&out.normal, 3}, {&out.branch, 3}, {&out.overlap, 1}, {&out.kn, 1}, {&out.kt, 1}}},
+      shared);
   return out;
 }
 
 SnapshotRecord Simulation::snapshot(bool shared) {
   const ParticleStore& p = packing_.particles;
-  Table local{1, 13, {}, {}};
-  for (std::size_t i = 0; i < p.n_local(); ++i)
-    local.add_row({p.id[i]},
-                  {p.r[0][i], p.r[1][i], p.r[2][i], p.v[0][i], p.v[1][i], p.v[2][i], p.w[0][i],
-                   p.w[1][i], p.w[2][i], p.f[0][i], p.f[1][i], p.f[2][i], p.radius[i]});
+  const std::size_t n = p.n_local();
   SnapshotRecord out;
-  const Table all =
-      shared ? share_sorted(communicator_, local, out.rows) : gather_sorted(communicator_, local);
   out.time = time();
-  out.id = all.ints;
-  for (std::size_t r = 0; r < all.rows(); ++r) {
-    const double* d = all.doubles.data() + 13 * r;
-    out.position.insert(out.position.end(), d, d + 3);
-    out.velocity.insert(out.velocity.end(), d + 3, d + 6);
-    out.angular_velocity.insert(out.angular_velocity.end(), d + 6, d + 9);
-    out.force.insert(out.force.end(), d + 9, d + 12);
-    out.radius.push_back(d[12]);
-  }
+  out.id.assign(p.id.begin(), p.id.begin() + n);
+  out.position = interleaved(p.r, n);
+  out.velocity = interleaved(p.v, n);
+  out.angular_velocity = interleaved(p.w, n);
+  out.force = interleaved(p.f, n);
+  out.radius.assign(p.radius.begin(), p.radius.begin() + n);
+  out.rows = arrange_rows(communicator_,
+                          {{{&out.id}},
+                           {{&out.position, 3},
+                            {&out.velocity, 3},
+                            {&out.angular_velocity, 3},
+                            {&out.force, 3},
+                            {&out.radius, 1}}},
+                          shared);
   return out;
 }
 

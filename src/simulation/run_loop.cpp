@@ -50,10 +50,7 @@ class SampleRecorder {
       ++snapshots_;
     }
     if (checkpoint) {
-      const CheckpointRecord state = sim_.checkpoint_record(samples_, snapshots_, output_.shared());
-      output_.write_together([&](std::int64_t file, std::int64_t transfer) {
-        write_checkpoint_into(file, transfer, state);
-      });
+      sim_.write_checkpoint(output_, samples_, snapshots_);
     }
   }
 
@@ -80,16 +77,21 @@ class SampleRecorder {
 void Simulation::create_run_file(RunOutput& output, const std::string& out_path,
                                  const RunFileHeader& header) {
   prepare();
-  const PackingRecord packing = packing_record(output.shared());
-  const ContactNetworkRecord network = contact_network(output.shared());
   if (communicator_.rank() == 0) {
     const auto parent = std::filesystem::path(out_path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
   }
   output.create(header, SignalLayout{layer_field_names(), global_field_names(), layer_z_},
                 [&](RunFileWriter& writer) { write_relax_record(writer, relax_); });
+  // One record at a time, so that a write holds one copy of one kind of row.
+  {
+    const PackingRecord packing = packing_record(output.shared());
+    output.write_together([&](std::int64_t file, std::int64_t transfer) {
+      write_packing_group(file, transfer, packing);
+    });
+  }
+  const ContactNetworkRecord network = contact_network(output.shared());
   output.write_together([&](std::int64_t file, std::int64_t transfer) {
-    write_packing_group(file, transfer, packing);
     write_contacts_group(file, transfer, network);
   });
 }
@@ -160,10 +162,7 @@ void Simulation::finish_run_file(RunOutput& output, long steps_run, std::int64_t
   const std::int64_t particles = particle_count();
   speed_ = wall_seconds_ > 0.0 ? double(particles) * double(steps_run) / wall_seconds_ : 0.0;
   if (input_.output.checkpoint_every > 0) {
-    const CheckpointRecord final_state = checkpoint_record(samples, snapshots, output.shared());
-    output.write_together([&](std::int64_t file, std::int64_t transfer) {
-      write_checkpoint_into(file, transfer, final_state);
-    });
+    write_checkpoint(output, samples, snapshots);
   }
   PerfRecord perf;
   perf.steps = steps_run;

@@ -28,6 +28,9 @@ class ContactList {
 
   // Starts an empty list for the given owners (their ids, in store order).
   void reset(const std::vector<GlobalId>& owners);
+  // Room for this many entries, so that filling the list allocates each column once, at
+  // its size (the list is among the largest per-particle data).
+  void reserve(std::size_t entries);
   // Appends a partner of the owner currently being filled; owners are filled in order,
   // partners in increasing partner id. `shift` is the periodic-image offset seen from the
   // owner: d = (r_owner - r_partner) + shift.

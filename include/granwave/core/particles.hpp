@@ -54,6 +54,10 @@ class ParticleStore {
   std::array<Column*, kDoubleColumns> double_columns();
   std::array<const Column*, kDoubleColumns> double_columns() const;
 
+  // Frees the room that growing the columns one particle at a time left beyond their
+  // size (up to as much again as they hold): done once the store has its particles.
+  void shrink_to_fit();
+
   // Zeroes force and torque of owned particles.
   void clear_forces();
   // Stores the current positions as the reference for displacements u = r - r0 and

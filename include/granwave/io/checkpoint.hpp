@@ -10,7 +10,9 @@
 // [E, history_size]. Doubles are stored as IEEE binary64 without conversion, so that
 // denormals and signed zeros come back bit for bit.
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "granwave/io/run_file.hpp"
@@ -51,6 +53,17 @@ void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record);
 // rows (the record's windows, scalars alike everywhere) and the collective transfer list.
 void write_checkpoint_into(std::int64_t file, std::int64_t transfer,
                            const CheckpointRecord& record);
+
+// The same with the arrays made one at a time: `fill(name, record)` fills the array of
+// that dataset name (one of the names in docs/file-format.md, /checkpoint), which is
+// written and then freed, so that the write holds a copy of one array at a time instead
+// of the whole state. `record` has the scalars, history_size and windows; `particles` and
+// `entries` are the rows this process writes. Throws std::invalid_argument, before the
+// group is replaced, if a filled array has the wrong length.
+using CheckpointArrayFill = std::function<void(std::string_view name, CheckpointRecord& record)>;
+void write_checkpoint_arrays_into(std::int64_t file, std::int64_t transfer,
+                                  CheckpointRecord& record, std::size_t particles,
+                                  std::size_t entries, const CheckpointArrayFill& fill);
 
 // Reads /checkpoint of a run file; throws std::runtime_error naming the file if there is
 // none or it is inconsistent.

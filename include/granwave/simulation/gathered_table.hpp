@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "granwave/domain/communicator.hpp"
-#include "granwave/io/row_window.hpp"
 
 namespace granwave {
 
@@ -25,13 +24,5 @@ struct Table {
 // Collective. Rank 0 receives every rank's rows sorted by key; other ranks get an empty
 // table of the same shape.
 Table gather_sorted(Communicator& communicator, const Table& local);
-
-// Collective, for a file every rank writes its own rows of. When the ranks' keys are
-// disjoint and ascending in rank order (slabs whose particles have not wandered past a
-// neighbour's: the common case), each rank keeps its rows, sorted, and `window` says where
-// they go; otherwise rank 0 receives them all, as from gather_sorted, and the others none.
-// Either way the rows over all ranks, in window order, are gather_sorted's table. On one
-// process the window is the whole table.
-Table share_sorted(Communicator& communicator, const Table& local, RowWindow& window);
 
 }  // namespace granwave

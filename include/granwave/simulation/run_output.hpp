@@ -44,7 +44,7 @@ class RunOutput {
   // Root-only data: `write` runs on rank 0 with the run file's writer.
   void on_root(const RootWrite& write);
   // Whether the ranks write one shared file: then the records handed to write_together
-  // hold each rank's rows (share_sorted), else rank 0's hold them all.
+  // hold each rank's rows (arrange_rows), else rank 0's hold them all.
   bool shared() const { return shared_ != nullptr; }
   // Data every rank holds its rows of: `write` runs on every rank with the shared file
   // (several ranks) or on rank 0 with its writer's file (one process), then the file is

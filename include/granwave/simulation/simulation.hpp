@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "granwave/config/input.hpp"
 #include "granwave/core/contact_list.hpp"
@@ -96,10 +97,14 @@ class Simulation {
 
   // The restart state after the current step, and its inverse. Collective; complete on
   // rank 0 only, or with `shared` each rank's rows for a file all ranks write together
-  // (share_sorted; the scalars are the whole state's on every rank).
+  // (arrange_rows; the scalars are the whole state's on every rank).
   CheckpointRecord checkpoint_record(std::int64_t samples_written, std::int64_t snapshots_written,
                                      bool shared = false);
   void restore(const CheckpointRecord& record);
+  // Collective: the restart state after the current step into the run file's /checkpoint,
+  // one array at a time where each rank's rows can go to the file as they are.
+  void write_checkpoint(RunOutput& output, std::int64_t samples_written,
+                        std::int64_t snapshots_written);
 
   double last_wall_seconds() const { return wall_seconds_; }
   // Particle-steps per second of the last run() (steps integrated there, all ranks).
@@ -128,6 +133,10 @@ class Simulation {
   std::vector<double> layer_mean_z(const ParticleStore::Column& z) const;
   CheckpointRecord resume_checkpoint(const std::string& path) const;
   // run()'s file: created after prepare(), and marked complete with /perf at the end.
+  // The checkpoint's scalars (collective: the state changes summed), and one of its arrays
+  // by dataset name, this rank's rows.
+  CheckpointRecord checkpoint_scalars(std::int64_t samples_written, std::int64_t snapshots_written);
+  void fill_checkpoint_array(std::string_view name, CheckpointRecord& record) const;
   void create_run_file(RunOutput& output, const std::string& out_path, const RunFileHeader& header);
   void finish_run_file(RunOutput& output, long steps_run, std::int64_t samples,
                        std::int64_t snapshots);
