@@ -34,9 +34,14 @@ namespace {
 constexpr double kMostSteps = 1e15;
 
 // Peak resident memory of a rank per particle of its share of the bar, contacts, history
-// and output buffers included: 5.5-6.5 kB measured on 100k-1M particles at 1-4 ranks
-// (docs/performance.md, "Memory per rank").
-constexpr double kBytesPerParticle = 6.0e3;
+// and output buffers included, measured on 1M particles (docs/performance.md, "Memory per
+// rank"): 2.26 kB without contact history, 3.24 kB with a tangential spring (three values
+// per contact entry and pair item, and per-side torques); with some margin.
+constexpr double kBytesPerParticle = 2.5e3, kHistoryBytesPerValue = 0.35e3;
+
+double bytes_per_particle(const Input& input) {
+  return kBytesPerParticle + kHistoryBytesPerValue * history_size(make_contact_law(input.contact));
+}
 
 double physical_memory_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
@@ -48,12 +53,13 @@ double physical_memory_bytes() {
 void check_memory(const Input& input, int ranks) {
   const PackingInput& p = input.packing;
   const double particles = double(p.nx) * double(p.ny) * double(p.layers);
-  const double need = particles / ranks * kBytesPerParticle, have = physical_memory_bytes();
+  const double per_particle = bytes_per_particle(input);
+  const double need = particles / ranks * per_particle, have = physical_memory_bytes();
   if (have <= 0.0 || need <= have) return;
   std::ostringstream msg;
   msg << "packing.nx x packing.ny x packing.layers = " << p.nx << " x " << p.ny << " x " << p.layers
       << " = " << particles << " particles need about " << need / 1e9 << " GB on each of "
-      << count_text(ranks, "rank") << " (" << kBytesPerParticle / 1e3
+      << count_text(ranks, "rank") << " (" << per_particle / 1e3
       << " kB per particle of its share), more than the " << have / 1e9 << " GB of this machine";
   const std::string key = p.layers >= p.nx * std::int64_t{p.ny} ? "packing.layers" : "packing.nx";
   throw input.error(key, msg.str());
