@@ -91,6 +91,8 @@ class TimingCommunicator final : public Communicator {
     timed(kSumAll, [&] { inner_.sum_all(v); });
   }
   const SlabDecomposition* decomposition() const override { return inner_.decomposition(); }
+  const ExchangeCounts& exchange_counts() const override { return inner_.exchange_counts(); }
+  void count_layer_reduction(bool general) override { inner_.count_layer_reduction(general); }
   // The layer reducer's exchanges (its sorting and summing is compute).
   void exchange_with_neighbours(std::span<const double> to_up, std::span<const double> to_down,
                                 std::vector<double>& from_down,

@@ -129,6 +129,7 @@ void LayerReducer::home_layer_sums(Communicator& communicator, std::span<const d
                                    std::vector<double>& home_sums) {
   const SlabDecomposition* slabs = communicator.decomposition();
   if (!slabs) {
+    communicator.count_layer_reduction(false);
     communicator.sum_all(also_sum);
     sum_rows_by_layer(rows, width, layer, n_layers, home_sums);
     return;
@@ -141,6 +142,7 @@ void LayerReducer::home_layer_sums(Communicator& communicator, std::span<const d
   reduction_.push_back(static_cast<std::int64_t>(far_rows_.size()));
   communicator.sum_all(reduction_);
   std::copy(reduction_.begin(), reduction_.end() - 1, also_sum.begin());
+  communicator.count_layer_reduction(reduction_.back() != 0);
   if (reduction_.back() == 0)
     communicator.exchange_with_neighbours(to_up_, to_down_, from_down_, from_up_);
   else

@@ -18,6 +18,7 @@ bool decided_by_root(Communicator& communicator, bool value) {
 void SerialCommunicator::migrate_and_rebuild_halo(ParticleStore& particles, ContactList&) {
   // Nothing migrates, but keep the promise that owned particles are ordered by id (the
   // contact list follows by ids at the next build).
+  ++exchange_counts_.rebuilds;
   particles.clear_ghosts();
   particles.sort_locals_by_id();
 }

@@ -167,6 +167,8 @@ void RunFileWriter::write_perf(const PerfRecord& perf) {
   write_attribute_units(group.get(), "wall_seconds", "s");
   write_attribute_units(group.get(), "particle_steps_per_second", "1/s");
   if (!perf.timing.empty()) write_perf_timing(group.get(), perf.timing);
+  if (!perf.communication.traffic.empty())
+    write_perf_communication(group.get(), perf.communication);
   impl.flush();
 }
 

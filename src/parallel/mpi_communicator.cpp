@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "granwave/domain/debug_jitter.hpp"
+#include "mpi_exchange.hpp"
 
 namespace granwave {
 
@@ -60,6 +61,13 @@ void MpiCommunicator::distribute(ParticleStore& particles, ContactList* contacts
   box_ = box;
   halo_width_ = halo_width;
   decomposition_.emplace(particles_per_layer, layer_z, box.lo.z, box.hi.z, size_);
+  halo_beyond_ring_ = false;
+  for (int q = 0; q < size_; ++q) {
+    const mpi_detail::Ring ring = mpi_detail::Ring::of(q, size_);
+    for (const HaloRange& range :
+         halo_ranges(*decomposition_, q, halo_width, box.periodic[2], box.lo.z, box.hi.z))
+      if (range.from_rank != ring.up && range.from_rank != ring.down) halo_beyond_ring_ = true;
+  }
   std::vector<std::uint8_t> keep(particles.n_local());
   for (std::size_t i = 0; i < particles.n_local(); ++i)
     keep[i] = owner_of(particles.r[2][i]) == rank_;

@@ -1,7 +1,9 @@
 // MpiCommunicator's plain exchanges of numbers: gathers, all-to-all and the point-to-point
-// exchange with the ring neighbours. What the numbers mean is the caller's (e.g. the layer
-// reducer's); each collective is preceded by the debug jitter hook.
+// exchange with the ring neighbours (which migration and the halo rebuild use too). What the
+// numbers mean is the caller's (e.g. the layer reducer's); each collective is preceded by
+// the debug jitter hook.
 #include <numeric>
+#include <tuple>
 
 #include "granwave/domain/debug_jitter.hpp"
 #include "granwave/parallel/message_tags.hpp"
@@ -61,39 +63,53 @@ void MpiCommunicator::all_gather(std::span<const double> values, std::span<const
 }
 
 std::vector<double> MpiCommunicator::all_to_all(const std::vector<std::vector<double>>& blocks) {
-  return mpi_detail::all_to_all(comm_, blocks);
+  return mpi_detail::all_to_all(comm_, blocks, exchange_counts_.general);
 }
 
 void MpiCommunicator::exchange_with_neighbours(std::span<const double> to_up,
                                                std::span<const double> to_down,
                                                std::vector<double>& from_down,
                                                std::vector<double>& from_up) {
-  const int up = (rank_ + 1) % size_, down = (rank_ + size_ - 1) % size_;
-  const int kUp = tag(MessageTag::to_upper_rank), kDown = tag(MessageTag::to_lower_rank);
+  mpi_detail::exchange_on_ring(comm_, mpi_detail::Ring::of(rank_, size_),
+                               tag(MessageTag::to_upper_rank), tag(MessageTag::to_lower_rank),
+                               to_up, to_down, from_down, from_up,
+                               exchange_counts_.neighbour_exchange);
+}
+
+void mpi_detail::exchange_on_ring(MPI_Comm comm, const Ring& ring, int up_tag, int down_tag,
+                                  std::span<const double> to_up, std::span<const double> to_down,
+                                  std::vector<double>& from_down, std::vector<double>& from_up,
+                                  ExchangeCounts::Traffic& traffic) {
+  const int up = ring.up, down = ring.down;
   long long send_up = static_cast<long long>(to_up.size()),
             send_down = static_cast<long long>(to_down.size()), n_from_down = 0, n_from_up = 0;
   MPI_Request requests[4];
   debug_jitter();
-  MPI_Irecv(&n_from_down, 1, MPI_LONG_LONG, down, kUp, comm_, &requests[0]);
-  MPI_Irecv(&n_from_up, 1, MPI_LONG_LONG, up, kDown, comm_, &requests[1]);
-  MPI_Isend(&send_up, 1, MPI_LONG_LONG, up, kUp, comm_, &requests[2]);
-  MPI_Isend(&send_down, 1, MPI_LONG_LONG, down, kDown, comm_, &requests[3]);
+  MPI_Irecv(&n_from_down, 1, MPI_LONG_LONG, down, up_tag, comm, &requests[0]);
+  MPI_Irecv(&n_from_up, 1, MPI_LONG_LONG, up, down_tag, comm, &requests[1]);
+  MPI_Isend(&send_up, 1, MPI_LONG_LONG, up, up_tag, comm, &requests[2]);
+  MPI_Isend(&send_down, 1, MPI_LONG_LONG, down, down_tag, comm, &requests[3]);
   MPI_Waitall(4, requests, MPI_STATUSES_IGNORE);
+  traffic.messages += 2;
+  traffic.bytes += 2 * static_cast<std::int64_t>(sizeof(long long));
   from_down.resize(static_cast<std::size_t>(n_from_down));
   from_up.resize(static_cast<std::size_t>(n_from_up));
   int n = 0;
   debug_jitter();
   if (n_from_down > 0)
-    MPI_Irecv(from_down.data(), static_cast<int>(n_from_down), MPI_DOUBLE, down, kUp, comm_,
+    MPI_Irecv(from_down.data(), static_cast<int>(n_from_down), MPI_DOUBLE, down, up_tag, comm,
               &requests[n++]);
   if (n_from_up > 0)
-    MPI_Irecv(from_up.data(), static_cast<int>(n_from_up), MPI_DOUBLE, up, kDown, comm_,
+    MPI_Irecv(from_up.data(), static_cast<int>(n_from_up), MPI_DOUBLE, up, down_tag, comm,
               &requests[n++]);
-  if (send_up > 0)
-    MPI_Isend(to_up.data(), static_cast<int>(send_up), MPI_DOUBLE, up, kUp, comm_, &requests[n++]);
-  if (send_down > 0)
-    MPI_Isend(to_down.data(), static_cast<int>(send_down), MPI_DOUBLE, down, kDown, comm_,
-              &requests[n++]);
+  for (const auto& [data, count, to, to_tag] :
+       {std::tuple(to_up.data(), send_up, up, up_tag),
+        std::tuple(to_down.data(), send_down, down, down_tag)}) {
+    if (count == 0) continue;
+    MPI_Isend(data, static_cast<int>(count), MPI_DOUBLE, to, to_tag, comm, &requests[n++]);
+    ++traffic.messages;
+    traffic.bytes += count * static_cast<std::int64_t>(sizeof(double));
+  }
   MPI_Waitall(n, requests, MPI_STATUSES_IGNORE);
 }
 

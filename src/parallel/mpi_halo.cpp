@@ -1,136 +1,178 @@
-// Migration of particles between slabs and the halo of ghosts.
+// Migration of particles between slabs and the halo of ghosts. Both go point-to-point to
+// the two ring neighbours; only a particle that moved beyond a neighbour's slab (agreed by
+// one reduction) or a halo wider than the neighbouring slabs (known from the slabs alone)
+// makes all ranks exchange. Either way the arrivals are in the senders' rank order, so the
+// two paths give the same stores, ghosts included, in the same order.
 #include <algorithm>
+#include <bit>
 #include <unordered_map>
 
 #include "granwave/domain/debug_jitter.hpp"
 #include "granwave/parallel/message_tags.hpp"
 #include "granwave/parallel/mpi_communicator.hpp"
 #include "mpi_exchange.hpp"
+#include "particle_record.hpp"
 
 namespace granwave {
 
 namespace {
 
-constexpr int kInts = 4;  // id, layer, fixed, contact entries
+// A contact entry after its particle's record: partner id, touching state, shift, history.
+constexpr std::size_t kEntryHead = 5;
+constexpr std::size_t kGhostSize = particle_record::kSize + 1;  // and its image shift
 
-void pack_particle(const ParticleStore& p, std::size_t i, std::vector<double>& doubles,
-                   std::vector<std::int64_t>& ints, std::int64_t entries) {
-  for (const auto* column : p.double_columns()) doubles.push_back((*column)[i]);
-  ints.insert(ints.end(), {p.id[i], p.layer[i], p.fixed[i], entries});
-}
-
-// Appends particle k of a received batch to `store` (as owned or as ghost).
-void unpack_particle(ParticleStore& store, const std::vector<double>& doubles,
-                     const std::vector<std::int64_t>& ints, std::size_t k, bool owned) {
-  ParticleStore one;
-  ParticleSpec spec;
-  spec.id = ints[kInts * k];
-  spec.layer = static_cast<std::int32_t>(ints[kInts * k + 1]);
-  spec.fixed = ints[kInts * k + 2] != 0;
-  one.add_local(spec);
-  const auto columns = one.double_columns();
-  for (int c = 0; c < ParticleStore::kDoubleColumns; ++c)
-    (*columns[c])[0] = doubles[k * ParticleStore::kDoubleColumns + c];
-  if (owned)
-    store.add_local_from(one, 0);
-  else
-    store.add_ghost_from(one, 0);
+// Where the records for rank q go: blocks[q] for the general exchange, else blocks[0] for
+// the upper and blocks[1] for the lower neighbour (blocks[0] when they are one rank).
+std::vector<double>& block_for(std::vector<std::vector<double>>& blocks, bool general,
+                               const mpi_detail::Ring& ring, int q) {
+  if (general) return blocks[q];
+  return blocks[q == ring.up ? 0 : 1];
 }
 
 }  // namespace
 
+std::vector<double> MpiCommunicator::exchange_blocks(const std::vector<std::vector<double>>& blocks,
+                                                     bool general,
+                                                     std::vector<std::size_t>& received) {
+  received.assign(size_, 0);
+  if (general) {
+    std::vector<int> counts;
+    std::vector<double> in =
+        mpi_detail::all_to_all(comm_, blocks, exchange_counts_.general, &counts);
+    std::copy(counts.begin(), counts.end(), received.begin());
+    return in;
+  }
+  const mpi_detail::Ring ring = mpi_detail::Ring::of(rank_, size_);
+  std::vector<double> from_down, from_up;
+  mpi_detail::exchange_on_ring(comm_, ring, tag(MessageTag::rebuild_to_upper_rank),
+                               tag(MessageTag::rebuild_to_lower_rank), blocks[0], blocks[1],
+                               from_down, from_up, exchange_counts_.rebuild);
+  received[ring.down] += from_down.size();
+  received[ring.up] += from_up.size();
+  if (!ring.down_first()) std::swap(from_down, from_up);
+  from_down.insert(from_down.end(), from_up.begin(), from_up.end());
+  return from_down;
+}
+
 void MpiCommunicator::migrate_and_rebuild_halo(ParticleStore& particles, ContactList& contacts) {
+  ++exchange_counts_.rebuilds;
   particles.clear_ghosts();
   migrate(particles, contacts);
   rebuild_halo(particles);
 }
 
 void MpiCommunicator::migrate(ParticleStore& p, ContactList& contacts) {
+  const mpi_detail::Ring ring = mpi_detail::Ring::of(rank_, size_);
+  std::vector<int> destination(p.n_local());
+  std::int64_t beyond_ring = 0;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    const int q = destination[i] = owner_of(p.r[2][i]);
+    beyond_ring += q != rank_ && q != ring.up && q != ring.down;
+  }
+  debug_jitter();
+  MPI_Allreduce(MPI_IN_PLACE, &beyond_ring, 1, MPI_INT64_T, MPI_SUM, comm_);
+  const bool general = beyond_ring > 0;
+  if (general) ++exchange_counts_.general_migrations;
+
   const int h = contacts.history_size();
-  const int entry_doubles = 3 + h;
   std::unordered_map<GlobalId, std::size_t> owner_of_id;
   for (std::size_t o = 0; o < contacts.n_owners(); ++o) owner_of_id[contacts.owner_id[o]] = o;
-
-  std::vector<std::vector<double>> doubles(size_), entry_values(size_);
-  std::vector<std::vector<std::int64_t>> ints(size_), entry_keys(size_);
+  auto entries_of = [&](GlobalId id) {
+    const auto it = owner_of_id.find(id);
+    if (it == owner_of_id.end()) return std::pair<std::size_t, std::size_t>(0, 0);
+    return std::pair(contacts.begin(it->second), contacts.end(it->second));
+  };
+  std::vector<std::vector<double>> blocks(general ? size_ : 2);
   std::vector<std::uint8_t> stay(p.n_local(), 1);
   for (std::size_t i = 0; i < p.n_local(); ++i) {
-    const int q = owner_of(p.r[2][i]);
-    if (q == rank_) continue;
+    if (destination[i] == rank_) continue;
     stay[i] = 0;
-    const auto it = owner_of_id.find(p.id[i]);
-    const std::size_t begin = it == owner_of_id.end() ? 0 : contacts.begin(it->second);
-    const std::size_t end = it == owner_of_id.end() ? 0 : contacts.end(it->second);
-    pack_particle(p, i, doubles[q], ints[q], static_cast<std::int64_t>(end - begin));
+    std::vector<double>& out = block_for(blocks, general, ring, destination[i]);
+    const auto [begin, end] = entries_of(p.id[i]);
+    particle_record::append(p, i, static_cast<std::int64_t>(end - begin), out);
     for (std::size_t k = begin; k < end; ++k) {
-      entry_keys[q].insert(entry_keys[q].end(), {contacts.partner_id[k], contacts.touching[k]});
-      for (int d = 0; d < 3; ++d) entry_values[q].push_back(contacts.shift[d][k]);
-      entry_values[q].insert(entry_values[q].end(), contacts.history.begin() + k * h,
-                             contacts.history.begin() + (k + 1) * h);
+      out.insert(out.end(), {std::bit_cast<double>(contacts.partner_id[k]),
+                             std::bit_cast<double>(std::int64_t{contacts.touching[k]})});
+      for (int d = 0; d < 3; ++d) out.push_back(contacts.shift[d][k]);
+      out.insert(out.end(), contacts.history.begin() + k * h,
+                 contacts.history.begin() + (k + 1) * h);
     }
   }
-  const std::vector<double> in_doubles = mpi_detail::all_to_all(comm_, doubles);
-  const std::vector<std::int64_t> in_ints = mpi_detail::all_to_all(comm_, ints);
-  const std::vector<double> in_values = mpi_detail::all_to_all(comm_, entry_values);
-  const std::vector<std::int64_t> in_keys = mpi_detail::all_to_all(comm_, entry_keys);
+  std::vector<std::size_t> received;
+  const std::vector<double> in = exchange_blocks(blocks, general, received);
 
   // The contact entries that travel on: those of the particles that stay, then those of
   // the arrivals. Owner order is free, the next neighbour build matches by ids.
+  const std::size_t entry_size = kEntryHead + static_cast<std::size_t>(h);
+  auto record_size = [&](const double* at) {
+    return particle_record::kSize +
+           static_cast<std::size_t>(particle_record::following(at)) * entry_size;
+  };
   std::vector<GlobalId> owners;
   for (std::size_t i = 0; i < p.n_local(); ++i)
     if (stay[i]) owners.push_back(p.id[i]);
-  const std::size_t arrivals = in_ints.size() / kInts;
-  for (std::size_t k = 0; k < arrivals; ++k) owners.push_back(in_ints[kInts * k]);
+  for (std::size_t at = 0; at < in.size(); at += record_size(in.data() + at))
+    owners.push_back(particle_record::id_of(in.data() + at));
   ContactList carried(h);
   carried.reset(owners);
   for (std::size_t i = 0; i < p.n_local(); ++i) {
     if (!stay[i]) continue;
-    const auto it = owner_of_id.find(p.id[i]);
-    if (it != owner_of_id.end())
-      for (std::size_t k = contacts.begin(it->second); k < contacts.end(it->second); ++k) {
-        carried.add_saved_partner_from(contacts, k);
-      }
+    const auto [begin, end] = entries_of(p.id[i]);
+    for (std::size_t k = begin; k < end; ++k) carried.add_saved_partner_from(contacts, k);
     carried.close_owner();
   }
-  std::size_t entry = 0;
-  for (std::size_t k = 0; k < arrivals; ++k) {
-    for (std::int64_t e = 0; e < in_ints[kInts * k + 3]; ++e, ++entry) {
-      const double* v = in_values.data() + entry * entry_doubles;
-      carried.add_saved_partner(in_keys[2 * entry], {v[0], v[1], v[2]},
-                                static_cast<std::uint8_t>(in_keys[2 * entry + 1]), v + 3);
+  p.keep_locals(stay);
+  for (std::size_t at = 0; at < in.size();) {
+    const std::int64_t entries = particle_record::add(in.data() + at, p, true);
+    at += particle_record::kSize;
+    for (std::int64_t e = 0; e < entries; ++e, at += entry_size) {
+      const double* v = in.data() + at;
+      carried.add_saved_partner(std::bit_cast<GlobalId>(v[0]), {v[2], v[3], v[4]},
+                                static_cast<std::uint8_t>(std::bit_cast<std::int64_t>(v[1])),
+                                v + kEntryHead);
     }
     carried.close_owner();
   }
   contacts = std::move(carried);
-
-  p.keep_locals(stay);
-  for (std::size_t k = 0; k < arrivals; ++k) unpack_particle(p, in_doubles, in_ints, k, true);
   p.sort_locals_by_id();
 }
 
 void MpiCommunicator::rebuild_halo(ParticleStore& p) {
   // What each rank needs from this one: its halo ranges owned here, by wrapped z.
-  std::vector<std::vector<double>> doubles(size_), shifts(size_);
-  std::vector<std::vector<std::int64_t>> ints(size_);
+  const bool general = halo_beyond_ring_;
+  if (general) ++exchange_counts_.general_halos;
+  const mpi_detail::Ring ring = mpi_detail::Ring::of(rank_, size_);
+  std::vector<int> receivers;
+  if (general) {
+    for (int q = 0; q < size_; ++q) receivers.push_back(q);
+  } else {
+    receivers.push_back(ring.up);
+    if (ring.down != ring.up) receivers.push_back(ring.down);
+  }
+  std::vector<std::vector<double>> blocks(general ? size_ : 2);
   halo_send_.assign(size_, {});
-  for (int q = 0; q < size_; ++q)
+  for (int q : receivers)
     for (const HaloRange& range :
          halo_ranges(*decomposition_, q, halo_width_, box_.periodic[2], box_.lo.z, box_.hi.z)) {
       if (range.from_rank != rank_) continue;
+      std::vector<double>& out = block_for(blocks, general, ring, q);
       for (std::size_t i = 0; i < p.n_local(); ++i) {
         const double z = box_.wrap(2, p.r[2][i]);
         if (z < range.z_lo || z >= range.z_hi) continue;
         halo_send_[q].push_back(static_cast<std::uint32_t>(i));
-        pack_particle(p, i, doubles[q], ints[q], 0);
-        shifts[q].push_back(range.image_shift);
+        particle_record::append(p, i, 0, out);
+        out.push_back(range.image_shift);
       }
     }
-  const std::vector<double> in_doubles = mpi_detail::all_to_all(comm_, doubles);
-  const std::vector<std::int64_t> in_ints = mpi_detail::all_to_all(comm_, ints);
-  const std::vector<double> in_shifts = mpi_detail::all_to_all(comm_, shifts, &halo_receive_);
-  binning_.ghost_z_shift = in_shifts;
-  for (std::size_t k = 0; k < in_shifts.size(); ++k)
-    unpack_particle(p, in_doubles, in_ints, k, false);
+  std::vector<std::size_t> received;
+  const std::vector<double> in = exchange_blocks(blocks, general, received);
+  halo_receive_.resize(size_);
+  for (int q = 0; q < size_; ++q) halo_receive_[q] = static_cast<int>(received[q] / kGhostSize);
+  binning_.ghost_z_shift.clear();
+  for (std::size_t at = 0; at < in.size(); at += kGhostSize) {
+    particle_record::add(in.data() + at, p, false);
+    binning_.ghost_z_shift.push_back(in[at + particle_record::kSize]);
+  }
 }
 
 void MpiCommunicator::update_halo(ParticleStore& p) {
@@ -150,6 +192,8 @@ void MpiCommunicator::update_halo(ParticleStore& p) {
     requests.emplace_back();
     MPI_Isend(buffer.data(), static_cast<int>(buffer.size()), MPI_DOUBLE, q,
               tag(MessageTag::halo_update), comm_, &requests.back());
+    ++exchange_counts_.halo_update.messages;
+    exchange_counts_.halo_update.bytes += static_cast<std::int64_t>(buffer.size() * sizeof(double));
   }
   std::vector<double> incoming(p.n_ghost() * kValues);
   std::size_t offset = 0;

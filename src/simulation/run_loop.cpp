@@ -8,6 +8,7 @@
 #include "granwave/build_info.hpp"
 #include "granwave/io/packing_groups.hpp"
 #include "granwave/io/stop_record.hpp"
+#include "granwave/simulation/communication_record.hpp"
 #include "granwave/simulation/debug_failure.hpp"
 #include "granwave/simulation/run_output.hpp"
 #include "granwave/simulation/sample_buffer.hpp"
@@ -113,6 +114,7 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   const long steps = time_step_.steps, per_sample = time_step_.steps_per_sample;
   PhaseTimer& timer = integrator_.timer();
   timer.reset();
+  loop_start_exchanges_ = communicator_.exchange_counts();
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -174,6 +176,7 @@ void Simulation::finish_run_file(RunOutput& output, long steps_run, std::int64_t
   perf.timing = timing_breakdown(communicator_, integrator_.timer().seconds(), wall_seconds_,
                                  relaxed_ ? std::optional(relax_.wall_seconds) : std::nullopt);
   timing_ = perf.timing;
+  perf.communication = communication_record(communicator_, loop_start_exchanges_);
   output.finish([&](RunFileWriter& writer) { writer.write_perf(perf); });
 }
 

@@ -25,6 +25,26 @@ struct HaloBinning {
   std::vector<double> ghost_z_shift;  // [ghosts]
 };
 
+// What one rank's communicator did since it was made, for /perf (callers take differences
+// over their loop). The counts of rebuilds, reductions and general exchanges follow from
+// values all ranks agree on, so they are the same on every rank; the traffic is this
+// rank's own point-to-point sends (messages, payload bytes).
+struct ExchangeCounts {
+  struct Traffic {
+    std::int64_t messages = 0;
+    std::int64_t bytes = 0;
+  };
+  std::int64_t rebuilds = 0;                  // migrate_and_rebuild_halo calls
+  std::int64_t general_migrations = 0;        // of them, a particle beyond a ring neighbour
+  std::int64_t general_halos = 0;             // of them, a halo beyond the ring neighbours
+  std::int64_t layer_reductions = 0;          // LayerReducer::home_layer_sums calls
+  std::int64_t general_layer_reductions = 0;  // of them, a row beyond a ring neighbour
+  Traffic rebuild;             // migration and halo rebuild with the two ring neighbours
+  Traffic halo_update;         // every step's ghost refresh
+  Traffic neighbour_exchange;  // exchange_with_neighbours (the layer sums' strays)
+  Traffic general;             // all-to-all exchanges, to every other rank
+};
+
 class Communicator {
  public:
   virtual ~Communicator() = default;
@@ -91,6 +111,16 @@ class Communicator {
   // this one's order (for ensembles of independent runs). A one-rank group is a
   // SerialCommunicator, as a one-rank job is. This default serves single processes only.
   virtual std::unique_ptr<Communicator> split(int color);
+
+  virtual const ExchangeCounts& exchange_counts() const { return exchange_counts_; }
+  // For LayerReducer, whose rare path (`general`: rows sent through all_to_all) is its own.
+  virtual void count_layer_reduction(bool general) {
+    ++exchange_counts_.layer_reductions;
+    if (general) ++exchange_counts_.general_layer_reductions;
+  }
+
+ protected:
+  ExchangeCounts exchange_counts_;
 };
 
 // Rank 0's `value` on every rank (collective). For a branch towards collectives decided by

@@ -81,12 +81,30 @@ struct PhaseTiming {
   bool operator==(const PhaseTiming&) const = default;
 };
 
+// One row of /perf/communication: one kind of point-to-point send, over the ranks.
+struct ExchangeTraffic {
+  std::string exchange;  // rebuild, halo_update, neighbour_exchange, general
+  std::int64_t messages_sum = 0, messages_max = 0;  // over the ranks, and the busiest rank's
+  std::int64_t bytes_sum = 0, bytes_max = 0;
+  bool operator==(const ExchangeTraffic&) const = default;
+};
+
+// /perf/communication: what the ranks exchanged in the step loop (docs/file-format.md).
+// The counts are the same on every rank (decided collectively).
+struct CommunicationRecord {
+  std::int64_t rebuilds = 0, general_migrations = 0, general_halos = 0;
+  std::int64_t layer_reductions = 0, general_layer_reductions = 0;
+  std::vector<ExchangeTraffic> traffic;  // empty: no /perf/communication (older files)
+  bool operator==(const CommunicationRecord&) const = default;
+};
+
 struct PerfRecord {
   std::int64_t steps = 0;
   std::int64_t particles = 0;
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
   std::vector<PhaseTiming> timing;  // /perf/timing; none in files of older versions
+  CommunicationRecord communication;
 };
 
 class RunFileWriter {

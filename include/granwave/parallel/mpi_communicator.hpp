@@ -56,6 +56,11 @@ class MpiCommunicator final : public Communicator {
   int owner_of(double z) const;
   void migrate(ParticleStore& particles, ContactList& contacts);
   void rebuild_halo(ParticleStore& particles);
+  // The rebuild's records: with `general`, blocks[q] to rank q (an all-to-all); otherwise
+  // blocks[0] to the upper and blocks[1] to the lower ring neighbour. Returns what came,
+  // in the senders' rank order, and how many doubles came from each rank (`received`).
+  std::vector<double> exchange_blocks(const std::vector<std::vector<double>>& blocks, bool general,
+                                      std::vector<std::size_t>& received);
 
   MPI_Comm comm_;
   // A duplicate of comm_ for count_failed_ranks only, whose reduction must not meet a
@@ -66,6 +71,9 @@ class MpiCommunicator final : public Communicator {
   std::optional<SlabDecomposition> decomposition_;
   Box box_;
   double halo_width_ = 0.0;
+  // Whether some rank's halo reaches beyond its ring neighbours' slabs (slabs thinner than
+  // the halo): then every halo rebuild is an all-to-all. Fixed by distribute().
+  bool halo_beyond_ring_ = false;
   HaloBinning binning_{false, {}};
   // Halo plan of the last rebuild: owned particles to send to each rank, ghosts expected
   // from each rank (in that order after the owned particles).

@@ -150,6 +150,7 @@ class Simulation {
   double wall_seconds_ = 0.0;
   double speed_ = 0.0;
   std::vector<PhaseTiming> timing_;
+  ExchangeCounts loop_start_exchanges_;  // the communicator's counts when run()'s loop began
   double halo_width_ = 0.0;
   RelaxRecord relax_;
   RelaxProgressFn relax_progress_;
