@@ -28,8 +28,11 @@ if [ -z "$hostfile" ] && [ -n "${SLURM_JOB_NODELIST:-}" ]; then
     sed "s/\$/ slots=${SLURM_NTASKS_PER_NODE:-1}/" > "$hostfile"
 fi
 if [ -z "$hostfile" ]; then
+  # As many slots as cores: more RANKS need GRANWAVE_MPIRUN_FLAGS=--oversubscribe, and then
+  # Open MPI knows the cores are shared and lets waiting ranks yield (slots beyond the
+  # cores would make them spin, and a 3-rank test on 2 cores 20x slower).
   hostfile="$out_dir/hosts-local"
-  echo "localhost slots=${RANKS:-$(nproc)}" > "$hostfile"
+  echo "localhost slots=$(nproc)" > "$hostfile"
 fi
 slots=$(awk '{ for (i = 2; i <= NF; ++i) if ($i ~ /^slots=/) { sub("slots=", "", $i); n += $i } }
              END { print n }' "$hostfile")
