@@ -27,8 +27,9 @@ struct HaloBinning {
 
 // What one rank's communicator did since it was made, for /perf (callers take differences
 // over their loop). The counts of rebuilds, reductions and general exchanges follow from
-// values all ranks agree on, so they are the same on every rank; the traffic is this
-// rank's own point-to-point sends (messages, payload bytes).
+// values all ranks agree on, so they are the same on every rank; the traffic is what this
+// rank sent (messages and payload bytes; an all-to-all's non-empty blocks to other ranks
+// count as its messages).
 struct ExchangeCounts {
   struct Traffic {
     std::int64_t messages = 0;
