@@ -100,7 +100,7 @@ endforeach()
 
 # Written on some ranks (collective parallel HDF5 /signals), continued with --resume on
 # others: the same bits as one uninterrupted process, snapshots and checkpoints included.
-foreach(pair "2;3" "4;1" "1;4" "3;2")
+foreach(pair "2;3" "4;1" "1;4" "3;2" "1;3" "3;1")
   list(GET pair 0 first)
   list(GET pair 1 second)
   add_test(NAME resume_bitwise_${first}_then_${second}_ranks
@@ -158,9 +158,10 @@ granwave_script_test(ensemble_same_for_any_group_size parallel/ensemble_ranks.sh
 granwave_script_test(modes_same_for_any_group_size parallel/modes_ranks.sh standing_waves_poly.toml
   LABELS mpi TIMEOUT 60 PROCESSORS 2)
 
-# Packing files: relaxed and loaded the same on any number of ranks.
-granwave_script_test(packing_file_bitwise_2_ranks parallel/packing_file_ranks.sh poly_p_wave_da2_kt02.toml
-  LABELS mpi TIMEOUT 60 PROCESSORS 2)
+# Packing files: relaxed the same on 1 and 2 ranks, and loaded (each rank reading its slab)
+# the same on 1, 2, 3 and 4.
+granwave_script_test(packing_file_bitwise_1_to_4_ranks parallel/packing_file_ranks.sh poly_p_wave_da2_kt02.toml
+  LABELS mpi TIMEOUT 120 PROCESSORS 4)
 
 # A random_loose gas (issue 17): contacts form and particles cross slabs, the same bits on
 # 1 and 3 ranks.

@@ -22,61 +22,6 @@ constexpr const char* kStaging = "checkpoint_new";
 // checkpoint instead of misreading it.
 constexpr int kFormatVersion = 1;
 
-// What one array's rows count: particles (N) or contact list entries (E).
-enum class Rows { kParticles, kEntries };
-struct Shape {
-  Rows rows;
-  hsize_t width;  // values per row
-  bool matrix;    // stored as [rows, width] rather than [rows]
-};
-
-// Every array of the record with its dataset name and shape. One list serves checking,
-// writing and reading, so that the three cannot drift apart. Record is CheckpointRecord,
-// const or not; history_size must be set (and non-negative) before the call.
-template <class Record, class Visit>
-void for_each_array(Record& r, Visit&& visit) {
-  const Shape n{Rows::kParticles, 1, false};
-  const Shape n3{Rows::kParticles, 3, true};
-  const Shape e{Rows::kEntries, 1, false};
-  const Shape e3{Rows::kEntries, 3, true};
-  const Shape eh{Rows::kEntries, static_cast<hsize_t>(r.history_size), true};
-  visit("id", r.id, n);
-  visit("layer", r.layer, n);
-  visit("fixed", r.fixed, n);
-  visit("radius", r.radius, n);
-  visit("mass", r.mass, n);
-  visit("inertia", r.inertia, n);
-  visit("inv_mass", r.inv_mass, n);
-  visit("inv_inertia", r.inv_inertia, n);
-  visit("position", r.position, n3);
-  visit("velocity", r.velocity, n3);
-  visit("angular_velocity", r.angular_velocity, n3);
-  visit("force", r.force, n3);
-  visit("torque", r.torque, n3);
-  visit("position0", r.position0, n3);
-  visit("rotation", r.rotation, n3);
-  visit("owner_id", r.owner_id, e);
-  visit("partner_id", r.partner_id, e);
-  visit("shift", r.shift, e3);
-  visit("touching", r.touching, e);
-  visit("history", r.history, eh);
-}
-
-std::vector<hsize_t> dims_of(const Shape& shape, hsize_t particles, hsize_t entries) {
-  const hsize_t rows = shape.rows == Rows::kParticles ? particles : entries;
-  if (shape.matrix) return {rows, shape.width};
-  return {rows};
-}
-
-std::string describe_dims(const std::vector<hsize_t>& dims) {
-  std::string text = "[";
-  for (std::size_t k = 0; k < dims.size(); ++k) {
-    if (k > 0) text += ',';
-    text += std::to_string(dims[k]);
-  }
-  return text + "]";
-}
-
 hsize_t first_dim(hid_t group, const char* name) {
   h5::Dataset dataset(h5::check_id(H5Dopen2(group, name, H5P_DEFAULT), group,
                                    std::string("open dataset '") + name + "'"));
@@ -145,13 +90,12 @@ void write_checkpoint_into(std::int64_t file_id, std::int64_t transfer,
   flush(file);
 }
 
-static CheckpointRecord read_checkpoint_unguarded(const std::string& path) {
-  const h5::ScopedErrorSilence silence;
-  const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
-  if (!h5::has_link(file.get(), kGroup)) {
+// The checkpoint's group, its format checked, and its scalars (validated).
+static CheckpointRecord read_checkpoint_scalars_of(const std::string& path, hid_t file) {
+  if (!h5::has_link(file, kGroup)) {
     throw std::runtime_error(path + ": has no /checkpoint, so the run cannot be continued");
   }
-  const h5::Group group = h5::open_group(file.get(), kGroup);
+  const h5::Group group = h5::open_group(file, kGroup);
   const hid_t g = group.get();
   const StateOrigin origin{path, std::string("/") + kGroup};
   if (h5::has_attribute(g, "format_version") &&
@@ -166,12 +110,26 @@ static CheckpointRecord read_checkpoint_unguarded(const std::string& path) {
   record.snapshots_written = h5::read_int64_attribute(g, "snapshots_written");
   record.entry_state_changes = h5::read_int64_attribute(g, "entry_state_changes");
   validate_checkpoint_scalars(record, origin);
-  read_state_arrays(g, origin, record);
   return record;
 }
 
 CheckpointRecord read_checkpoint(const std::string& path) {
-  return read_or_refuse(path, [&] { return read_checkpoint_unguarded(path); });
+  return read_or_refuse(path, [&] {
+    const h5::ScopedErrorSilence silence;
+    const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+    CheckpointRecord record = read_checkpoint_scalars_of(path, file.get());
+    const h5::Group group = h5::open_group(file.get(), kGroup);
+    read_state_arrays(group.get(), {path, std::string("/") + kGroup}, record);
+    return record;
+  });
+}
+
+CheckpointRecord read_checkpoint_scalars(const std::string& path) {
+  return read_or_refuse(path, [&] {
+    const h5::ScopedErrorSilence silence;
+    const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+    return read_checkpoint_scalars_of(path, file.get());
+  });
 }
 
 void write_state_arrays(hid_t g, const CheckpointRecord& record, hid_t transfer) {
@@ -188,30 +146,39 @@ void write_state_arrays(hid_t g, const CheckpointRecord& record, hid_t transfer)
   });
 }
 
-void read_state_arrays(hid_t g, const StateOrigin& origin, CheckpointRecord& record) {
+StateLayout read_state_layout(hid_t g, const StateOrigin& origin) {
   const std::int64_t history_size = h5::read_int64_attribute(g, "history_size");
   if (history_size < 0 || history_size > std::numeric_limits<int>::max()) {
     throw FileError(origin.file, origin.group,
                     "invalid history_size " + std::to_string(history_size));
   }
-  record.history_size = static_cast<int>(history_size);
-
-  const hsize_t particles = first_dim(g, "id");
-  const hsize_t entries = first_dim(g, "owner_id");
-  for_each_array(record, [&](const char* name, auto& values, const Shape& shape) {
+  StateLayout layout{static_cast<int>(history_size), first_dim(g, "id"), first_dim(g, "owner_id")};
+  CheckpointRecord shapes;
+  shapes.history_size = layout.history_size;
+  for_each_array(shapes, [&](const char* name, auto& values, const Shape& shape) {
     using T = typename std::remove_cvref_t<decltype(values)>::value_type;
     const H5T_class_t wanted = std::is_floating_point_v<T> ? H5T_FLOAT : H5T_INTEGER;
     if (h5::dataset_type_class(g, name) != wanted)
       throw FileError(origin.file, origin.group + "/" + name,
                       std::is_floating_point_v<T> ? "is not a floating-point dataset"
                                                   : "is not an integer dataset");
-    std::vector<hsize_t> dims;
-    values = h5::read_dataset<T>(g, name, &dims);
-    const std::vector<hsize_t> expected = dims_of(shape, particles, entries);
+    h5::Dataset dataset(h5::check_id(H5Dopen2(g, name, H5P_DEFAULT), g,
+                                     std::string("open dataset '") + name + "'"));
+    const std::vector<hsize_t> dims = h5::dataset_dims(dataset.get());
+    const std::vector<hsize_t> expected = dims_of(shape, layout.particles, layout.entries);
     if (dims != expected) {
       throw FileError(origin.file, origin.group + "/" + name,
                       "shape " + describe_dims(dims) + ", expected " + describe_dims(expected));
     }
+  });
+  return layout;
+}
+
+void read_state_arrays(hid_t g, const StateOrigin& origin, CheckpointRecord& record) {
+  record.history_size = read_state_layout(g, origin).history_size;
+  for_each_array(record, [&](const char* name, auto& values, const Shape&) {
+    using T = typename std::remove_cvref_t<decltype(values)>::value_type;
+    values = h5::read_dataset<T>(g, name);
   });
 }
 

@@ -50,10 +50,8 @@ void write_packing_file(const std::string& path, const PackingFileRecord& record
   write_staged_file(path, [&](hid_t root) { write_contents(root, record); });
 }
 
-static PackingFileRecord read_packing_file_unguarded(const std::string& path) {
-  const h5::ScopedErrorSilence silence;
-  const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
-  const hid_t root = file.get();
+// Everything but the state's arrays, the frame validated.
+static PackingFileRecord read_header_of(const std::string& path, hid_t root) {
   require_file_kind(root, path, file_kind::packing, "packing.type = \"file\"");
   if (h5::read_int64_attribute(root, "complete") != 1)
     throw std::runtime_error(path + ": incomplete packing file");
@@ -75,25 +73,46 @@ static PackingFileRecord read_packing_file_unguarded(const std::string& path) {
     record.periodic[d] = periodic[d] != 0.0;
   }
   record.layer_z = h5::read_dataset<double>(g, "layer_z");
-  const h5::Group state = h5::open_group(g, "state");
+  validate_packing_frame(record, path);
+  const h5::Group relax = h5::open_group(root, "relax");
+  record.relax = read_relax_attributes(relax.get());
+  return record;
+}
+
+static PackingFileRecord read_packing_file_unguarded(const std::string& path) {
+  const h5::ScopedErrorSilence silence;
+  const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+  PackingFileRecord record = read_header_of(path, file.get());
+  const h5::Group state = h5::open_group(file.get(), "packing");
+  const h5::Group arrays = h5::open_group(state.get(), "state");
   const StateOrigin origin{path, "/packing/state"};
-  read_state_arrays(state.get(), origin, record.state);
+  read_state_arrays(arrays.get(), origin, record.state);
   validate_packing_geometry(record, path);
   validate_state(record.state, origin, record.n_layers);
+  validate_placement(record.state, origin, packing_frame(record));
+  return record;
+}
+
+PackingFileRecord read_packing_file(const std::string& path) {
+  return read_or_refuse(path, [&] { return read_packing_file_unguarded(path); });
+}
+
+PackingFileRecord read_packing_header(const std::string& path) {
+  return read_or_refuse(path, [&] {
+    const h5::ScopedErrorSilence silence;
+    const h5::File file = h5::open_file(path, H5F_ACC_RDONLY);
+    return read_header_of(path, file.get());
+  });
+}
+
+PlacementFrame packing_frame(const PackingFileRecord& record) {
   PlacementFrame frame{.layer_z = record.layer_z, .layer_spacing = record.layer_spacing};
   for (int d = 0; d < 3; ++d) {
     frame.lo[d] = record.box_lo[d];
     frame.hi[d] = record.box_hi[d];
     frame.periodic[d] = record.periodic[d];
   }
-  validate_placement(record.state, origin, frame);
-  const h5::Group relax = h5::open_group(root, "relax");
-  record.relax = read_relax_attributes(relax.get());
-  return record;
-}
-
-PackingFileRecord read_packing_file(const std::string& path) {
-  return read_or_refuse(path, [&] { return read_packing_file_unguarded(path); });
+  return frame;
 }
 
 void write_relax_record(RunFileWriter& writer, const RelaxRecord& relax) {

@@ -25,14 +25,16 @@ std::string describe(T value) {
   return text.str();
 }
 
-// Row `row` of a dataset, for messages.
-std::string at_row(std::size_t row) { return "row " + std::to_string(row); }
+// Row `row` of a dataset, for messages: its row in the file when `rows` maps them.
+std::string at_row(std::size_t row, std::span<const std::int64_t> rows = {}) {
+  return "row " + std::to_string(rows.empty() ? static_cast<std::int64_t>(row) : rows[row]);
+}
 
 void require_finite(std::span<const double> values, std::size_t width, const StateOrigin& origin,
-                    const std::string& dataset) {
+                    const std::string& dataset, std::span<const std::int64_t> rows) {
   for (std::size_t k = 0; k < values.size(); ++k)
     if (!std::isfinite(values[k]))
-      refuse(origin, dataset, at_row(k / width) + " holds " + describe(values[k]));
+      refuse(origin, dataset, at_row(k / width, rows) + " holds " + describe(values[k]));
 }
 
 void require_positive(std::span<const double> values, const StateOrigin& origin,
@@ -40,31 +42,33 @@ void require_positive(std::span<const double> values, const StateOrigin& origin,
   for (std::size_t k = 0; k < values.size(); ++k)
     if (!(std::isfinite(values[k]) && values[k] > 0.0))
       refuse(origin, dataset,
-             at_row(k) + " holds " + describe(values[k]) + "; it must be finite and positive");
+             at_row(k, origin.particle_rows) + " holds " + describe(values[k]) +
+                 "; it must be finite and positive");
 }
 
 void require_flags(std::span<const std::uint8_t> values, const StateOrigin& origin,
-                   const std::string& dataset) {
+                   const std::string& dataset, std::span<const std::int64_t> rows) {
   for (std::size_t k = 0; k < values.size(); ++k)
     if (values[k] > 1)
       refuse(origin, dataset,
-             at_row(k) + " holds " + std::to_string(values[k]) + "; it must be 0 or 1");
+             at_row(k, rows) + " holds " + std::to_string(values[k]) + "; it must be 0 or 1");
 }
 
 // Where each id sits in `ids`; refuses negative and repeated ids.
 std::unordered_map<std::int64_t, std::size_t> index_ids(std::span<const std::int64_t> ids,
                                                         const StateOrigin& origin,
                                                         const std::string& dataset) {
+  const auto rows = origin.particle_rows;
   std::unordered_map<std::int64_t, std::size_t> where;
   where.reserve(ids.size());
   for (std::size_t k = 0; k < ids.size(); ++k) {
     if (ids[k] < 0)
-      refuse(origin, dataset, at_row(k) + " holds the negative id " + describe(ids[k]));
+      refuse(origin, dataset, at_row(k, rows) + " holds the negative id " + describe(ids[k]));
     const auto [it, fresh] = where.emplace(ids[k], k);
     if (!fresh)
       refuse(origin, dataset,
-             "id " + describe(ids[k]) + " appears twice (" + at_row(it->second) + " and " +
-                 at_row(k) + ")");
+             "id " + describe(ids[k]) + " appears twice (" + at_row(it->second, rows) + " and " +
+                 at_row(k, rows) + ")");
   }
   return where;
 }
@@ -75,7 +79,7 @@ void validate_inverse(std::span<const double> inverse, std::span<const std::uint
     const bool ok = fixed[k] ? inverse[k] == 0.0 : std::isfinite(inverse[k]) && inverse[k] > 0.0;
     if (!ok)
       refuse(origin, dataset,
-             at_row(k) + " holds " + describe(inverse[k]) +
+             at_row(k, origin.particle_rows) + " holds " + describe(inverse[k]) +
                  (fixed[k] ? "; a fixed particle has 0" : "; it must be finite and positive"));
   }
 }
@@ -88,9 +92,9 @@ std::unordered_map<std::int64_t, std::size_t> validate_particles(const Checkpoin
   for (std::size_t k = 0; k < s.layer.size(); ++k)
     if (s.layer[k] < 0 || s.layer[k] >= n_layers)
       refuse(origin, "layer",
-             at_row(k) + " holds layer " + std::to_string(s.layer[k]) +
+             at_row(k, origin.particle_rows) + " holds layer " + std::to_string(s.layer[k]) +
                  "; the bar has layers 0 to " + std::to_string(n_layers - 1));
-  require_flags(s.fixed, origin, "fixed");
+  require_flags(s.fixed, origin, "fixed", origin.particle_rows);
   require_positive(s.radius, origin, "radius");
   require_positive(s.mass, origin, "mass");
   require_positive(s.inertia, origin, "inertia");
@@ -104,40 +108,58 @@ std::unordered_map<std::int64_t, std::size_t> validate_particles(const Checkpoin
       {"torque", &s.torque},
       {"position0", &s.position0},
       {"rotation", &s.rotation}};
-  for (const auto& [name, values] : vectors) require_finite(*values, 3, origin, name);
+  for (const auto& [name, values] : vectors)
+    require_finite(*values, 3, origin, name, origin.particle_rows);
   return where;
 }
 
+// Partners unknown to `known` are refused, or collected into *remote when it is given.
 void validate_entries(const CheckpointRecord& s, const StateOrigin& origin,
-                      const std::unordered_map<std::int64_t, std::size_t>& known) {
+                      const std::unordered_map<std::int64_t, std::size_t>& known,
+                      std::vector<std::int64_t>* remote = nullptr) {
+  const auto rows = origin.entry_rows;
   // The contact list is rebuilt owner by owner: an owner's entries must be contiguous.
   std::unordered_map<std::int64_t, std::size_t> owner_seen;
   for (std::size_t k = 0; k < s.owner_id.size(); ++k) {
     const std::int64_t owner = s.owner_id[k], partner = s.partner_id[k];
     if (!known.contains(owner))
       refuse(origin, "owner_id",
-             at_row(k) + " names particle id " + describe(owner) + ", which the state lacks");
-    if (!known.contains(partner))
-      refuse(origin, "partner_id",
-             at_row(k) + " names particle id " + describe(partner) + ", which the state lacks");
+             at_row(k, rows) + " names particle id " + describe(owner) + ", which the state lacks");
+    if (!known.contains(partner)) {
+      if (remote == nullptr)
+        refuse(origin, "partner_id",
+               at_row(k, rows) + " names particle id " + describe(partner) +
+                   ", which the state lacks");
+      remote->push_back(partner);
+    }
     if (owner == partner)
       refuse(origin, "partner_id",
-             at_row(k) + " pairs particle id " + describe(owner) + " with itself");
+             at_row(k, rows) + " pairs particle id " + describe(owner) + " with itself");
     const bool continues = k > 0 && s.owner_id[k - 1] == owner;
     if (!continues && !owner_seen.emplace(owner, k).second)
       refuse(origin, "owner_id",
              "the entries of owner id " + describe(owner) + " are not contiguous (" +
-                 at_row(owner_seen[owner]) + " and " + at_row(k) + ")");
+                 at_row(owner_seen[owner], rows) + " and " + at_row(k, rows) + ")");
   }
-  require_finite(s.shift, 3, origin, "shift");
-  require_flags(s.touching, origin, "touching");
-  require_finite(s.history, std::max(1, s.history_size), origin, "history");
+  require_finite(s.shift, 3, origin, "shift", rows);
+  require_flags(s.touching, origin, "touching", rows);
+  require_finite(s.history, std::max(1, s.history_size), origin, "history", rows);
+  if (remote == nullptr) return;
+  std::sort(remote->begin(), remote->end());
+  remote->erase(std::unique(remote->begin(), remote->end()), remote->end());
 }
 
 }  // namespace
 
 void validate_state(const CheckpointRecord& state, const StateOrigin& origin, int n_layers) {
   validate_entries(state, origin, validate_particles(state, origin, n_layers));
+}
+
+std::vector<std::int64_t> validate_state_share(const CheckpointRecord& share,
+                                               const StateOrigin& origin, int n_layers) {
+  std::vector<std::int64_t> remote;
+  validate_entries(share, origin, validate_particles(share, origin, n_layers), &remote);
+  return remote;
 }
 
 void validate_checkpoint_scalars(const CheckpointRecord& s, const StateOrigin& origin) {
@@ -157,13 +179,17 @@ void validate_checkpoint_scalars(const CheckpointRecord& s, const StateOrigin& o
 }
 
 void validate_packing_geometry(const PackingFileRecord& p, const std::string& path) {
+  validate_packing_frame(p, path);
+  if (p.state.id.empty()) throw FileError(path, "/packing/state/id", "holds no particles");
+}
+
+void validate_packing_frame(const PackingFileRecord& p, const std::string& path) {
   if (p.n_layers < 1)
     throw FileError(path, "/packing", "attribute n_layers is " + std::to_string(p.n_layers));
   if (static_cast<int>(p.layer_z.size()) != p.n_layers)
     throw FileError(path, "/packing/layer_z",
                     "holds " + std::to_string(p.layer_z.size()) +
                         " values for n_layers = " + std::to_string(p.n_layers));
-  if (p.state.id.empty()) throw FileError(path, "/packing/state/id", "holds no particles");
   for (int d = 0; d < 3; ++d)
     if (!(std::isfinite(p.box_lo[d]) && std::isfinite(p.box_hi[d]) && p.box_lo[d] < p.box_hi[d]))
       throw FileError(path, "/packing",
@@ -187,9 +213,9 @@ void validate_placement(const CheckpointRecord& s, const StateOrigin& origin,
       const double x = s.position[3 * k + d], length = frame.hi[d] - frame.lo[d];
       if (!(x >= frame.lo[d] - length && x <= frame.hi[d] + length))
         refuse(origin, "position",
-               at_row(k) + " puts a particle at " + describe(x) + " along axis " +
-                   std::to_string(d) + ", far outside the box [" + describe(frame.lo[d]) + ", " +
-                   describe(frame.hi[d]) + "]");
+               at_row(k, origin.particle_rows) + " puts a particle at " + describe(x) +
+                   " along axis " + std::to_string(d) + ", far outside the box [" +
+                   describe(frame.lo[d]) + ", " + describe(frame.hi[d]) + "]");
     }
     const auto layer = static_cast<std::size_t>(s.layer[k]);
     if (layer >= frame.layer_z.size()) continue;  // validate_state reports it
@@ -200,9 +226,10 @@ void validate_placement(const CheckpointRecord& s, const StateOrigin& origin,
     }
     if (!(dz <= 2.0 * frame.layer_spacing))
       refuse(origin, "layer",
-             at_row(k) + " labels a particle at z = " + describe(s.position[3 * k + 2]) +
-                 " as layer " + std::to_string(layer) + " (nominal z = " +
-                 describe(frame.layer_z[layer]) + "): more than two layer spacings away");
+             at_row(k, origin.particle_rows) +
+                 " labels a particle at z = " + describe(s.position[3 * k + 2]) + " as layer " +
+                 std::to_string(layer) + " (nominal z = " + describe(frame.layer_z[layer]) +
+                 "): more than two layer spacings away");
   }
 }
 
@@ -220,16 +247,19 @@ void check_checkpoint_against_run(const CheckpointRecord& c, const RunFileConten
              "names other particles than /packing/id (" + std::to_string(saved.size()) + " and " +
                  std::to_string(initial.size()) + " ids)");
   }
-  if (static_cast<std::size_t>(c.samples_written) > run.time.size())
-    throw FileError(path, origin.group,
+  check_checkpoint_counts(c, run.time.size(), run.n_snapshots, path);
+}
+
+void check_checkpoint_counts(const CheckpointRecord& c, std::size_t signal_rows,
+                             std::int64_t snapshots, const std::string& path) {
+  if (static_cast<std::size_t>(c.samples_written) > signal_rows)
+    throw FileError(path, "/checkpoint",
                     "attribute samples_written = " + std::to_string(c.samples_written) +
-                        " exceeds the " + std::to_string(run.time.size()) +
-                        " rows of /signals/time");
-  if (c.snapshots_written > run.n_snapshots)
-    throw FileError(path, origin.group,
+                        " exceeds the " + std::to_string(signal_rows) + " rows of /signals/time");
+  if (c.snapshots_written > snapshots)
+    throw FileError(path, "/checkpoint",
                     "attribute snapshots_written = " + std::to_string(c.snapshots_written) +
-                        " exceeds the " + std::to_string(run.n_snapshots) +
-                        " snapshots in the file");
+                        " exceeds the " + std::to_string(snapshots) + " snapshots in the file");
 }
 
 std::vector<std::int64_t> pair_indices(std::span<const std::int64_t> ids,

@@ -1,5 +1,5 @@
-// The restart state of a Simulation: to and from the run file's /checkpoint. Gathered on
-// rank 0 in id order on the way out, spread over the slabs on the way in.
+// The restart state of a Simulation: to and from the run file's /checkpoint. Each rank's
+// rows in id order on the way out (share_sorted), its slab's share on the way in.
 #include <utility>
 
 #include "granwave/simulation/gathered_table.hpp"
@@ -77,13 +77,16 @@ CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
 }
 
 void Simulation::restore(const CheckpointRecord& c) {
+  restore(c, count_per_layer(c.layer, packing_.n_layers));
+}
+
+void Simulation::restore(const CheckpointRecord& c,
+                         const std::vector<std::int64_t>& particles_per_layer) {
   packing_.particles = particles_from_state(c);
   // The saved entries carry the history; the neighbour build matches them by ids.
   ContactList saved = contacts_from_state(c);
-  // Every rank read the whole checkpoint: its counts per layer are the whole bar's.
   communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z,
-                           count_per_layer(packing_.particles.layer, packing_.n_layers),
-                           halo_width());
+                           particles_per_layer, halo_width());
   // Every owned side counted its entries' changes; the total is what matters.
   const std::int64_t changes = communicator_.rank() == 0 ? c.entry_state_changes : 0;
   // The layer positions were measured on the reference state, which the checkpoint keeps.

@@ -100,8 +100,9 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   std::int64_t samples = 0, snapshots = 0;
   const RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
   if (resume) {
-    const CheckpointRecord saved = resume_checkpoint(out_path);
-    restore(saved);
+    const StateShare share = resume_checkpoint(out_path);
+    const CheckpointRecord& saved = share.state;
+    restore(saved, share.particles_per_layer);
     first_step = static_cast<long>(saved.step) + 1;
     samples = saved.samples_written;
     snapshots = saved.snapshots_written;

@@ -9,6 +9,7 @@
 #include "granwave/core/message_text.hpp"
 #include "granwave/domain/layer_reducer.hpp"
 #include "granwave/io/file_kind.hpp"
+#include "granwave/io/run_file_summary.hpp"
 #include "granwave/io/state_validation.hpp"
 #include "granwave/io/stop_record.hpp"
 #include "granwave/simulation/packing_state.hpp"
@@ -50,7 +51,10 @@ Simulation::Extremes Simulation::extremes_of(const ParticleStore& p, Communicato
 Simulation::Simulation(const Input& input, Communicator& communicator)
     : input_(input),
       communicator_(communicator),
-      packing_(build_packing_share(input, communicator.rank(), communicator.size())),
+      loaded_(input.packing.type == "file" ? std::optional(read_packing_share(input, communicator))
+                                           : std::nullopt),
+      packing_(loaded_ ? std::move(loaded_->packing)
+                       : build_packing_share(input, communicator.rank(), communicator.size())),
       extremes_(extremes_of(packing_.particles, communicator)),
       time_step_(choose_time_step(input, extremes_.smallest_mass)),
       integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
@@ -63,8 +67,8 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
   if (communicator_.size() > packing_.n_layers)
     throw input_.error("packing.layers", "cannot split " + count_text(packing_.n_layers, "layer") +
                                              " over " + count_text(communicator_.size(), "rank"));
-  if (input_.packing.type == "file") {
-    load_packing_file(input_.packing.path);
+  if (loaded_) {
+    adopt_packing_file();
     return;
   }
   // Each rank built the layers of its own slab of an FCC bar, or the whole of another packing.
@@ -76,16 +80,15 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
                            halo_width_);
 }
 
-void Simulation::load_packing_file(const std::string& path) {
-  // Every rank read the same whole file (build_packing); the contact history comes along.
-  const PackingFileRecord file = read_packing_file(path);
-  ContactList saved = contacts_from_state(file.state);
-  communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z,
-                           count_per_layer(packing_.particles.layer, packing_.n_layers),
-                           halo_width_);
-  integrator_.adopt_contacts(std::move(saved));
-  relax_ = file.relax;
+void Simulation::adopt_packing_file() {
+  // Each rank read the particles its slab owns (read_packing_share): distribute() keeps
+  // them all, with the contact history of the file.
+  communicator_.distribute(packing_.particles, &loaded_->contacts, packing_.box, packing_.layer_z,
+                           loaded_->particles_per_layer, halo_width_);
+  integrator_.adopt_contacts(std::move(loaded_->contacts));
+  relax_ = loaded_->relax;
   from_rest_ = true;
+  loaded_.reset();
 }
 
 std::int64_t Simulation::particle_count() {
@@ -180,7 +183,7 @@ void Simulation::excite() {
   monitor_.start("run");
 }
 
-CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
+StateShare Simulation::resume_checkpoint(const std::string& path) const {
   if (!std::filesystem::exists(path))
     throw input_.error("output.file", "--resume: there is no run file '" + path + "' to continue");
   try {
@@ -196,7 +199,7 @@ CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
   if (!has_checkpoint(path))
     throw input_.error("output.file",
                        "--resume: '" + path + "' has no checkpoint (set output.checkpoint_every)");
-  const RunFileContents stored = read_run_file(path);
+  const RunFileSummary stored = read_run_file_summary(path);
   if (trajectory_toml(stored.input_toml) != trajectory_toml(input_.toml_text)) {
     std::string differences;
     for (const std::string& d : trajectory_differences(stored.input_toml, input_.toml_text))
@@ -207,18 +210,21 @@ CheckpointRecord Simulation::resume_checkpoint(const std::string& path) const {
                            "; only run.duration and [output] other than output.interval may "
                            "change");
   }
-  CheckpointRecord saved = read_checkpoint(path);
-  check_checkpoint_against_run(saved, stored, path, packing_.n_layers);
-  PlacementFrame frame{.layer_z = packing_.layer_z, .layer_spacing = packing_.layer_spacing};
-  for (int d = 0; d < 3; ++d) {
-    frame.lo[d] = packing_.box.lo[d];
-    frame.hi[d] = packing_.box.hi[d];
-    frame.periodic[d] = packing_.box.periodic[d];
-  }
-  validate_placement(saved, {path, "/checkpoint"}, frame);
-  if (saved.step > time_step_.steps)
+  const CheckpointRecord scalars = read_checkpoint_scalars(path);
+  check_checkpoint_counts(scalars, static_cast<std::size_t>(stored.signal_rows), stored.snapshots,
+                          path);
+  // Every rank reads only its slab's rows; the ids must be those of /packing/id.
+  StateShare share = read_slab(communicator_, path, "checkpoint", packing_,
+                               stored.has_packing_ids ? "packing/id" : "");
+  if (scalars.step > time_step_.steps)
     throw input_.error("run.duration", "--resume: the checkpoint is already past run.duration");
-  return saved;
+  CheckpointRecord& state = share.state;
+  state.step = scalars.step;
+  state.time = scalars.time;
+  state.samples_written = scalars.samples_written;
+  state.snapshots_written = scalars.snapshots_written;
+  state.entry_state_changes = scalars.entry_state_changes;
+  return share;
 }
 
 }  // namespace granwave

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A frictional polydisperse packing relaxed on 2 ranks and saved equals the one relaxed in
 # one process (bitwise, contact history included), and a run from the saved file under
-# mpirun -n 2 equals the one-process run from it, in /signals and /packing.
+# mpirun -n 2, 3 and 4 (each rank reading only its slab's rows) equals the one-process run
+# from it, in /signals and /packing.
 # usage: packing_file_ranks.sh GRANWAVE INPUT.toml WORKDIR
 set -euo pipefail
 granwave=$1 input=$2 work=$3
@@ -15,6 +16,9 @@ h5diff "$work/serial_packing.h5" "$work/ranks_packing.h5" /packing ||
 load=(--set packing.type=file --set "packing.path=\"$work/serial_packing.h5\""
   --set relax.enabled=false --set run.duration=1e-4)
 "$granwave" run "$input" "${common[@]}" "${load[@]}" --out "$work/serial.h5" > /dev/null
-mpirun -n 2 --oversubscribe "$granwave" run "$input" "${common[@]}" "${load[@]}" \
-  --out "$work/ranks.h5" > /dev/null
-/usr/bin/python3 "$(dirname "$0")/compare_run_files.py" "$work/serial.h5" "$work/ranks.h5"
+for ranks in 2 3 4; do
+  mpirun -n "$ranks" --oversubscribe "$granwave" run "$input" "${common[@]}" "${load[@]}" \
+    --out "$work/ranks_$ranks.h5" > /dev/null
+  echo "read on $ranks ranks:"
+  /usr/bin/python3 "$(dirname "$0")/compare_run_files.py" "$work/serial.h5" "$work/ranks_$ranks.h5"
+done

@@ -56,6 +56,10 @@ void write_checkpoint_into(std::int64_t file, std::int64_t transfer,
 // none or it is inconsistent.
 CheckpointRecord read_checkpoint(const std::string& path);
 
+// Only the scalars of /checkpoint (step, time, counters), checked as read_checkpoint does;
+// the arrays are left empty (each rank reads its rows: granwave/io/state_share.hpp).
+CheckpointRecord read_checkpoint_scalars(const std::string& path);
+
 // Whether the run file has a /checkpoint; throws std::runtime_error naming the file if it
 // cannot be opened (a missing file is an error, not "no checkpoint").
 bool has_checkpoint(const std::string& path);

@@ -33,6 +33,9 @@ void check_status(herr_t status, hid_t location, const std::string& what);
 // Opens an existing file with the serial (sec2) driver: run files have one writing process
 // even though the library is the MPI build. `flags` is H5F_ACC_RDONLY or H5F_ACC_RDWR.
 File open_file(const std::string& path, unsigned flags);
+// Opens an existing file for reading with the file access list `access` (the MPI-IO one
+// every process of a job opens it with, collectively), or as open_file for H5P_DEFAULT.
+File open_shared_file(const std::string& path, hid_t access);
 
 // ---- links and groups ---------------------------------------------------------------
 // `name` is a single path component (no '/') relative to `parent`.
@@ -81,6 +84,17 @@ Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<cons
 template <class T>
 std::vector<T> read_dataset(hid_t parent, const std::string& name,
                             std::vector<hsize_t>* dims = nullptr);
+// Rows [first, first + count) of a dataset's first axis.
+struct RowRun {
+  hsize_t first = 0, count = 0;
+};
+// Reads the rows of `runs` (ascending and disjoint) of dataset `name`, converting to T: the
+// runs' rows one after the other, each with all its columns. With the collective transfer
+// list of a file opened by every process (open_shared_file) every process calls it, each
+// with its own runs (none too); H5P_DEFAULT for one process.
+template <class T>
+std::vector<T> read_dataset_rows(hid_t parent, const std::string& name,
+                                 std::span<const RowRun> runs, hid_t transfer);
 std::vector<hsize_t> dataset_dims(hid_t dataset);
 // The stored element class of dataset `name` (H5T_FLOAT, H5T_INTEGER, ...): read_dataset
 // converts between numeric types, so readers that must refuse an integer time axis ask.

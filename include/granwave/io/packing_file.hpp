@@ -56,6 +56,12 @@ struct PackingFileRecord {
 void write_packing_file(const std::string& path, const PackingFileRecord& record);
 // Throws std::runtime_error naming the file if it is not a complete packing file.
 PackingFileRecord read_packing_file(const std::string& path);
+// The same without the state's arrays (each rank reads its share of them:
+// granwave/io/state_share.hpp); the bar's frame is checked, the particles are not.
+PackingFileRecord read_packing_header(const std::string& path);
+// The box and layers a packing file's state is placed in (validate_placement).
+struct PlacementFrame;
+PlacementFrame packing_frame(const PackingFileRecord& record);
 
 // /relax attributes of an open run file.
 void write_relax_record(RunFileWriter& writer, const RelaxRecord& relax);

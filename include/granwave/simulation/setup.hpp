@@ -42,7 +42,8 @@ void check_periodic_lengths(const Input& input, const Box& box, double largest_r
 Packing build_packing(const Input& input);
 // What rank `rank` of `ranks` builds of it: the layers of its slab (SlabDecomposition,
 // balanced by particle count) of an FCC bar, so that no rank holds the whole bar; the whole
-// packing of a file (every rank reads it, then Communicator::distribute keeps its slab).
+// packing of a file (for one-process tools: Simulation reads only its slab's rows of a
+// packing file, read_packing_share in granwave/simulation/slab_reading.hpp).
 Packing build_packing_share(const Input& input, int rank, int ranks);
 
 }  // namespace granwave

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "granwave/config/input.hpp"
@@ -16,6 +17,7 @@
 #include "granwave/probes/layer_probe.hpp"
 #include "granwave/simulation/run_monitor.hpp"
 #include "granwave/simulation/setup.hpp"
+#include "granwave/simulation/slab_reading.hpp"
 
 namespace granwave {
 
@@ -99,7 +101,10 @@ class Simulation {
   // (share_sorted; the scalars are the whole state's on every rank).
   CheckpointRecord checkpoint_record(std::int64_t samples_written, std::int64_t snapshots_written,
                                      bool shared = false);
+  // `record` whole on every rank (each keeps its slab), or with the whole state's particles
+  // per layer each rank's share of it as read_slab reads it.
   void restore(const CheckpointRecord& record);
+  void restore(const CheckpointRecord& share, const std::vector<std::int64_t>& particles_per_layer);
 
   double last_wall_seconds() const { return wall_seconds_; }
   // Particle-steps per second of the last run() (steps integrated there, all ranks).
@@ -119,14 +124,15 @@ class Simulation {
   void excite();
   // Collective: the monitor's state checks, RunStopped on a breach.
   void check_state(long step);
-  void load_packing_file(const std::string& path);
+  void adopt_packing_file();
   void relax_damped(RelaxRecord& outcome);
   void relax_fire(RelaxRecord& outcome);
   // Takes a relaxation check sample into `outcome`; true once E_kin/E_pot is below the
   // threshold.
   bool check_relaxed(RelaxRecord& outcome, long step, double time);
   std::vector<double> layer_mean_z(const ParticleStore::Column& z) const;
-  CheckpointRecord resume_checkpoint(const std::string& path) const;
+  // This rank's share of the checkpoint to resume from, its scalars filled (collective).
+  StateShare resume_checkpoint(const std::string& path) const;
   // run()'s file: created after prepare(), and marked complete with /perf at the end.
   void create_run_file(RunOutput& output, const std::string& out_path, const RunFileHeader& header);
   void finish_run_file(RunOutput& output, long steps_run, std::int64_t samples,
@@ -134,6 +140,8 @@ class Simulation {
 
   Input input_;
   Communicator& communicator_;
+  // This rank's share of a packing file, until the constructor has adopted it.
+  std::optional<PackingFileShare> loaded_;
   Packing packing_;  // this rank's share
   // Of the whole packing, the same on every rank.
   struct Extremes {
