@@ -32,6 +32,9 @@ std::vector<T> read_dataset_rows(hid_t parent, const std::string& name,
     rows += run.count;
   }
   std::vector<T> values(static_cast<std::size_t>(rows * width));
+  // A dataset without elements (history of a law without any) has no storage to read from;
+  // its shape is the same on every process, so all skip the read alike.
+  if (width == 0 || shape[0] == 0) return values;
   Dataspace file_space(check_id(H5Dget_space(dataset.get()), parent, "get the dataspace"));
   check_status(H5Sselect_none(file_space.get()), parent, "select no rows of '" + name + "'");
   std::vector<hsize_t> start(shape.size(), 0), count = shape;
