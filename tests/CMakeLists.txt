@@ -159,9 +159,10 @@ granwave_script_test(modes_same_for_any_group_size parallel/modes_ranks.sh stand
   LABELS mpi TIMEOUT 60 PROCESSORS 2)
 
 # Packing files: relaxed the same on 1 and 2 ranks, and loaded (each rank reading its slab)
-# the same on 1, 2, 3 and 4.
+# the same on 1, 2, 3 and 4, and on 2 resumed on 3. (20 s on 2 quiet cores, 175 s with
+# other builds on them.)
 granwave_script_test(packing_file_bitwise_1_to_4_ranks parallel/packing_file_ranks.sh poly_p_wave_da2_kt02.toml
-  LABELS mpi TIMEOUT 120 PROCESSORS 4)
+  LABELS mpi TIMEOUT 400 PROCESSORS 4)
 
 # A random_loose gas (issue 17): contacts form and particles cross slabs, the same bits on
 # 1 and 3 ranks.
