@@ -1,5 +1,5 @@
 // The restart state of a Simulation: to and from the run file's /checkpoint. Each rank's
-// rows on the way out (arrange_rows), spread over the slabs on the way in.
+// rows on the way out (arrange_rows), its slab's share on the way in.
 #include <algorithm>
 #include <array>
 #include <optional>
@@ -157,19 +157,20 @@ void Simulation::write_checkpoint(RunOutput& output, std::int64_t samples_writte
   });
 }
 
-void Simulation::restore(const CheckpointRecord& c) {
+void Simulation::restore(CheckpointRecord c, const std::vector<std::int64_t>& particles_per_layer) {
   packing_.particles = particles_from_state(c);
   // The saved entries carry the history; the neighbour build matches them by ids.
   ContactList saved = contacts_from_state(c);
-  // Every rank read the whole checkpoint: its counts per layer are the whole bar's.
-  communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z,
-                           count_per_layer(packing_.particles.layer, packing_.n_layers),
-                           halo_width());
   // Every owned side counted its entries' changes; the total is what matters.
   const std::int64_t changes = communicator_.rank() == 0 ? c.entry_state_changes : 0;
+  const std::int64_t step = c.step;
+  // Freed before the neighbour build, which holds the saved and the new list at once.
+  c = CheckpointRecord{};
+  communicator_.distribute(packing_.particles, &saved, packing_.box, packing_.layer_z,
+                           particles_per_layer, halo_width());
   // The layer positions were measured on the reference state, which the checkpoint keeps.
   layer_z_ = reference_layer_z();
-  integrator_.resume(packing_.particles, std::move(saved), c.step, changes);
+  integrator_.resume(packing_.particles, std::move(saved), step, changes);
 }
 
 }  // namespace granwave

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <utility>
 
 #include "granwave/build_info.hpp"
 #include "granwave/io/packing_groups.hpp"
@@ -103,11 +104,11 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   std::int64_t samples = 0, snapshots = 0;
   const RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
   if (resume) {
-    const CheckpointRecord saved = resume_checkpoint(out_path);
-    restore(saved);
-    first_step = static_cast<long>(saved.step) + 1;
-    samples = saved.samples_written;
-    snapshots = saved.snapshots_written;
+    StateShare share = resume_checkpoint(out_path);
+    first_step = static_cast<long>(share.state.step) + 1;
+    samples = share.state.samples_written;
+    snapshots = share.state.snapshots_written;
+    restore(std::move(share.state), share.particles_per_layer);
     output.reopen(samples, snapshots, header);
   } else {
     create_run_file(output, out_path, header);
