@@ -43,14 +43,24 @@ Packing eigen_packing(const Input& input, const CommonOptions& o, RunLog& log, i
   return simulation.packing();
 }
 
-void print_eigen_json(const std::string& out, const EigenSummary& s, double wall_seconds) {
-  print_json(JsonObject{{"file", out},
-                        {"n_dofs", s.n_dofs},
-                        {"n_modes", s.n_modes},
-                        {"f_min_hz", s.f_min_hz},
-                        {"f_max_hz", s.f_max_hz},
-                        {"dos_peaks_hz", s.dos_peaks_hz},
-                        {"wall_seconds", wall_seconds}});
+void print_eigen_json(const std::string& out, const EigenSummary& s, const EigenFileRecord& r) {
+  JsonObject json{{"file", out},
+                  {"n_dofs", s.n_dofs},
+                  {"n_modes", s.n_modes},
+                  {"f_min_hz", s.f_min_hz},
+                  {"f_max_hz", s.f_max_hz},
+                  {"dos_peaks_hz", s.dos_peaks_hz},
+                  {"wall_seconds", r.wall_seconds},
+                  {"phase_seconds", JsonObject{{"network", r.phase_seconds.network},
+                                               {"assembly", r.phase_seconds.assembly},
+                                               {"spectrum", r.phase_seconds.spectrum},
+                                               {"count_checks", r.phase_seconds.count_checks}}}};
+  // The accuracy the kernel polynomial estimate was run for, with the vectors it took.
+  if (!r.kpm_moments.empty()) {
+    json["kpm_vectors"] = r.kpm_vectors;
+    json["kpm_count_error"] = r.kpm_count_error;
+  }
+  print_json(json);
 }
 
 int eigen(const CommonOptions& o, const Invocation& in) {
@@ -71,9 +81,19 @@ int eigen(const CommonOptions& o, const Invocation& in) {
   session.require_all_used();
   record.granwave_version = GRANWAVE_VERSION;
   if (!talk) return kExitOk;
+  const std::size_t checked = record.check_frequency.size();
+  if (checked < static_cast<std::size_t>(record.count_checks_asked)) {
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "note: %zu of eigen.count_checks = %d exact counts run at %s (each factorises "
+                  "K - sigma M; docs/input-reference.md)",
+                  checked, record.count_checks_asked, count_text(record.n_dofs, "DOF").c_str());
+    std::fprintf(stderr, "granwave eigen: %s\n", note);
+    log.write(note);
+  }
   write_eigen_file(o.out, record);
   const EigenSummary summary = summarise(record);
-  if (o.json) print_eigen_json(o.out, summary, record.wall_seconds);
+  if (o.json) print_eigen_json(o.out, summary, record);
   char wrote[512];
   std::snprintf(wrote, sizeof wrote, "wrote %s (%s, %s, %.6g .. %.6g Hz, %.3g s)", o.out.c_str(),
                 count_text(summary.n_dofs, "DOF").c_str(),

@@ -86,7 +86,10 @@ void validate_eigen(const Rules& r, const EigenInput& e, const Diagnostics& diag
   }
   r.require("eigen.dos_bins", e.dos_bins >= 1, "must be >= 1");
   r.require("eigen.kpm_moments", e.kpm_moments >= 2, "must be >= 2");
-  r.require("eigen.kpm_vectors", e.kpm_vectors >= 1, "must be >= 1");
+  r.require("eigen.kpm_vectors", e.kpm_vectors >= 0,
+            "must be >= 0 (0: from eigen.kpm_count_error)");
+  r.require("eigen.kpm_count_error", e.kpm_count_error > 0 && e.kpm_count_error <= 1,
+            "must be in (0, 1]");
   r.require("eigen.count_checks", e.count_checks >= 0, "must be >= 0");
   r.require("eigen.dispersion_bins", e.dispersion_bins >= 1, "must be >= 1");
 }

@@ -221,6 +221,7 @@ std::vector<Field> fields_of(Input& in) {
       {"eigen.dos_estimator", &in.eigen.dos_estimator},
       {"eigen.kpm_moments", &in.eigen.kpm_moments},
       {"eigen.kpm_vectors", &in.eigen.kpm_vectors},
+      {"eigen.kpm_count_error", &in.eigen.kpm_count_error},
       {"eigen.kpm_seed", &in.eigen.kpm_seed},
       {"eigen.count_checks", &in.eigen.count_checks},
       {"eigen.eigenvectors", &in.eigen.eigenvectors},

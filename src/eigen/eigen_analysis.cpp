@@ -88,6 +88,15 @@ std::vector<double> binned_power(const std::vector<double>& frequency,
 
 }  // namespace
 
+int affordable_count_checks(int asked, std::int64_t n_dofs) {
+  // Each exact count is a sparse Cholesky factorisation of K - sigma M, about 1.6 s of CPU
+  // per 200,000 DOFs here and far more memory than the estimate: all of them together
+  // factorise at most this many DOFs (5 checks at 201,600 DOFs, 1 at 1M, none above 1.2M).
+  constexpr double kFactorisedDofs = 1.2e6;
+  const double affordable = std::floor(kFactorisedDofs / static_cast<double>(n_dofs));
+  return static_cast<int>(std::min<double>(asked, affordable));
+}
+
 namespace {
 
 // What the count checks need to know of the spectrum computed before them.
@@ -143,7 +152,10 @@ void estimate_density_of_states(const DistributedSystem& system, const EigenInpu
   r.dos_edges = bin_edges(0.0, range.f_hi, e.dos_bins);
   std::vector<double> below(r.dos_edges.size(), 0.0);
   if (e.dos_estimator == "kpm") {
-    range.kpm = kpm_moments(system, e.kpm_moments, e.kpm_vectors, e.kpm_seed);
+    r.kpm_vectors =
+        e.kpm_vectors > 0 ? e.kpm_vectors : kpm_vectors_for(r.n_dofs, e.kpm_count_error);
+    r.kpm_count_error = kpm_count_error_of(r.n_dofs, r.kpm_vectors);
+    range.kpm = kpm_moments(system, e.kpm_moments, r.kpm_vectors, e.kpm_seed);
     r.kpm_moments = range.kpm.mu;
     for (std::size_t k = 0; k < below.size(); ++k)
       below[k] = kpm_count_below(range.kpm, eigenvalue_of_frequency(r.dos_edges[k]));
@@ -161,8 +173,10 @@ void estimate_density_of_states(const DistributedSystem& system, const EigenInpu
 // eigen.count_checks: the exact count below a few frequencies against the estimator's.
 void check_counts(const DistributedSystem& system, const EigenInput& e, const SpectrumRange& range,
                   EigenFileRecord& r) {
-  for (int c = 0; c < e.count_checks; ++c) {
-    const double f = range.f_hi * (c + 1) / (e.count_checks + 1);
+  r.count_checks_asked = e.count_checks;
+  const int checks = affordable_count_checks(e.count_checks, r.n_dofs);
+  for (int c = 0; c < checks; ++c) {
+    const double f = range.f_hi * (c + 1) / (checks + 1);
     const double lambda = eigenvalue_of_frequency(f);
     r.check_frequency.push_back(f);
     r.check_exact_count.push_back(static_cast<double>(count_eigenvalues_below(system, lambda)));
@@ -189,7 +203,16 @@ EigenFileRecord analyse_modes(const Input& input, const Packing& packing, MPI_Co
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
 
+  auto seconds_since = [](std::chrono::steady_clock::time_point& mark) {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - mark).count();
+    mark = now;
+    return seconds;
+  };
+  auto mark = start;
+  PhaseSeconds phases;
   const FrozenNetwork net = freeze_network(packing, model);
+  phases.network = seconds_since(mark);
   // A loose gas (random_loose before any compression) has nothing to vibrate.
   if (net.n_contacts == 0)
     throw input.error("packing.type", "the packing (packing.type = \"" + input.packing.type +
@@ -197,7 +220,11 @@ EigenFileRecord analyse_modes(const Input& input, const Packing& packing, MPI_Co
   if (net.n_blocks() < ranks)
     throw input.error("packing.fixed_layers",
                       "fewer free particles (" + std::to_string(net.n_blocks()) + ") than ranks");
+  // AIJ with block size 3 (6): its 3-row inodes make the products faster here than the
+  // blocked storage, whose products PETSc 3.18 runs through BLAS dgemv per block
+  // (docs/performance.md, "Density of states").
   const DistributedSystem system(net, slab_block_range(net, packing, rank, ranks), comm);
+  phases.assembly = seconds_since(mark);
 
   EigenFileRecord r;
   r.method = e.method;
@@ -222,7 +249,10 @@ EigenFileRecord analyse_modes(const Input& input, const Packing& packing, MPI_Co
     compute_modes(system, net, packing, e, rank, range, r);
   else
     estimate_density_of_states(system, e, range, r);
+  phases.spectrum = seconds_since(mark);
   check_counts(system, e, range, r);
+  phases.count_checks = seconds_since(mark);
+  r.phase_seconds = phases;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   MPI_Bcast(&r.wall_seconds, 1, MPI_DOUBLE, 0, comm);
   return r;

@@ -39,6 +39,10 @@ void write_contents(hid_t root, const EigenFileRecord& r) {
   h5::write_int64_attribute(g, "n_contacts", r.n_contacts);
   h5::write_double_attribute(g, "eigenvalue_bound", r.eigenvalue_bound);
   h5::write_double_attribute(g, "wall_seconds", r.wall_seconds);
+  h5::write_double_attribute(g, "network_seconds", r.phase_seconds.network);
+  h5::write_double_attribute(g, "assembly_seconds", r.phase_seconds.assembly);
+  h5::write_double_attribute(g, "spectrum_seconds", r.phase_seconds.spectrum);
+  h5::write_double_attribute(g, "count_check_seconds", r.phase_seconds.count_checks);
   const hsize_t modes = size(r.eigenvalue);
   put(g, "eigenvalue", r.eigenvalue, {modes}, "rad^2/s^2");
   put(g, "frequency", r.frequency, {modes}, "Hz");
@@ -52,10 +56,15 @@ void write_contents(hid_t root, const EigenFileRecord& r) {
   h5::write_string_attribute(dos.get(), "estimator", r.dos_estimator);
   put(dos.get(), "edges", r.dos_edges, {size(r.dos_edges)}, "Hz");
   put(dos.get(), "counts", r.dos_counts, {size(r.dos_counts)});
+  h5::write_int_attribute(dos.get(), "count_checks_asked", r.count_checks_asked);
   put(dos.get(), "check_frequency", r.check_frequency, {size(r.check_frequency)}, "Hz");
   put(dos.get(), "check_exact_count", r.check_exact_count, {size(r.check_exact_count)});
   put(dos.get(), "check_estimated_count", r.check_estimated_count, {size(r.check_estimated_count)});
-  if (!r.kpm_moments.empty()) put(dos.get(), "kpm_moments", r.kpm_moments, {size(r.kpm_moments)});
+  if (!r.kpm_moments.empty()) {
+    put(dos.get(), "kpm_moments", r.kpm_moments, {size(r.kpm_moments)});
+    h5::write_int_attribute(dos.get(), "kpm_vectors", r.kpm_vectors);
+    h5::write_double_attribute(dos.get(), "kpm_count_error", r.kpm_count_error);
+  }
 
   if (r.n_wavenumbers > 0 && modes > 0) {
     h5::Group disp = h5::open_or_create_group(g, "dispersion");

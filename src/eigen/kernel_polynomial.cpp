@@ -1,6 +1,8 @@
 // Kernel polynomial method (Weisse et al., Rev. Mod. Phys. 78, 275 (2006)) for the density
 // of states of M^-1/2 K M^-1/2: stochastic traces of Chebyshev polynomials, then a
 // Jackson-damped series whose integral is the eigenvalue count.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -24,6 +26,25 @@ double dot(Vec a, Vec b) {
   PetscScalar value = 0.0;
   petsc_check(VecDot(a, b, &value), "VecDot");
   return value;
+}
+
+// <t, t> and <t, u> in one pass over t and one reduction. (PETSc's VecMDot goes through
+// BLAS dgemv, which with Debian's reference BLAS took two thirds of the moments' time.)
+std::array<double, 2> products_with(Vec t, Vec u, MPI_Comm comm) {
+  const double *a = nullptr, *b = nullptr;
+  PetscInt n = 0;
+  petsc_check(VecGetLocalSize(t, &n), "VecGetLocalSize");
+  petsc_check(VecGetArrayRead(t, &a), "VecGetArrayRead");
+  petsc_check(VecGetArrayRead(u, &b), "VecGetArrayRead");
+  std::array<double, 2> sums{0.0, 0.0};
+  for (PetscInt i = 0; i < n; ++i) {
+    sums[0] += a[i] * a[i];
+    sums[1] += a[i] * b[i];
+  }
+  petsc_check(VecRestoreArrayRead(t, &a), "VecRestoreArrayRead");
+  petsc_check(VecRestoreArrayRead(u, &b), "VecRestoreArrayRead");
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), 2, MPI_DOUBLE, MPI_SUM, comm);
+  return sums;
 }
 
 }  // namespace
@@ -72,10 +93,11 @@ ChebyshevMoments kpm_moments(const DistributedSystem& system, int moments, int v
     add(0, mu0);
     add(1, mu1);
     for (int k = 1; k < half; ++k) {
-      add(2 * k, 2.0 * dot(t_now, t_now) - mu0);
       petsc_check(MatMult(a, t_now, t_next), "MatMult");
       petsc_check(VecAXPBY(t_next, -1.0, 2.0, t_prev), "VecAXPBY");  // 2 A t_k - t_k-1
-      add(2 * k + 1, 2.0 * dot(t_next, t_now) - mu1);
+      const std::array<double, 2> products = products_with(t_now, t_next, system.comm());
+      add(2 * k, 2.0 * products[0] - mu0);
+      add(2 * k + 1, 2.0 * products[1] - mu1);
       std::swap(t_prev, t_now);
       std::swap(t_now, t_next);
     }
@@ -87,6 +109,15 @@ ChebyshevMoments kpm_moments(const DistributedSystem& system, int moments, int v
   VecDestroy(&scale);
   MatDestroy(&a);
   return out;
+}
+
+int kpm_vectors_for(std::int64_t n_dofs, double count_error) {
+  const double needed = 2.0 / (static_cast<double>(n_dofs) * count_error * count_error);
+  return std::max(1, static_cast<int>(std::ceil(needed)));
+}
+
+double kpm_count_error_of(std::int64_t n_dofs, int vectors) {
+  return std::sqrt(2.0 / (static_cast<double>(vectors) * static_cast<double>(n_dofs)));
 }
 
 double kpm_count_below(const ChebyshevMoments& m, double lambda) {

@@ -89,32 +89,66 @@ void set_default_option(const char* name, const char* value) {
   if (!given) petsc_check(PetscOptionsSetValue(nullptr, name, value), "PetscOptionsSetValue");
 }
 
-DistributedSystem::DistributedSystem(const FrozenNetwork& net, BlockRange range, MPI_Comm comm)
-    : comm_(comm), bs_(net.model.block_size()) {
+namespace {
+
+// Nonzeros per row (scalar) or blocks per block row (blocked) inside and outside this
+// rank's diagonal block, exactly: PETSc then never reallocates during assembly.
+struct Preallocation {
+  std::vector<PetscInt> inside, outside;
+};
+
+Preallocation count_nonzeros(const BlockRows& rows, BlockRange range, MatrixStorage storage) {
+  const int bs = rows.block_size;
+  const bool blocked = storage == MatrixStorage::blocked;
+  const std::size_t n = static_cast<std::size_t>(rows.rows() * (blocked ? 1 : bs));
+  Preallocation p{std::vector<PetscInt>(n), std::vector<PetscInt>(n)};
+  for (std::int64_t r = 0; r < rows.rows(); ++r) {
+    const std::int64_t row = range.first + r;
+    PetscInt inside = 0, outside = 0;
+    for (std::int64_t e = rows.offset[r]; e < rows.offset[r + 1]; ++e) {
+      const std::int64_t column = rows.column[e];
+      if (blocked && column < row) continue;  // the lower triangle is the upper's mirror
+      (column >= range.first && column < range.end ? inside : outside) += blocked ? 1 : bs;
+    }
+    for (int a = 0; a < (blocked ? 1 : bs); ++a) {
+      p.inside[r * (blocked ? 1 : bs) + a] = inside;
+      p.outside[r * (blocked ? 1 : bs) + a] = outside;
+    }
+  }
+  return p;
+}
+
+Mat create_stiffness(MPI_Comm comm, PetscInt local, PetscInt n, int bs, const Preallocation& p,
+                     MatrixStorage storage) {
+  Mat k = nullptr;
+  petsc_check(MatCreate(comm, &k), "MatCreate");
+  petsc_check(MatSetSizes(k, local, local, n, n), "MatSetSizes");
+  if (storage == MatrixStorage::blocked) {
+    petsc_check(MatSetType(k, MATSBAIJ), "MatSetType");
+    petsc_check(MatSeqSBAIJSetPreallocation(k, bs, 0, p.inside.data()), "preallocation");
+    petsc_check(MatMPISBAIJSetPreallocation(k, bs, 0, p.inside.data(), 0, p.outside.data()),
+                "preallocation");
+  } else {
+    petsc_check(MatSetType(k, MATAIJ), "MatSetType");
+    petsc_check(MatSetBlockSize(k, bs), "MatSetBlockSize");
+    petsc_check(MatSeqAIJSetPreallocation(k, 0, p.inside.data()), "preallocation");
+    petsc_check(MatMPIAIJSetPreallocation(k, 0, p.inside.data(), 0, p.outside.data()),
+                "preallocation");
+  }
+  petsc_check(MatSetOption(k, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+  return k;
+}
+
+}  // namespace
+
+DistributedSystem::DistributedSystem(const FrozenNetwork& net, BlockRange range, MPI_Comm comm,
+                                     MatrixStorage storage)
+    : comm_(comm), bs_(net.model.block_size()), storage_(storage) {
   n_ = static_cast<PetscInt>(net.n_dofs());
   first_ = static_cast<PetscInt>(range.first * bs_);
   local_ = static_cast<PetscInt>((range.end - range.first) * bs_);
   const BlockRows rows = stiffness_rows(net, range.first, range.end);
-
-  // Exact preallocation: blocks inside / outside this rank's diagonal block of rows.
-  std::vector<PetscInt> diagonal_nnz(local_), off_nnz(local_);
-  for (std::int64_t r = 0; r < rows.rows(); ++r) {
-    PetscInt inside = 0, outside = 0;
-    for (std::int64_t e = rows.offset[r]; e < rows.offset[r + 1]; ++e)
-      (rows.column[e] >= range.first && rows.column[e] < range.end ? inside : outside) += bs_;
-    for (int a = 0; a < bs_; ++a) {
-      diagonal_nnz[r * bs_ + a] = inside;
-      off_nnz[r * bs_ + a] = outside;
-    }
-  }
-  petsc_check(MatCreate(comm, &k_), "MatCreate");
-  petsc_check(MatSetSizes(k_, local_, local_, n_, n_), "MatSetSizes");
-  petsc_check(MatSetType(k_, MATAIJ), "MatSetType");
-  petsc_check(MatSetBlockSize(k_, bs_), "MatSetBlockSize");
-  petsc_check(MatSeqAIJSetPreallocation(k_, 0, diagonal_nnz.data()), "preallocation");
-  petsc_check(MatMPIAIJSetPreallocation(k_, 0, diagonal_nnz.data(), 0, off_nnz.data()),
-              "preallocation");
-  petsc_check(MatSetOption(k_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+  k_ = create_stiffness(comm, local_, n_, bs_, count_nonzeros(rows, range, storage), storage);
 
   const std::vector<double> mass = granwave::mass_diagonal(net);
   double bound = 0.0;
@@ -124,8 +158,9 @@ DistributedSystem::DistributedSystem(const FrozenNetwork& net, BlockRange range,
     for (std::int64_t e = rows.offset[r]; e < rows.offset[r + 1]; ++e) {
       const PetscInt column = static_cast<PetscInt>(rows.column[e]);
       const double* block = rows.values.data() + e * bs_ * bs_;
-      petsc_check(MatSetValuesBlocked(k_, 1, &row, 1, &column, block, INSERT_VALUES),
-                  "MatSetValuesBlocked");
+      if (storage == MatrixStorage::scalar || column >= row)
+        petsc_check(MatSetValuesBlocked(k_, 1, &row, 1, &column, block, INSERT_VALUES),
+                    "MatSetValuesBlocked");
       for (int a = 0; a < bs_; ++a)
         for (int b = 0; b < bs_; ++b)
           disc[a] += std::abs(block[a * bs_ + b]) /

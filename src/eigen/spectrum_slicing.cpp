@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "granwave/eigen/spectrum.hpp"
@@ -33,6 +34,8 @@ struct EpsDeleter {
 
 std::vector<double> eigenpairs_in_interval(const DistributedSystem& system, double lo, double hi,
                                            bool want_vectors, const ModeVisitor& visit) {
+  if (system.storage() != MatrixStorage::scalar)
+    throw std::logic_error("eigenpairs_in_interval: spectrum slicing needs the scalar storage");
   EPS raw = nullptr;
   petsc_check(EPSCreate(system.comm(), &raw), "EPSCreate");
   std::unique_ptr<_p_EPS, EpsDeleter> eps(raw);
@@ -102,7 +105,13 @@ std::int64_t count_eigenvalues_below(const DistributedSystem& system, double sig
   set_default_option("-mat_mumps_icntl_24", "1");
   Mat shifted = nullptr, factor = nullptr;
   petsc_check(MatDuplicate(system.stiffness(), MAT_COPY_VALUES, &shifted), "MatDuplicate");
-  petsc_check(MatAXPY(shifted, -sigma, system.mass(), SUBSET_NONZERO_PATTERN), "MatAXPY");
+  // M is diagonal: K - sigma M changes the diagonal only, the same sums in either storage.
+  Vec minus_sigma_m = nullptr;
+  petsc_check(VecDuplicate(system.mass_diagonal(), &minus_sigma_m), "VecDuplicate");
+  petsc_check(VecCopy(system.mass_diagonal(), minus_sigma_m), "VecCopy");
+  petsc_check(VecScale(minus_sigma_m, -sigma), "VecScale");
+  petsc_check(MatDiagonalSet(shifted, minus_sigma_m, ADD_VALUES), "MatDiagonalSet");
+  VecDestroy(&minus_sigma_m);
   petsc_check(MatSetOption(shifted, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
   petsc_check(MatGetFactor(shifted, MATSOLVERMUMPS, MAT_FACTOR_CHOLESKY, &factor), "MatGetFactor");
   MatFactorInfo info;

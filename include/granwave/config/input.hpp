@@ -138,7 +138,8 @@ struct EigenInput {
   int dos_bins = 100;                 // frequency bins of the DOS histogram
   std::string dos_estimator = "kpm";  // "kpm" | "inertia" (method = "dos")
   int kpm_moments = 400;
-  int kpm_vectors = 16;
+  int kpm_vectors = 0;            // random vectors; 0 = the fewest that reach kpm_count_error
+  double kpm_count_error = 1e-2;  // stochastic standard error of counts, fraction of n_dofs
   std::uint64_t kpm_seed = 1;
   int count_checks = 0;       // exact eigenvalue counts (inertia) at this many frequencies
   bool eigenvectors = false;  // write /eigen/eigenvectors

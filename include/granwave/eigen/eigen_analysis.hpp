@@ -21,6 +21,10 @@ SpringModel spring_model(const Input& input);
 // nonlinear contact law, a packing without free particles).
 EigenFileRecord analyse_modes(const Input& input, const Packing& packing, MPI_Comm comm);
 
+// How many of eigen.count_checks exact counts are run for n_dofs: their factorisations grow
+// with the packing, so large ones get fewer (docs/input-reference.md, count_checks).
+int affordable_count_checks(int asked, std::int64_t n_dofs);
+
 // The largest DOS peaks (Hz) and frequency range reported by --json.
 struct EigenSummary {
   std::int64_t n_dofs = 0, n_modes = 0;

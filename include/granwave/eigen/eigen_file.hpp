@@ -7,6 +7,12 @@
 
 namespace granwave {
 
+// Where the wall time went on rank 0: the frozen network (neighbour search), the assembly
+// of K and M with the Gershgorin bound, the modes or the DOS estimate, the count checks.
+struct PhaseSeconds {
+  double network = 0.0, assembly = 0.0, spectrum = 0.0, count_checks = 0.0;
+};
+
 struct EigenFileRecord {
   std::string granwave_version, input_toml, method, dos_estimator;
   int mpi_ranks = 1;
@@ -14,6 +20,7 @@ struct EigenFileRecord {
   std::int64_t n_dofs = 0, n_particles = 0, n_free_particles = 0, n_contacts = 0;
   double eigenvalue_bound = 0.0;  // Gershgorin bound of omega^2
   double wall_seconds = 0.0;
+  PhaseSeconds phase_seconds;
   std::vector<double> eigenvalue, frequency;  // [n_modes], increasing
   std::vector<std::int64_t> dof_particle_id;  // [n_dofs / block_size]
   // The frozen packing, so that a run file can be checked to come from the same one.
@@ -22,6 +29,9 @@ struct EigenFileRecord {
   std::vector<double> dos_edges, dos_counts;               // [bins + 1], [bins]
   std::vector<double> check_frequency, check_exact_count, check_estimated_count;
   std::vector<double> kpm_moments;  // method "dos" with the kpm estimator
+  int count_checks_asked = 0;       // eigen.count_checks; check_* hold the ones affordable
+  int kpm_vectors = 0;              // random vectors used
+  double kpm_count_error = 0.0;     // their bound on the counts' standard error / n_dofs
   int n_wavenumbers = 0;            // dispersion N_l = 1 .. n_wavenumbers
   double dispersion_length = 0.0;   // L of eq. 5.17 [m]
   std::vector<double> dispersion_longitudinal, dispersion_transverse;  // [n_modes, N_l]

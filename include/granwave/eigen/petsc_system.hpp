@@ -38,10 +38,18 @@ class PetscSession {
 // Sets a PETSc option unless the user already gave it.
 void set_default_option(const char* name, const char* value);
 
-// K (MPIAIJ with block size 3 or 6, rows of this rank = its slab) and the diagonal of M.
+// How K is stored. `scalar`: MPIAIJ with block size bs (PETSc groups its identical rows
+// into inodes), what every method uses. `blocked`: MPISBAIJ, bs x bs blocks of the upper
+// triangle only, one index per block: a third of the bytes, but Debian's PETSc 3.18 runs
+// its products through BLAS dgemv per block, twice the CPU time of `scalar`
+// (docs/performance.md, "Density of states"); kept for the comparison and its test.
+enum class MatrixStorage { scalar, blocked };
+
+// K (block size 3 or 6, rows of this rank = its slab) and the diagonal of M.
 class DistributedSystem {
  public:
-  DistributedSystem(const FrozenNetwork& network, BlockRange rows, MPI_Comm comm);
+  DistributedSystem(const FrozenNetwork& network, BlockRange rows, MPI_Comm comm,
+                    MatrixStorage storage = MatrixStorage::scalar);
   ~DistributedSystem();
   DistributedSystem(const DistributedSystem&) = delete;
   DistributedSystem& operator=(const DistributedSystem&) = delete;
@@ -54,6 +62,7 @@ class DistributedSystem {
   PetscInt first_dof() const { return first_; }
   PetscInt local_dofs() const { return local_; }
   int block_size() const { return bs_; }
+  MatrixStorage storage() const { return storage_; }
   // Upper bound of the largest eigenvalue omega^2 (Gershgorin discs of M^-1/2 K M^-1/2).
   double eigenvalue_bound() const { return bound_; }
 
@@ -63,6 +72,7 @@ class DistributedSystem {
   Vec m_diag_ = nullptr;
   PetscInt n_ = 0, first_ = 0, local_ = 0;
   int bs_ = 3;
+  MatrixStorage storage_ = MatrixStorage::scalar;
   double bound_ = 0.0;
 };
 
