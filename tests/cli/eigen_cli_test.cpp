@@ -3,6 +3,7 @@
 // refused with exit status 2 before any output file exists.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "cli/cli_support.hpp"
@@ -39,6 +40,30 @@ TEST(EigenCli, JsonSummaryAndCompleteFile) {
                        "modes.h5 is an eigen file (kind granwave_eigen); "
                        "`granwave analyze` reads run files (granwave_run)"))
       << analyzed;
+}
+
+// The KPM estimate states its accuracy: the vectors follow from eigen.kpm_count_error
+// (ceil(2 / (192 x 0.05^2)) = 5) and the error they reach, sqrt(2 / (5 x 192)), is printed
+// and stored with the count checks.
+TEST(EigenCli, KernelPolynomialStatesItsAccuracy) {
+  const TempDir dir;
+  const std::string input =
+      dir.write("in.toml",
+                periodic_eigen_bar("method = \"dos\"\nkpm_count_error = 0.05\ncount_checks = 2\n"));
+  const Outcome o = run_granwave(dir, {"eigen", input, "--out", "dos.h5", "--json"});
+  ASSERT_EQ(o.status, 0) << o;
+  for (const char* key : {"\"kpm_vectors\": 5", "\"kpm_count_error\": 0.0456", "\"phase_seconds\""})
+    EXPECT_TRUE(Contains(o.out, key)) << o;
+  const h5::ScopedErrorSilence silence;
+  const h5::File file = h5::open_file(dir.path("dos.h5"), H5F_ACC_RDONLY);
+  const h5::Group dos = h5::open_group(file.get(), "eigen/dos");
+  EXPECT_EQ(h5::read_int64_attribute(dos.get(), "kpm_vectors"), 5);
+  EXPECT_NEAR(h5::read_double_attribute(dos.get(), "kpm_count_error"), std::sqrt(2.0 / 960.0),
+              1e-15);
+  EXPECT_EQ(h5::read_int64_attribute(dos.get(), "count_checks_asked"), 2);
+  std::vector<hsize_t> dims;
+  h5::read_dataset<double>(dos.get(), "check_exact_count", &dims);
+  EXPECT_EQ(dims, std::vector<hsize_t>{2});
 }
 
 TEST(EigenCli, BadEigenInputIsRefusedWithoutOutput) {

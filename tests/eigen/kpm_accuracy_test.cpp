@@ -1,12 +1,14 @@
 // The accuracy the kernel polynomial estimate states (eigen.kpm_count_error) holds: the
 // estimate from kpm_vectors_for(...) random vectors differs from the same Jackson series
 // built on the exact spectrum by less than three stated standard errors, and the vector
-// count follows from the accuracy as 1/sqrt(vectors x DOFs).
+// count follows from the accuracy as 1/sqrt(vectors x DOFs); the exact count checks shrink
+// with the size of their factorisations.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "eigen_test_support.hpp"
+#include "granwave/eigen/eigen_analysis.hpp"
 #include "granwave/eigen/frozen_network.hpp"
 #include "granwave/eigen/spectrum.hpp"
 
@@ -29,6 +31,14 @@ TEST(KpmAccuracy, VectorCountFollowsTheStatedError) {
       }
     }
   EXPECT_NEAR(kpm_count_error_of(201600, 8), std::sqrt(2.0 / (8.0 * 201600.0)), 1e-18);
+}
+
+TEST(KpmAccuracy, CountChecksShrinkWithTheFactorisedSize) {
+  EXPECT_EQ(affordable_count_checks(3, 192), 3);
+  EXPECT_EQ(affordable_count_checks(5, 201600), 5);
+  EXPECT_EQ(affordable_count_checks(5, 1008000), 1);
+  EXPECT_EQ(affordable_count_checks(5, 10080000), 0);
+  EXPECT_EQ(affordable_count_checks(0, 1000), 0);
 }
 
 // mu_n = sum_k T_n(x_k) / n over the exact eigenvalues: the series without sampling error.
