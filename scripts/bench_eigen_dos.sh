@@ -30,7 +30,7 @@ cp "$build/bin/granwave" "$work/granwave"
 echo "commit: $COMMIT"
 machine_line
 echo "flags: $(lscpu | sed -n 's/^Flags: *//p' | tr ' ' '\n' | grep -E '^(avx2|avx512f|fma)$' | tr '\n' ' ')"
-echo "layers | DOFs | rep | wall s | CPU s | load before | peak RSS of the largest process MB | vectors | count error | json wall s"
+echo "layers | DOFs | rep | wall s | CPU s | load before | peak RSS of the largest process MB | vectors | count error | json wall s | network, assembly, moments, count checks s (rank 0)"
 for l in "${layers[@]}"; do
   walls=() cpus=()
   for r in $(seq 1 "$reps"); do
@@ -43,11 +43,14 @@ for l in "${layers[@]}"; do
     wall=$(awk -F': ' '/Elapsed/{n=split($2,t,":"); s=0; for(i=1;i<=n;i++) s=s*60+t[i]; print s}' "$work/time")
     cpu=$(awk -F': ' '/User time/{u=$2} /System time/{s=$2} END{printf "%.1f", u+s}' "$work/time")
     rss=$(awk -F': ' '/Maximum resident/{printf "%.0f", $2/1024}' "$work/time")
-    read -r dofs vectors error jwall < <(/usr/bin/python3 -c '
+    read -r dofs vectors error jwall phases < <(/usr/bin/python3 -c '
 import json, sys
 j = json.load(open(sys.argv[1]))
-print(j["n_dofs"], j.get("kpm_vectors", "-"), j.get("kpm_count_error", "-"), round(j["wall_seconds"], 1))' "$work/json")
-    echo "$l | $dofs | $r | $wall | $cpu | $load | $rss | $vectors | $error | $jwall"
+p = j["phase_seconds"]
+print(j["n_dofs"], j.get("kpm_vectors", "-"), "%.3g" % j.get("kpm_count_error", 0),
+      round(j["wall_seconds"], 1),
+      "/".join("%.1f" % p[k] for k in ("network", "assembly", "spectrum", "count_checks")))' "$work/json")
+    echo "$l | $dofs | $r | $wall | $cpu | $load | $rss | $vectors | $error | $jwall | $phases"
     walls+=("$wall") cpus+=("$cpu")
   done
   median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END{print (NR%2 ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2)}'; }
