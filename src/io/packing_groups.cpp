@@ -3,6 +3,9 @@
 #include "granwave/io/packing_groups.hpp"
 
 #include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "granwave/io/hdf5_io.hpp"
 #include "run_file_layout.hpp"
@@ -44,6 +47,55 @@ void write_packing_group(std::int64_t file_id, std::int64_t transfer_id,
     write_attribute_units(g, name, "m");
 }
 
+namespace {
+
+// Every array of /packing/contacts: name, values per row, units.
+struct ContactArray {
+  const char* name;
+  hsize_t width;
+  const char* units;
+};
+constexpr ContactArray kContactArrays[] = {{"pairs", 2, nullptr}, {"normal", 3, nullptr},
+                                           {"branch", 3, "m"},    {"overlap", 1, "m"},
+                                           {"kn", 1, "N/m"},      {"kt", 1, "N/m"}};
+
+// The record's array of that name (pairs is the one of integers).
+template <class Record>
+auto& contact_doubles(Record& c, std::string_view name) {
+  if (name == "normal") return c.normal;
+  if (name == "branch") return c.branch;
+  if (name == "overlap") return c.overlap;
+  if (name == "kn") return c.kn;
+  return c.kt;
+}
+
+// Writes the record's array `a` (all of it: `contacts` rows here) into the group.
+void write_contact_array(hid_t g, const ContactArray& a, const ContactNetworkRecord& record,
+                         std::size_t contacts, hid_t transfer) {
+  const std::string_view name = a.name;
+  const std::size_t held =
+      name == "pairs" ? record.pairs.size() : contact_doubles(record, name).size();
+  if (held != a.width * contacts)
+    throw std::invalid_argument(h5::describe_location(g) + ": contact array '" + a.name + "' has " +
+                                std::to_string(held) + " values, expected " +
+                                std::to_string(a.width * contacts));
+  std::vector<hsize_t> dims{contacts};
+  if (a.width > 1) dims.push_back(a.width);
+  h5::Dataset d = name == "pairs"
+                      ? h5::write_dataset_rows<std::int64_t>(g, a.name, record.pairs, dims,
+                                                             record.rows, transfer)
+                      : h5::write_dataset_rows<double>(g, a.name, contact_doubles(record, name),
+                                                       dims, record.rows, transfer);
+  if (a.units) write_units(d.get(), a.units);
+}
+
+h5::Group contacts_group(hid_t file) {
+  h5::Group packing = h5::open_or_create_group(file, "packing");
+  return h5::open_or_create_group(packing.get(), "contacts");
+}
+
+}  // namespace
+
 void write_contacts_group(std::int64_t file_id, std::int64_t transfer_id,
                           const ContactNetworkRecord& contacts) {
   const hid_t file = static_cast<hid_t>(file_id), transfer = static_cast<hid_t>(transfer_id);
@@ -54,23 +106,24 @@ void write_contacts_group(std::int64_t file_id, std::int64_t transfer_id,
                                 ": contact arrays of inconsistent lengths");
   }
   const h5::ScopedErrorSilence silence;
-  h5::Group packing = h5::open_or_create_group(file, "packing");
-  h5::Group group = h5::open_or_create_group(packing.get(), "contacts");
-  const hid_t g = group.get();
-  const RowWindow& rows = contacts.rows;
-  const auto write = [&](const char* name, std::span<const double> values, hsize_t width,
-                         const char* units) {
-    std::vector<hsize_t> dims{c};
-    if (width > 1) dims.push_back(width);
-    h5::Dataset d = h5::write_dataset_rows<double>(g, name, values, dims, rows, transfer);
-    if (units) write_units(d.get(), units);
-  };
-  h5::write_dataset_rows<std::int64_t>(g, "pairs", contacts.pairs, {c, 2}, rows, transfer);
-  write("normal", contacts.normal, 3, nullptr);
-  write("branch", contacts.branch, 3, "m");
-  write("overlap", contacts.overlap, 1, "m");
-  write("kn", contacts.kn, 1, "N/m");
-  write("kt", contacts.kt, 1, "N/m");
+  const h5::Group group = contacts_group(file);
+  for (const ContactArray& a : kContactArrays)
+    write_contact_array(group.get(), a, contacts, c, transfer);
+}
+
+void write_contacts_group_arrays(std::int64_t file_id, std::int64_t transfer_id,
+                                 ContactNetworkRecord& record, std::size_t contacts,
+                                 const ContactArrayFill& fill) {
+  const hid_t file = static_cast<hid_t>(file_id), transfer = static_cast<hid_t>(transfer_id);
+  const h5::ScopedErrorSilence silence;
+  const h5::Group group = contacts_group(file);
+  for (const ContactArray& a : kContactArrays) {
+    fill(a.name, record);
+    write_contact_array(group.get(), a, record, contacts, transfer);
+    std::vector<std::int64_t>().swap(record.pairs);
+    for (auto* v : {&record.normal, &record.branch, &record.overlap, &record.kn, &record.kt})
+      std::vector<double>().swap(*v);
+  }
 }
 
 namespace {

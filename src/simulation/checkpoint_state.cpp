@@ -119,23 +119,19 @@ void Simulation::write_checkpoint(RunOutput& output, std::int64_t samples_writte
   // partners by id (the list's order). Then each array can go to the file as it is made.
   const bool in_order = std::is_sorted(p.id.begin(), p.id.begin() + n) &&
                         std::is_sorted(list.owner_id.begin(), list.owner_id.end());
-  std::optional<RowWindow> particle_rows, entry_rows;
-  if (communicator_.size() == 1 && in_order) {
-    particle_rows = entry_rows = RowWindow{};
-  } else if (output.shared()) {
-    // Both collective on every rank; the windows exist alike everywhere or nowhere.
-    particle_rows =
-        ascending_window(communicator_, n, n ? p.id[0] : 0, n ? p.id[n - 1] : 0, in_order);
-    std::int64_t first_owner = 0, last_owner = 0;
-    bool any = false;
-    for (std::size_t o = 0; o < list.n_owners(); ++o)
-      if (list.end(o) > list.begin(o)) {
-        if (!any) first_owner = list.owner_id[o];
-        last_owner = list.owner_id[o];
-        any = true;
-      }
-    entry_rows = ascending_window(communicator_, entries, first_owner, last_owner, in_order);
-  }
+  std::int64_t first_owner = 0, last_owner = 0;
+  bool any = false;
+  for (std::size_t o = 0; o < list.n_owners(); ++o)
+    if (list.end(o) > list.begin(o)) {
+      if (!any) first_owner = list.owner_id[o];
+      last_owner = list.owner_id[o];
+      any = true;
+    }
+  // Both collective alike on every rank; the windows exist alike everywhere or nowhere.
+  const std::optional<RowWindow> particle_rows = streaming_window(
+      communicator_, output.shared(), n, n ? p.id[0] : 0, n ? p.id[n - 1] : 0, in_order);
+  const std::optional<RowWindow> entry_rows =
+      streaming_window(communicator_, output.shared(), entries, first_owner, last_owner, in_order);
   if (!particle_rows || !entry_rows) {
     // Rows that wandered past a neighbour's slab, or a file rank 0 writes alone: the whole
     // record at once, through rank 0 where needed.

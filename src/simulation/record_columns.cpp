@@ -107,6 +107,14 @@ std::optional<RowWindow> ascending_window(Communicator& comm, std::size_t rows,
   return RowWindow{before, total};
 }
 
+std::optional<RowWindow> streaming_window(Communicator& comm, bool shared, std::size_t rows,
+                                          std::int64_t first_key, std::int64_t last_key,
+                                          bool in_order_here) {
+  if (comm.size() == 1) return in_order_here ? std::optional(RowWindow{}) : std::nullopt;
+  if (!shared) return std::nullopt;
+  return ascending_window(comm, rows, first_key, last_key, in_order_here);
+}
+
 std::size_t RecordColumns::rows() const {
   if (ints.empty()) return 0;
   return std::visit([&](const auto* values) { return values->size(); }, ints[0].values) /

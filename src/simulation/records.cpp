@@ -1,13 +1,17 @@
 // What a Simulation hands to the run file: packing, contact network, snapshots. Each is
 // collective: each rank keeps its rows for a file all ranks write together, or rank 0
 // receives the whole bar ordered by ids (arrange_rows).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "granwave/contact/pair_kernel.hpp"
 #include "granwave/contact/registry.hpp"
 #include "granwave/core/exact_sum.hpp"
+#include "granwave/io/packing_groups.hpp"
 #include "granwave/simulation/record_columns.hpp"
+#include "granwave/simulation/run_output.hpp"
 #include "granwave/simulation/simulation.hpp"
 
 namespace granwave {
@@ -59,19 +63,9 @@ PackingRecord Simulation::packing_record(bool shared) {
   return out;
 }
 
-ContactNetworkRecord Simulation::contact_network(bool shared) {
+void Simulation::for_each_contact(const ContactVisit& visit) const {
   const ParticleStore& p = packing_.particles;
   const ContactList& contacts = integrator_.contacts();
-  ContactNetworkRecord out;
-  std::size_t rows = 0;
-  for (std::size_t i = 0; i < p.n_local(); ++i)
-    for (std::size_t k = contacts.begin(i); k < contacts.end(i); ++k)
-      rows += contacts.touching[k] && !(contacts.partner_id[k] < p.id[i]);
-  out.pairs.reserve(2 * rows);
-  for (auto* column : {&out.normal, &out.branch}) column->reserve(3 * rows);
-  for (auto* column : {&out.overlap, &out.kn, &out.kt}) column->reserve(rows);
-  const LawParameters& values = input_.contact.parameters;
-  const double kt = tangential_law_for(values).tangent_stiffness(values);
   std::visit(
       [&](const auto& law) {
         using Law = std::decay_t<decltype(law)>;
@@ -88,22 +82,85 @@ ContactNetworkRecord Simulation::contact_network(bool shared) {
             // Evaluate on a copy of the history: recording must not change the run.
             const double* h = contacts.history.data() + k * Law::history_size;
             std::copy(h, h + Law::history_size, history.begin());
-            const PairOutput c = evaluate_pair(law, in, history.data(), 0.0);
-            out.pairs.insert(out.pairs.end(), {p.id[i], p.id[j]});
-            out.normal.insert(out.normal.end(), c.normal, c.normal + 3);
-            out.branch.insert(out.branch.end(), in.d, in.d + 3);
-            out.overlap.push_back(c.overlap);
-            out.kn.push_back(c.stiffness);
-            out.kt.push_back(kt);
+            visit(p.id[i], p.id[j], in, evaluate_pair(law, in, history.data(), 0.0));
           }
       },
       integrator_.law());
+}
+
+void Simulation::fill_contact_array(std::string_view name, ContactNetworkRecord& out) const {
+  std::size_t rows = 0;
+  for_each_contact([&](GlobalId, GlobalId, const PairInput&, const PairOutput&) { ++rows; });
+  const LawParameters& values = input_.contact.parameters;
+  const double kt = tangential_law_for(values).tangent_stiffness(values);
+  const auto fill = [&](std::vector<double>& column, int width, auto&& value) {
+    column.reserve(width * rows);
+    for_each_contact([&](GlobalId, GlobalId, const PairInput& in, const PairOutput& c) {
+      value(column, in, c);
+    });
+  };
+  if (name == "pairs") {
+    out.pairs.reserve(2 * rows);
+    for_each_contact([&](GlobalId i, GlobalId j, const PairInput&, const PairOutput&) {
+      out.pairs.insert(out.pairs.end(), {i, j});
+    });
+  } else if (name == "normal") {
+    fill(out.normal, 3, [](auto& v, const PairInput&, const PairOutput& c) {
+      v.insert(v.end(), c.normal, c.normal + 3);
+    });
+  } else if (name == "branch") {
+    fill(out.branch, 3, [](auto& v, const PairInput& in, const PairOutput&) {
+      v.insert(v.end(), in.d, in.d + 3);
+    });
+  } else if (name == "overlap") {
+    fill(out.overlap, 1,
+         [](auto& v, const PairInput&, const PairOutput& c) { v.push_back(c.overlap); });
+  } else if (name == "kn") {
+    fill(out.kn, 1,
+         [](auto& v, const PairInput&, const PairOutput& c) { v.push_back(c.stiffness); });
+  } else if (name == "kt") {
+    out.kt.assign(rows, kt);
+  }
+}
+
+ContactNetworkRecord Simulation::contact_network(bool shared) {
+  ContactNetworkRecord out;
+  for (const char* name : {"pairs", "normal", "branch", "overlap", "kn", "kt"})
+    fill_contact_array(name, out);
   out.rows = arrange_rows(
       communicator_,
       {{{&out.pairs, 2}},
        {{&out.normal, 3}, {&out.branch, 3}, {&out.overlap, 1}, {&out.kn, 1}, {&out.kt, 1}}},
       shared);
   return out;
+}
+
+void Simulation::write_contact_network(RunOutput& output) {
+  std::size_t rows = 0;
+  std::int64_t first = 0, last = 0;
+  for_each_contact([&](GlobalId i, GlobalId, const PairInput&, const PairOutput&) {
+    if (rows++ == 0) first = i;
+    last = i;
+  });
+  // The rows follow the list: by owner, then by partner id; in key order where the owners are.
+  const ContactList& list = integrator_.contacts();
+  const bool in_order = std::is_sorted(list.owner_id.begin(), list.owner_id.end());
+  const std::optional<RowWindow> window =
+      streaming_window(communicator_, output.shared(), rows, first, last, in_order);
+  if (!window) {
+    const ContactNetworkRecord network = contact_network(output.shared());
+    output.write_together([&](std::int64_t file, std::int64_t transfer) {
+      write_contacts_group(file, transfer, network);
+    });
+    return;
+  }
+  ContactNetworkRecord record;
+  record.rows = *window;
+  output.write_together([&](std::int64_t file, std::int64_t transfer) {
+    write_contacts_group_arrays(
+        file, transfer, record, rows,
+        [&](std::string_view name, ContactNetworkRecord& r) { fill_contact_array(name, r); });
+  });
 }
 
 SnapshotRecord Simulation::snapshot(bool shared) {

@@ -92,10 +92,7 @@ void Simulation::create_run_file(RunOutput& output, const std::string& out_path,
       write_packing_group(file, transfer, packing);
     });
   }
-  const ContactNetworkRecord network = contact_network(output.shared());
-  output.write_together([&](std::int64_t file, std::int64_t transfer) {
-    write_contacts_group(file, transfer, network);
-  });
+  write_contact_network(output);
 }
 
 void Simulation::run(const std::string& out_path, const ProgressFn& progress, bool resume) {

@@ -49,6 +49,14 @@ std::optional<RowWindow> ascending_window(Communicator& communicator, std::size_
                                           std::int64_t first_key, std::int64_t last_key,
                                           bool in_order_here);
 
+// Collective where it reduces. Where this rank's rows of a record can be written as they
+// are made, array by array: the whole table on one process whose rows are in order, the
+// ascending_window of a file all ranks write together (`shared`); none otherwise (rows
+// that wandered, or a file rank 0 writes alone), alike on every rank.
+std::optional<RowWindow> streaming_window(Communicator& communicator, bool shared, std::size_t rows,
+                                          std::int64_t first_key, std::int64_t last_key,
+                                          bool in_order_here);
+
 // The first n rows of x, y, z columns as one [n,3] row-major array.
 std::vector<double> interleaved(const std::array<std::vector<double>, 3>& xyz, std::size_t n);
 

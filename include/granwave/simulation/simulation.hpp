@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "granwave/config/input.hpp"
+#include "granwave/contact/pair_kernel.hpp"
 #include "granwave/core/contact_list.hpp"
 #include "granwave/domain/communicator.hpp"
 #include "granwave/integrate/integrator.hpp"
@@ -139,6 +140,16 @@ class Simulation {
   // This rank's share of the checkpoint to resume from, its scalars filled (collective).
   StateShare resume_checkpoint(const std::string& path) const;
   // run()'s file: created after prepare(), and marked complete with /perf at the end.
+  // Every touching contact once, from its lower-id side, in list order: the two ids, the
+  // pair as the law sees it, and its evaluation (on a copy of the history).
+  using ContactVisit = std::function<void(GlobalId lower, GlobalId upper, const PairInput& pair,
+                                          const PairOutput& evaluated)>;
+  void for_each_contact(const ContactVisit& visit) const;
+  // One array of /packing/contacts by dataset name, this rank's rows.
+  void fill_contact_array(std::string_view name, ContactNetworkRecord& record) const;
+  // Collective: /packing/contacts into the run file, one array at a time where each rank's
+  // rows can go to the file as they are.
+  void write_contact_network(RunOutput& output);
   // The checkpoint's scalars (collective: the state changes summed), and one of its arrays
   // by dataset name, this rank's rows.
   CheckpointRecord checkpoint_scalars(std::int64_t samples_written, std::int64_t snapshots_written);
