@@ -54,15 +54,20 @@ ContactList contacts_from_state(const CheckpointRecord& c) {
   return saved;
 }
 
-Packing packing_from_file(const PackingFileRecord& file) {
+Packing packing_frame_of(const PackingFileRecord& file) {
   Packing packing;
-  packing.particles = particles_from_state(file.state);
   packing.box.lo = {file.box_lo[0], file.box_lo[1], file.box_lo[2]};
   packing.box.hi = {file.box_hi[0], file.box_hi[1], file.box_hi[2]};
   packing.box.periodic = file.periodic;
   packing.n_layers = file.n_layers;
   packing.layer_spacing = file.layer_spacing;
   packing.layer_z = file.layer_z;
+  return packing;
+}
+
+Packing packing_from_file(const PackingFileRecord& file) {
+  Packing packing = packing_frame_of(file);
+  packing.particles = particles_from_state(file.state);
   return packing;
 }
 

@@ -66,13 +66,7 @@ PackingFileShare read_packing_share(const Input& input, Communicator& communicat
   PackingFileShare out;
   try {
     const PackingFileRecord header = read_packing_header(path);
-    Packing& packing = out.packing;
-    packing.box.lo = {header.box_lo[0], header.box_lo[1], header.box_lo[2]};
-    packing.box.hi = {header.box_hi[0], header.box_hi[1], header.box_hi[2]};
-    packing.box.periodic = header.periodic;
-    packing.n_layers = header.n_layers;
-    packing.layer_spacing = header.layer_spacing;
-    packing.layer_z = header.layer_z;
+    out.packing = packing_frame_of(header);
     out.relax = header.relax;
   } catch (const std::runtime_error& e) {
     throw input.error("packing.path", e.what());

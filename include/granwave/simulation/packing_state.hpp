@@ -14,6 +14,8 @@ ParticleStore particles_from_state(const CheckpointRecord& state);
 // The saved contact-list entries with their history; the next neighbour build matches them
 // to pairs by ids.
 ContactList contacts_from_state(const CheckpointRecord& state);
+// The geometry of a packing file (box, layers), without particles.
+Packing packing_frame_of(const PackingFileRecord& file);
 // The whole packing of a packing file (geometry and particles; contacts separately).
 Packing packing_from_file(const PackingFileRecord& file);
 
