@@ -55,3 +55,14 @@ HINTS
     lfs setstripe -c "$stripes" -S "$stripe_size" "$dir" || true
   fi
 }
+
+# Sets out_dir to the job's output directory ($GRANWAVE_OUTPUT_DIR, else
+# $SCRATCH/granwave, else REPO/results), creates it and applies the hints above to it.
+# In this shell, not a subshell: the hints are environment variables of the launch.
+#   granwave_output_dir REPO
+granwave_output_dir() {
+  out_dir=${GRANWAVE_OUTPUT_DIR:-${SCRATCH:+$SCRATCH/granwave}}
+  out_dir=${out_dir:-$1/results}
+  mkdir -p "$out_dir"
+  granwave_io_hints "$out_dir"
+}

@@ -16,11 +16,8 @@ set -euo pipefail
 repo=${SLURM_SUBMIT_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
 input=${1:-$repo/inputs/fcc_p_wave.toml}
 [ $# -gt 0 ] && shift
-out_dir=${GRANWAVE_OUTPUT_DIR:-${SCRATCH:+$SCRATCH/granwave}}
-out_dir=${out_dir:-$repo/results}
-mkdir -p "$out_dir"
 source "$repo/scripts/cluster/io_hints.sh"
-granwave_io_hints "$out_dir"
+granwave_output_dir "$repo"
 hostfile=${HOSTFILE:-}
 if [ -z "$hostfile" ] && [ -n "${SLURM_JOB_NODELIST:-}" ]; then
   hostfile="$out_dir/hosts-${SLURM_JOB_ID}"

@@ -19,11 +19,8 @@ input=${1:?usage: sbatch slurm_ensemble_nodes.sh INPUT.toml REALIZATIONS [RANKS_
 realizations=${2:?the number of realizations}
 per=${3:-1}
 shift $(($# < 3 ? $# : 3))
-out_dir=${GRANWAVE_OUTPUT_DIR:-${SCRATCH:+$SCRATCH/granwave}}
-out_dir=${out_dir:-$repo/results}
-mkdir -p "$out_dir"
 source "$repo/scripts/cluster/io_hints.sh"
-granwave_io_hints "$out_dir"
+granwave_output_dir "$repo"
 name=$(basename "$input" .toml)
 # No job id in the name: a resubmission must find the .parts of the first job.
 srun --cpu-bind=cores "$repo/build/bin/granwave" ensemble "$input" \

@@ -18,11 +18,8 @@ set -euo pipefail
 repo=${SLURM_SUBMIT_DIR:-$(pwd)}
 input=${1:-$repo/inputs/fcc_p_wave.toml}
 [ $# -gt 0 ] && shift
-out_dir=${GRANWAVE_OUTPUT_DIR:-${SCRATCH:+$SCRATCH/granwave}}
-out_dir=${out_dir:-$repo/results}
-mkdir -p "$out_dir"
 source "$repo/scripts/cluster/io_hints.sh"
-granwave_io_hints "$out_dir"
+granwave_output_dir "$repo"
 name=$(basename "$input" .toml)
 out="$out_dir/${name}-${SLURM_JOB_ID:-local}.h5"
 # One rank per core, pinned: the step loop is compute-bound per slab, and each rank talks

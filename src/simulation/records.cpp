@@ -88,9 +88,8 @@ void Simulation::for_each_contact(const ContactVisit& visit) const {
       integrator_.law());
 }
 
-void Simulation::fill_contact_array(std::string_view name, ContactNetworkRecord& out) const {
-  std::size_t rows = 0;
-  for_each_contact([&](GlobalId, GlobalId, const PairInput&, const PairOutput&) { ++rows; });
+void Simulation::fill_contact_array(std::string_view name, std::size_t rows,
+                                    ContactNetworkRecord& out) const {
   const LawParameters& values = input_.contact.parameters;
   const double kt = tangential_law_for(values).tangent_stiffness(values);
   const auto fill = [&](std::vector<double>& column, int width, auto&& value) {
@@ -125,8 +124,10 @@ void Simulation::fill_contact_array(std::string_view name, ContactNetworkRecord&
 
 ContactNetworkRecord Simulation::contact_network(bool shared) {
   ContactNetworkRecord out;
+  std::size_t rows = 0;
+  for_each_contact([&](GlobalId, GlobalId, const PairInput&, const PairOutput&) { ++rows; });
   for (const char* name : {"pairs", "normal", "branch", "overlap", "kn", "kt"})
-    fill_contact_array(name, out);
+    fill_contact_array(name, rows, out);
   out.rows = arrange_rows(
       communicator_,
       {{{&out.pairs, 2}},
@@ -159,7 +160,7 @@ void Simulation::write_contact_network(RunOutput& output) {
   output.write_together([&](std::int64_t file, std::int64_t transfer) {
     write_contacts_group_arrays(
         file, transfer, record, rows,
-        [&](std::string_view name, ContactNetworkRecord& r) { fill_contact_array(name, r); });
+        [&](std::string_view name, ContactNetworkRecord& r) { fill_contact_array(name, rows, r); });
   });
 }
 

@@ -145,8 +145,9 @@ class Simulation {
   using ContactVisit = std::function<void(GlobalId lower, GlobalId upper, const PairInput& pair,
                                           const PairOutput& evaluated)>;
   void for_each_contact(const ContactVisit& visit) const;
-  // One array of /packing/contacts by dataset name, this rank's rows.
-  void fill_contact_array(std::string_view name, ContactNetworkRecord& record) const;
+  // One array of /packing/contacts by dataset name, this rank's `rows` rows.
+  void fill_contact_array(std::string_view name, std::size_t rows,
+                          ContactNetworkRecord& record) const;
   // Collective: /packing/contacts into the run file, one array at a time where each rank's
   // rows can go to the file as they are.
   void write_contact_network(RunOutput& output);
