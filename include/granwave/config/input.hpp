@@ -109,8 +109,55 @@ struct SourceInput {
   // §6) or "lattice" (the nominal (l + 1/2) x spacing: an exact mode over the layers).
   std::string standing_wave_z = "mean";
   double period = 0.0;  // wall_cosine period T [s]
+  // wall_cosine: the wall that moves by A (1 - cos 2 pi t / T) / 2 inward for one period
+  // (a [walls.<name>] with control "fixed"); the opposite wall is the receiver.
+  std::string wall = "z_lower";
+  double wall_amplitude = 0.0;  // A [m]
 };
 
+// One planar wall, [walls.<name>] (docs/input-reference.md [walls]); the six names are
+// kWallNames. A wall bounds the packing along its axis from below ("lower", normal +axis)
+// or above ("upper", normal -axis); particles touch it with the particle law, its own
+// adhesion and friction (thesis 4.2: adhesive test walls, frictionless others).
+struct WallInput {
+  bool enabled = false;           // the table is present
+  std::string control = "fixed";  // "fixed" | "pressure" | "cosine_step"
+  // Along the axis [m]; unset: the packing's extent on that side (touching, no overlap).
+  std::optional<double> position;
+  // pressure: target [Pa] from `start`, then a co-sinusoidal ramp to pressure_final over
+  // ramp_time (unset final: constant); the wall has a mass and a velocity damping.
+  double pressure = 0.0;
+  std::optional<double> pressure_final;
+  double ramp_time = 0.0;  // [s]
+  double mass = 0.0;       // [kg]
+  double damping = 0.0;    // [kg/s] on the wall's velocity
+  // cosine_step: moves inward by `amplitude` [m] as a half cosine over `period` [s] from
+  // `start`, then holds (the thesis's strain steps; several steps: several runs).
+  double amplitude = 0.0;
+  double period = 0.0;
+  double start = 0.0;  // [s] after t = 0 (the source time)
+  // Wall-particle contact: the particle law with these replacements (unset kc: contact.kc;
+  // kt = 0: frictionless, the thesis's walls).
+  std::optional<double> kc;
+  double kt = 0.0;
+  double mu = 0.0;
+};
+inline constexpr std::array<std::string_view, 6> kWallNames = {
+    "x_lower", "x_upper", "y_lower", "y_upper", "z_lower", "z_upper"};
+struct WallsInput {
+  std::array<WallInput, 6> wall;  // in kWallNames order: axis = index / 2, upper = index % 2
+  bool any() const {
+    for (const WallInput& w : wall)
+      if (w.enabled) return true;
+    return false;
+  }
+};
+// [units]: the unit system the input's dimensional keys are written in. Files are SI.
+struct UnitsInput {
+  std::string system = "si";  // "si" | "reduced"
+  // reduced: the SI size of each unit (defaults: thesis Table 4.1, mm, mg, 100 us)
+  double length = 1.0e-3, mass = 1.0e-6, time = 1.0e-4;
+};
 struct RunInput {
   std::optional<double> dt;  // omitted: t_c/50 (rounded down to divide output.interval)
   double duration = 1.5e-3;
@@ -188,6 +235,8 @@ struct Input {
   BackgroundInput background;
   RelaxInput relax;
   SourceInput source;
+  WallsInput walls;
+  UnitsInput units;
   RunInput run;
   NeighborInput neighbor;
   OutputInput output;
