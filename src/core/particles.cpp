@@ -44,7 +44,12 @@ void ParticleStore::add_local(const ParticleSpec& p) {
     r0[d].push_back(p.position[d]);
     phi[d].push_back(0.0);
   }
+  for (Column& c : attached) c.push_back(0.0);
   ++n_local_;
+}
+
+void ParticleStore::set_attached_columns(std::size_t count) {
+  attached.assign(count, Column(size(), 0.0));
 }
 
 void ParticleStore::shrink_to_fit() {
@@ -52,6 +57,7 @@ void ParticleStore::shrink_to_fit() {
   layer.shrink_to_fit();
   fixed.shrink_to_fit();
   for (Column* c : double_columns()) c->shrink_to_fit();
+  for (Column& c : attached) c.shrink_to_fit();
 }
 
 void ParticleStore::clear_ghosts() {
@@ -60,6 +66,7 @@ void ParticleStore::clear_ghosts() {
   layer.resize(n);
   fixed.resize(n);
   for (Column* c : double_columns()) c->resize(n);
+  for (Column& c : attached) c.resize(n);
 }
 
 void ParticleStore::add_ghost_from(const ParticleStore& from, std::size_t s) {
@@ -69,6 +76,9 @@ void ParticleStore::add_ghost_from(const ParticleStore& from, std::size_t s) {
   const auto source = from.double_columns();
   const auto target = double_columns();
   for (int k = 0; k < kDoubleColumns; ++k) target[k]->push_back((*source[k])[s]);
+  if (attached.size() != from.attached.size())
+    throw std::logic_error("ParticleStore: stores with different attached columns");
+  for (std::size_t k = 0; k < attached.size(); ++k) attached[k].push_back(from.attached[k][s]);
 }
 
 void ParticleStore::add_local_from(const ParticleStore& from, std::size_t s) {
@@ -87,6 +97,7 @@ void ParticleStore::keep_locals(const std::vector<std::uint8_t>& keep) {
     layer[out] = layer[i];
     fixed[out] = fixed[i];
     for (Column* c : columns) (*c)[out] = (*c)[i];
+    for (Column& c : attached) c[out] = c[i];
     ++out;
   }
   n_local_ = out;
@@ -108,6 +119,7 @@ void ParticleStore::sort_locals_by_id() {
   permute(layer);
   permute(fixed);
   for (Column* c : double_columns()) permute(*c);
+  for (Column& c : attached) permute(c);
 }
 
 void ParticleStore::clear_forces() {

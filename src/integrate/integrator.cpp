@@ -98,6 +98,7 @@ void Integrator::initialize(ParticleStore& particles, ContactRecord* record) {
   const auto& history = std::as_const(contacts_).results().history;
   const std::vector<double> springs(history.begin() + first * items, history.begin() + end * items);
   compute_forces(law_, damping_, 0.0, particles, contacts_, record);
+  walls_.add_forces(particles, box_, 0.0, 0.0, false, communicator_);
   PairResults& results = contacts_.results();
   for (std::size_t k = first; k < end; ++k)
     for (std::size_t w = 0; w < items; ++w)
@@ -117,11 +118,16 @@ void Integrator::resume(ParticleStore& particles, ContactList contacts, std::int
 
 void Integrator::step(ParticleStore& particles, ContactRecord* record) {
   kick(particles, 0.5 * dt_);
+  walls_.kick(0.5 * dt_);
   drift(particles, dt_);
+  const double time = static_cast<double>(steps_ + 1) * dt_;
+  walls_.move(time, dt_);
   const auto t = refresh_neighbors(particles, false);
   state_changes_ += compute_forces(law_, damping_, dt_, particles, contacts_, record).state_changes;
+  walls_.add_forces(particles, box_, dt_, time, true, communicator_);
   timer_.charge(LoopPhase::force, t);
   kick(particles, 0.5 * dt_);
+  walls_.kick(0.5 * dt_);
   ++steps_;
 }
 

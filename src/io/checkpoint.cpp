@@ -113,6 +113,7 @@ void write_checkpoint_arrays_into(std::int64_t file_id, std::int64_t transfer,
                                 std::to_string(record.history_size) + " is negative");
   write_staged(file, record, [&](hid_t g) {
     h5::write_int_attribute(g, "history_size", record.history_size);
+    write_wall_attributes(g, record);
     for_each_array(record, [&](const char* name, auto& values, const Shape& shape) {
       using T = typename std::remove_cvref_t<decltype(values)>::value_type;
       fill(name, record);
@@ -177,6 +178,7 @@ CheckpointRecord read_checkpoint_scalars(const std::string& path) {
 void write_state_arrays(hid_t g, const CheckpointRecord& record, hid_t transfer) {
   check_record(h5::describe_location(g), record);
   h5::write_int_attribute(g, "history_size", record.history_size);
+  write_wall_attributes(g, record);
   const hsize_t particles = record.id.size();
   const hsize_t entries = record.owner_id.size();
   for_each_array(record, [&](const char* name, const auto& values, const Shape& shape) {
@@ -188,6 +190,13 @@ void write_state_arrays(hid_t g, const CheckpointRecord& record, hid_t transfer)
   });
 }
 
+void write_wall_attributes(hid_t g, const CheckpointRecord& record) {
+  if (record.wall_state.empty() && record.wall_history_size == 0) return;
+  h5::write_int_attribute(g, "wall_history_size", record.wall_history_size);
+  h5::write_string_attribute(g, "wall_names", record.wall_names);
+  h5::write_double_array_attribute(g, "wall_state", record.wall_state);
+}
+
 StateLayout read_state_layout(hid_t g, const StateOrigin& origin) {
   const std::int64_t history_size = h5::read_int64_attribute(g, "history_size");
   if (history_size < 0 || history_size > std::numeric_limits<int>::max()) {
@@ -195,8 +204,18 @@ StateLayout read_state_layout(hid_t g, const StateOrigin& origin) {
                     "invalid history_size " + std::to_string(history_size));
   }
   StateLayout layout{static_cast<int>(history_size), first_dim(g, "id"), first_dim(g, "owner_id")};
+  if (h5::has_attribute(g, "wall_state")) {
+    const std::int64_t wall_history = h5::read_int64_attribute(g, "wall_history_size");
+    if (wall_history < 0 || wall_history > 1024)
+      throw FileError(origin.file, origin.group,
+                      "invalid wall_history_size " + std::to_string(wall_history));
+    layout.wall_history_size = static_cast<int>(wall_history);
+    layout.wall_names = h5::read_string_attribute(g, "wall_names");
+    layout.wall_state = h5::read_double_array_attribute(g, "wall_state");
+  }
   CheckpointRecord shapes;
   shapes.history_size = layout.history_size;
+  shapes.wall_history_size = layout.wall_history_size;
   for_each_array(shapes, [&](const char* name, auto& values, const Shape& shape) {
     using T = typename std::remove_cvref_t<decltype(values)>::value_type;
     const H5T_class_t wanted = std::is_floating_point_v<T> ? H5T_FLOAT : H5T_INTEGER;
@@ -217,7 +236,11 @@ StateLayout read_state_layout(hid_t g, const StateOrigin& origin) {
 }
 
 void read_state_arrays(hid_t g, const StateOrigin& origin, CheckpointRecord& record) {
-  record.history_size = read_state_layout(g, origin).history_size;
+  const StateLayout layout = read_state_layout(g, origin);
+  record.history_size = layout.history_size;
+  record.wall_history_size = layout.wall_history_size;
+  record.wall_names = layout.wall_names;
+  record.wall_state = layout.wall_state;
   for_each_array(record, [&](const char* name, auto& values, const Shape&) {
     using T = typename std::remove_cvref_t<decltype(values)>::value_type;
     values = h5::read_dataset<T>(g, name);

@@ -37,6 +37,14 @@ const char* field_units(std::string_view name, bool global) {
   if (global && (name == "coordination_number" || name == "n_contacts" || name == "clapping")) {
     return "1";
   }
+  if (global && name.starts_with("wall_")) {
+    // wall_<name>_<quantity> (simulation/wall_setup.hpp)
+    if (name.ends_with("_position")) return "m";
+    if (name.ends_with("_velocity")) return "m/s";
+    if (name.find("_force_") != std::string_view::npos) return "N";
+    if (name.ends_with("_stress") || name.ends_with("_pressure")) return "Pa";
+    if (name.ends_with("_contacts")) return "1";
+  }
   if (name.starts_with("u_")) return "m";
   if (name.starts_with("v_")) return "m/s";
   if (name.starts_with("w_")) return "rad/s";

@@ -50,6 +50,9 @@ void for_each_array(Record& r, Visit&& visit) {
   visit("shift", r.shift, e3);
   visit("touching", r.touching, e);
   visit("history", r.history, eh);
+  if (r.wall_history_size > 0)
+    visit("wall_history", r.wall_history,
+          Shape{Rows::kParticles, static_cast<hsize_t>(r.wall_history_size), true});
 }
 
 inline std::vector<hsize_t> dims_of(const Shape& shape, hsize_t particles, hsize_t entries) {
@@ -76,7 +79,13 @@ void write_state_arrays(hid_t group, const CheckpointRecord& record, hid_t trans
 struct StateLayout {
   int history_size = 0;
   hsize_t particles = 0, entries = 0;
+  // The walls' part (checkpoint.hpp); absent in files without walls.
+  int wall_history_size = 0;
+  std::string wall_names;
+  std::vector<double> wall_state;
 };
+// The attributes of the walls' part (none for a record without walls).
+void write_wall_attributes(hid_t group, const CheckpointRecord& record);
 StateLayout read_state_layout(hid_t group, const StateOrigin& origin);
 // Reads them back into `record` (its scalars other than history_size are left alone),
 // checking types and shapes (FileError naming `origin`); the values are the caller's to

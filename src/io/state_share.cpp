@@ -204,6 +204,9 @@ StateShare read_share(const ShareSource& source, int n_layers, const PlacementFr
   agreement.plan(share.particles_per_layer);
   CheckpointRecord& state = share.state;
   state.history_size = layout.history_size;
+  state.wall_history_size = layout.wall_history_size;
+  state.wall_names = layout.wall_names;
+  state.wall_state = layout.wall_state;
   const Runs particle_runs = kept_particle_rows(r, layout.particles, agreement);
   read_arrays(r, state, Rows::kParticles, particle_runs);
   const Runs entry_runs = kept_entry_rows(r, layout.entries, state.id);

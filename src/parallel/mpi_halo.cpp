@@ -19,7 +19,8 @@ namespace {
 
 // A contact entry after its particle's record: partner id, touching state, shift, history.
 constexpr std::size_t kEntryHead = 5;
-constexpr std::size_t kGhostSize = particle_record::kSize + 1;  // and its image shift
+// A ghost's record and its image shift.
+std::size_t ghost_size(const ParticleStore& p) { return particle_record::size_of(p) + 1; }
 
 // Where the records for rank q go: blocks[q] for the general exchange, else blocks[0] for
 // the upper and blocks[1] for the lower neighbour (blocks[0] when they are one rank).
@@ -105,7 +106,7 @@ void MpiCommunicator::migrate(ParticleStore& p, ContactList& contacts) {
   // the arrivals. Owner order is free, the next neighbour build matches by ids.
   const std::size_t entry_size = kEntryHead + static_cast<std::size_t>(h);
   auto record_size = [&](const double* at) {
-    return particle_record::kSize +
+    return particle_record::size_of(p) +
            static_cast<std::size_t>(particle_record::following(at)) * entry_size;
   };
   std::vector<GlobalId> owners;
@@ -124,7 +125,7 @@ void MpiCommunicator::migrate(ParticleStore& p, ContactList& contacts) {
   p.keep_locals(stay);
   for (std::size_t at = 0; at < in.size();) {
     const std::int64_t entries = particle_record::add(in.data() + at, p, true);
-    at += particle_record::kSize;
+    at += particle_record::size_of(p);
     for (std::int64_t e = 0; e < entries; ++e, at += entry_size) {
       const double* v = in.data() + at;
       carried.add_saved_partner(std::bit_cast<GlobalId>(v[0]), {v[2], v[3], v[4]},
@@ -167,11 +168,12 @@ void MpiCommunicator::rebuild_halo(ParticleStore& p) {
   std::vector<std::size_t> received;
   const std::vector<double> in = exchange_blocks(blocks, general, received);
   halo_receive_.resize(size_);
-  for (int q = 0; q < size_; ++q) halo_receive_[q] = static_cast<int>(received[q] / kGhostSize);
+  for (int q = 0; q < size_; ++q) halo_receive_[q] = static_cast<int>(received[q] / ghost_size(p));
   binning_.ghost_z_shift.clear();
-  for (std::size_t at = 0; at < in.size(); at += kGhostSize) {
+  const std::size_t ghost = ghost_size(p);
+  for (std::size_t at = 0; at < in.size(); at += ghost) {
     particle_record::add(in.data() + at, p, false);
-    binning_.ghost_z_shift.push_back(in[at + particle_record::kSize]);
+    binning_.ghost_z_shift.push_back(in[at + ghost - 1]);
   }
 }
 

@@ -14,6 +14,7 @@ void append(const ParticleStore& p, std::size_t i, std::int64_t following,
   for (const auto* column : p.double_columns()) out.push_back((*column)[i]);
   out.insert(out.end(),
              {bits_of(p.id[i]), bits_of(p.layer[i]), bits_of(p.fixed[i]), bits_of(following)});
+  for (const auto& column : p.attached) out.push_back(column[i]);
 }
 
 std::int64_t add(const double* at, ParticleStore& store, bool owned) {
@@ -26,6 +27,9 @@ std::int64_t add(const double* at, ParticleStore& store, bool owned) {
   one.add_local(spec);
   const auto columns = one.double_columns();
   for (int c = 0; c < ParticleStore::kDoubleColumns; ++c) (*columns[c])[0] = at[c];
+  one.attached.resize(store.attached.size());
+  for (std::size_t c = 0; c < one.attached.size(); ++c)
+    one.attached[c].assign(1, at[kFixedSize + c]);
   if (owned)
     store.add_local_from(one, 0);
   else

@@ -1,7 +1,8 @@
 #pragma once
 // A particle as it travels between ranks (private to the communicator): its double
 // columns, then id, layer, fixed flag and a count of what follows (contact entries), the
-// integers as the bits of doubles, so that one message of doubles carries any mix.
+// integers as the bits of doubles, so that one message of doubles carries any mix; then
+// its attached columns (as many as every store of the run has).
 #include <bit>
 #include <cstdint>
 #include <vector>
@@ -10,7 +11,8 @@
 
 namespace granwave::particle_record {
 
-constexpr std::size_t kSize = ParticleStore::kDoubleColumns + 4;
+constexpr std::size_t kFixedSize = ParticleStore::kDoubleColumns + 4;
+inline std::size_t size_of(const ParticleStore& p) { return kFixedSize + p.attached.size(); }
 
 void append(const ParticleStore& p, std::size_t i, std::int64_t following,
             std::vector<double>& out);

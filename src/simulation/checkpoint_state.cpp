@@ -41,7 +41,8 @@ constexpr const char* kCheckpointArrays[] = {"id",
                                              "partner_id",
                                              "shift",
                                              "touching",
-                                             "history"};
+                                             "history",
+                                             "wall_history"};
 
 }  // namespace
 
@@ -72,6 +73,13 @@ void Simulation::fill_checkpoint_array(std::string_view name, CheckpointRecord& 
   if (name == "partner_id") return first(list.partner_id, entries, c.partner_id);
   if (name == "touching") return first(list.touching, entries, c.touching);
   if (name == "history") return first(list.history, entries * list.history_size(), c.history);
+  if (name == "wall_history") {
+    const std::size_t k = p.attached.size();
+    c.wall_history.resize(n * k);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < k; ++j) c.wall_history[i * k + j] = p.attached[j][i];
+    return;
+  }
   if (name == "shift") {
     c.shift = interleaved(list.shift, entries);
   } else if (name == "owner_id") {
@@ -86,6 +94,10 @@ CheckpointRecord Simulation::checkpoint_scalars(std::int64_t samples_written,
                                                 std::int64_t snapshots_written) {
   CheckpointRecord c;
   c.history_size = integrator_.contacts().history_size();
+  const WallSet& walls = integrator_.walls();
+  c.wall_history_size = static_cast<int>(walls.history_columns());
+  c.wall_names = walls.names();
+  c.wall_state = walls.saved_state();
   c.step = integrator_.steps();
   c.time = time();
   c.samples_written = samples_written;
@@ -103,6 +115,7 @@ CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
   const auto arrays = checkpoint_arrays(c);
   RecordColumns particles{{{&c.id}, {&c.layer}, {&c.fixed}}, {}};
   for (int a = 0; a < 12; ++a) particles.doubles.push_back({arrays[a], a < 5 ? 1 : 3});
+  if (c.wall_history_size > 0) particles.doubles.push_back({&c.wall_history, c.wall_history_size});
   RecordColumns entries{{{&c.owner_id}, {&c.partner_id}, {&c.touching}}, {{&c.shift, 3}}};
   if (c.history_size > 0) entries.doubles.push_back({&c.history, c.history_size});
   c.particle_rows = arrange_rows(communicator_, particles, shared);
@@ -155,6 +168,10 @@ void Simulation::write_checkpoint(RunOutput& output, std::int64_t samples_writte
 
 void Simulation::restore(CheckpointRecord c, const std::vector<std::int64_t>& particles_per_layer) {
   packing_.particles = particles_from_state(c);
+  WallSet& walls = integrator_.walls();
+  if (packing_.particles.attached.size() != walls.history_columns())
+    packing_.particles.set_attached_columns(walls.history_columns());
+  if (!c.wall_state.empty()) walls.restore_state(c.wall_state);
   // The saved entries carry the history; the neighbour build matches them by ids.
   ContactList saved = contacts_from_state(c);
   // Every owned side counted its entries' changes; the total is what matters.

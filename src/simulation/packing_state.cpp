@@ -30,6 +30,12 @@ ParticleStore particles_from_state(const CheckpointRecord& c) {
     for (int a = 5; a < 12; ++a)
       for (int d = 0; d < 3; ++d) (*columns[5 + 3 * (a - 5) + d])[i] = (*arrays[a])[3 * i + d];
   }
+  const auto walls = static_cast<std::size_t>(c.wall_history_size);
+  if (walls > 0 && c.wall_history.size() == n * walls) {
+    p.set_attached_columns(walls);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < walls; ++k) p.attached[k][i] = c.wall_history[i * walls + k];
+  }
   p.sort_locals_by_id();
   return p;
 }

@@ -30,12 +30,15 @@ const RelaxRecord& Simulation::relax() {
   outcome.converged = false;
   outcome.ekin_epot_target = input_.relax.ekin_epot_ratio;
   outcome.force_residual_target = input_.relax.force_residual;
+  // Wall schedules and pressure ramps start with the run, not with the relaxation.
+  integrator_.walls().set_clock_running(false);
   if (input_.relax.method == "fire")
     relax_fire(outcome);
   else
     relax_damped(outcome);
   outcome.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  integrator_.walls().set_clock_running(true);
   relax_ = outcome;
   from_rest_ = true;
   if (relax_progress_)

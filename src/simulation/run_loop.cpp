@@ -32,7 +32,7 @@ class SampleRecorder {
         output_(output),
         writes_(comm.rank() == 0),
         buffer_(SampleBuffer::shared_capacity(comm, n_layers, int(layer_field_names().size())),
-                int(layer_field_names().size()), int(global_field_names().size())),
+                int(layer_field_names().size()), int(sim.global_fields().size())),
         samples_(samples),
         snapshots_(snapshots) {}
 
@@ -83,7 +83,7 @@ void Simulation::create_run_file(RunOutput& output, const std::string& out_path,
     const auto parent = std::filesystem::path(out_path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
   }
-  output.create(header, SignalLayout{layer_field_names(), global_field_names(), layer_z_},
+  output.create(header, SignalLayout{layer_field_names(), global_fields(), layer_z_},
                 [&](RunFileWriter& writer) { write_relax_record(writer, relax_); });
   // One record at a time, so that a write holds one copy of one kind of row.
   {

@@ -175,13 +175,18 @@ void check_available(const Input& input) {
     throw input.error("packing.type",
                       "packing type '" + input.packing.type + "' is not available in this version");
   const std::string& source = input.source.type;
-  if (source != "velocity_pulse" && source != "layer_shift" && source != "standing_wave")
+  if (source != "velocity_pulse" && source != "layer_shift" && source != "standing_wave" &&
+      source != "wall_cosine")
     throw input.error("source.type",
                       "source type '" + source + "' is not available in this version");
   if (source == "standing_wave" && !input.packing.periodic[2])
     throw input.error(
         "packing.periodic",
         "a standing wave needs a bar periodic along z: add \"z\" to packing.periodic");
+  // FIRE's steps change dt and its velocity mixing knows nothing of a wall's mass.
+  if (input.walls.any() && input.relax.enabled && input.relax.method == "fire")
+    throw input.error("relax.method",
+                      "\"fire\" does not move walls: use \"damped\" with [walls.*] tables");
 }
 
 namespace {

@@ -13,6 +13,7 @@
 #include "granwave/io/state_validation.hpp"
 #include "granwave/io/stop_record.hpp"
 #include "granwave/simulation/packing_state.hpp"
+#include "granwave/simulation/wall_setup.hpp"
 #include "granwave/sources/sources.hpp"
 
 namespace granwave {
@@ -67,6 +68,16 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
   if (communicator_.size() > packing_.n_layers)
     throw input_.error("packing.layers", "cannot split " + count_text(packing_.n_layers, "layer") +
                                              " over " + count_text(communicator_.size(), "rank"));
+  // Before the particles travel: their records carry the walls' history columns. A packing
+  // file's walls continue where they were, with their contacts' history if they are the
+  // same walls.
+  const SavedWalls saved =
+      loaded_ ? SavedWalls{loaded_->wall_names, loaded_->wall_state} : SavedWalls{};
+  integrator_.set_walls(make_walls(input_, packing_.particles, communicator_, saved));
+  const WallSet& walls = integrator_.walls();
+  if (saved.names != walls.names() ||
+      packing_.particles.attached.size() != walls.history_columns())
+    packing_.particles.set_attached_columns(walls.history_columns());
   if (loaded_) {
     adopt_packing_file();
     return;
@@ -97,9 +108,16 @@ std::int64_t Simulation::particle_count() {
   return n;
 }
 
+std::vector<std::string> Simulation::global_fields() const {
+  std::vector<std::string> names = global_field_names();
+  for (std::string& name : wall_signal_names(integrator_.walls())) names.push_back(std::move(name));
+  return names;
+}
+
 const Sample& Simulation::sample(std::span<std::int64_t> also_sum) {
-  const Sample& s = probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(),
-                                  communicator_, also_sum);
+  probe_.sample(packing_.particles, record_, integrator_.entry_state_changes(), communicator_,
+                also_sum);
+  const Sample& s = probe_.add_globals(wall_signal_values(integrator_.walls()));
   // The global energies are reduced over the ranks: every rank decides alike. A NaN or
   // inf velocity makes E_kin non-finite, so this also checks the velocities at no cost.
   // On a breach, the state check names the particle if it can.
@@ -174,6 +192,8 @@ void Simulation::excite() {
     // (the default) follows a relaxed packing's layers.
     const std::vector<double>& z = s.standing_wave_z == "lattice" ? packing_.layer_z : layer_z_;
     apply_standing_wave(p, z, packing_.box.lo.z, packing_.box.length(2), s.modes, s.amplitude);
+  } else if (s.type == "wall_cosine") {
+    // The source wall moves on its own schedule from t = 0 (make_walls).
   } else {
     throw input_.error("source.type",
                        "source type '" + s.type + "' is not available in this version");

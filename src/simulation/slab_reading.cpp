@@ -84,6 +84,8 @@ PackingFileShare read_packing_share(const Input& input, Communicator& communicat
   out.packing.particles = particles_from_state(share.state);
   out.contacts = contacts_from_state(share.state);
   out.particles_per_layer = std::move(share.particles_per_layer);
+  out.wall_names = share.state.wall_names;
+  out.wall_state = share.state.wall_state;
   return out;
 }
 

@@ -80,6 +80,12 @@ class ParticleStore {
   std::array<Column, 3> f, t;     // force, torque
   std::array<Column, 3> r0;       // reference position (at excitation)
   std::array<Column, 3> phi;      // accumulated rotation, integral of w dt
+  // Per-particle state that belongs to other objects (the history of each wall contact,
+  // integrate/walls.hpp): carried wherever the particle goes, like every column above,
+  // but not part of double_columns(), so that a store without walls pays nothing.
+  std::vector<Column> attached;
+  // Sets the number of attached columns, each zero for the particles already present.
+  void set_attached_columns(std::size_t count);
 
  private:
   std::size_t n_local_ = 0;

@@ -13,6 +13,7 @@
 #include "granwave/integrate/contact_state.hpp"
 #include "granwave/integrate/force_pass.hpp"
 #include "granwave/integrate/phase_timer.hpp"
+#include "granwave/integrate/walls.hpp"
 #include "granwave/neighbor/neighbor_list.hpp"
 
 namespace granwave {
@@ -70,6 +71,12 @@ class Integrator {
   // force pass at the end of the step.
   void step(ParticleStore& particles, ContactRecord* record);
 
+  // The walls (none by default); they step with the particles, and their contact history
+  // is in the particles' attached columns (set_walls sizes them).
+  void set_walls(WallSet walls) { walls_ = std::move(walls); }
+  WallSet& walls() { return walls_; }
+  const WallSet& walls() const { return walls_; }
+
   // Wall time of this rank's force passes, neighbour work and halo exchanges since the
   // last reset; the caller charges its own phases (output) to it too.
   PhaseTimer& timer() { return timer_; }
@@ -79,6 +86,7 @@ class Integrator {
   PhaseTimer::Clock::time_point refresh_neighbors(ParticleStore& particles, bool force_rebuild);
 
   AnyContactLaw law_;
+  WallSet walls_;
   BackgroundDamping damping_;
   double dt_;
   Box box_;

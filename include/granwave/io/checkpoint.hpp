@@ -38,6 +38,13 @@ struct CheckpointRecord {
   std::vector<double> shift;                       // [E,3]
   std::vector<std::uint8_t> touching;              // [E]
   std::vector<double> history;                     // [E * history_size]
+  // Walls (integrate/walls.hpp), when the run has any: each particle's wall-contact
+  // history, [N, wall_history_size], and every wall's saved state (attributes wall_names,
+  // comma-separated, and wall_state [walls * 3]: position, velocity, acceleration).
+  int wall_history_size = 0;
+  std::vector<double> wall_history;
+  std::string wall_names;
+  std::vector<double> wall_state;
   // Which rows of the whole state the arrays hold (the scalars are the whole state's).
   RowWindow particle_rows, entry_rows;
 };

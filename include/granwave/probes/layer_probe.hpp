@@ -57,6 +57,12 @@ class LayerProbe {
   const Sample& sample(const ParticleStore& particles, const ContactRecord& record,
                        std::int64_t entry_state_changes, Communicator& communicator,
                        std::span<std::int64_t> also_sum = {});
+  // Appends values to the last sample's globals (quantities other objects measured at the
+  // same time: the walls'); returns the sample.
+  const Sample& add_globals(std::span<const double> values) {
+    sample_.globals.insert(sample_.globals.end(), values.begin(), values.end());
+    return sample_;
+  }
   // The last sample with every layer, on rank 0 (no layers elsewhere). Collective; only
   // drivers that keep whole signals in memory need it.
   const Sample& gather_to_root(Communicator& communicator);

@@ -68,6 +68,8 @@ class Simulation {
   // layers and the global fields (collective; valid until the next sample). `also_sum` is
   // summed over ranks in the sample's reduction (LayerProbe::sample).
   const Sample& sample(std::span<std::int64_t> also_sum = {});
+  // The names of the samples' global values: global_field_names() and the walls' signals.
+  std::vector<std::string> global_fields() const;
   // The same with every layer on rank 0 (none elsewhere), for drivers that keep whole
   // signals in memory; the gather costs what the bar's size costs, so run() does not use it.
   const Sample& sample_on_root();

@@ -26,6 +26,8 @@ struct PackingFileShare {
   ContactList contacts;
   RelaxRecord relax;
   std::vector<std::int64_t> particles_per_layer;
+  std::string wall_names;  // the saved walls (checkpoint.hpp), if the file has any
+  std::vector<double> wall_state;
 };
 // Collective. Throws InputError naming packing.path (or packing.layers for more ranks than
 // layers), alike on every rank.
