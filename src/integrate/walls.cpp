@@ -159,8 +159,7 @@ void WallSet::add_forces(ParticleStore& p, const Box& box, double dt, double tim
     WallState& state = states_[w];
     for (int d = 0; d < 3; ++d) {
       ExactSum total;
-      std::copy(in + d * ExactSum::kWords, in + (d + 1) * ExactSum::kWords,
-                total.words().begin());
+      std::copy(in + d * ExactSum::kWords, in + (d + 1) * ExactSum::kWords, total.words().begin());
       state.force[d] = total.round();
     }
     state.contacts = in[3 * ExactSum::kWords];
@@ -180,7 +179,8 @@ void WallSet::add_forces(ParticleStore& p, const Box& box, double dt, double tim
 
 std::vector<double> WallSet::saved_state() const {
   std::vector<double> out;
-  for (const WallState& s : states_) out.insert(out.end(), {s.position, s.velocity, s.acceleration});
+  for (const WallState& s : states_)
+    out.insert(out.end(), {s.position, s.velocity, s.acceleration});
   return out;
 }
 

@@ -133,9 +133,9 @@ std::vector<double> wall_signal_values(const WallSet& walls) {
   std::vector<double> values;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const WallState& s = walls.state(w);
-    values.insert(values.end(), {s.position, s.velocity, s.force[0], s.force[1], s.force[2],
-                                 walls.stress(w), static_cast<double>(s.contacts),
-                                 s.target_pressure});
+    values.insert(values.end(),
+                  {s.position, s.velocity, s.force[0], s.force[1], s.force[2], walls.stress(w),
+                   static_cast<double>(s.contacts), s.target_pressure});
   }
   return values;
 }

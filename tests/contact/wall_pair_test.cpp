@@ -58,8 +58,7 @@ TEST(WallPair, TheForcePointsAwayFromEitherWall) {
   const LinearFrictionless law{{1e3, 0.0}, {}};
   double unused = 0.0;
   const PairOutput lower = evaluate_wall_pair(law, at_overlap(1e-8), History(&unused), 1e-9);
-  const PairOutput upper =
-      evaluate_wall_pair(law, at_overlap(1e-8, true), History(&unused), 1e-9);
+  const PairOutput upper = evaluate_wall_pair(law, at_overlap(1e-8, true), History(&unused), 1e-9);
   EXPECT_NEAR(lower.force[2], 1e3 * 1e-8, 1e-16);
   EXPECT_EQ(upper.force[2], -lower.force[2]);
   EXPECT_EQ(lower.force[0], 0.0);

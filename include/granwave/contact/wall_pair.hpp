@@ -10,9 +10,9 @@
 namespace granwave {
 
 struct WallPairInput {
-  int axis = 2;         // the wall's normal is +axis (a lower wall) or -axis (upper)
-  double sign = 1.0;    // +1 lower wall, -1 upper wall
-  double height = 0.0;  // sign * (r_axis - wall position): distance of the centre
+  int axis = 2;                // the wall's normal is +axis (a lower wall) or -axis (upper)
+  double sign = 1.0;           // +1 lower wall, -1 upper wall
+  double height = 0.0;         // sign * (r_axis - wall position): distance of the centre
   double wall_velocity = 0.0;  // along the axis
   double radius = 0.0;
   double v[3], w[3];

@@ -45,8 +45,8 @@ struct WallSpec {
 
 // What a wall is doing; the same on every rank.
 struct WallState {
-  double position = 0.0, velocity = 0.0;  // along the axis
-  double acceleration = 0.0;              // along the axis (pressure walls)
+  double position = 0.0, velocity = 0.0;       // along the axis
+  double acceleration = 0.0;                   // along the axis (pressure walls)
   std::array<double, 3> force{0.0, 0.0, 0.0};  // exerted on the wall by the particles
   double area = 0.0;                           // over which its stress is averaged
   std::int64_t contacts = 0;                   // particles touching it
