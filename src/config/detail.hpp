@@ -38,6 +38,13 @@ inline std::string contact_key(std::string_view name) { return "contact." + std:
 // contact_key of every registered key, in the registry's order.
 const std::vector<std::string>& contact_law_key_names();
 
+// The [walls.<name>] and [units] keys (walls_schema.cpp), part of fields_of.
+std::vector<Field> wall_fields(WallsInput& walls);
+std::vector<Field> unit_fields(UnitsInput& units);
+// "walls.x_lower", ... in kWallNames order, and the key `name` of wall number `wall`.
+const std::vector<std::string>& wall_table_names();
+std::string wall_key(std::size_t wall, std::string_view name);
+
 // The complete input, defaults included, as TOML (the run file's `input` attribute).
 std::string effective_toml(const Input& in);
 
@@ -49,6 +56,10 @@ using OverrideOrigins = std::map<std::string, std::string, std::less<>>;
 // Applies one "dotted.key=value" override to `root`, creating intermediate tables.
 void apply_override(toml::table& root, const std::string& text, const std::string& file,
                     OverrideOrigins& origins);
+
+// The SI size of one reduced unit of every key that a reduced input set and that was
+// converted (units.cpp); empty for an SI input.
+using SiFactors = std::map<std::string, double, std::less<>>;
 
 // Turns a problem with a key into an InputError that points at where the user wrote the key:
 // a line of the input file or a --set option.
@@ -68,9 +79,12 @@ class Diagnostics {
   // given, else from the key itself, else (key absent) from `locate_by`.
   [[noreturn]] void fail(std::string_view key, const std::string& problem,
                          const toml::node* node = nullptr, std::string_view locate_by = {}) const;
-  // A value that violates `requirement` ("must be > 0"); appends the offending value.
+  // A value that violates `requirement` ("must be > 0"); appends the offending value, as
+  // written and, for a converted reduced value, in SI (what the rules compare).
   [[noreturn]] void reject(std::string_view key, const std::string& requirement,
                            std::string_view locate_by = {}) const;
+  // The conversion factors of a reduced input, for reject's SI values; kept by reference.
+  void use_si_factors(const SiFactors& factors) { si_factors_ = &factors; }
 
  private:
   const std::string* override_for(std::string_view key) const;
@@ -78,10 +92,13 @@ class Diagnostics {
   std::string file_;
   const toml::table& root_;
   const OverrideOrigins& origins_;
+  const SiFactors* si_factors_ = nullptr;
 };
 
 // A short human rendering of a value for messages: `string "abc"`, `integer 4`, `a table`.
 std::string describe(const toml::node& node);
+// A number (or an array of numbers) times `factor`: a reduced value in SI.
+std::string describe_scaled(const toml::node& node, double factor);
 // A number as people write it in input files (1e-06, 0.5), not toml++'s 17 digits.
 std::string format_number(double value);
 
@@ -95,7 +112,17 @@ bool is_known_table(std::string_view key);
 void check_unknown_keys(const toml::table& root, const Diagnostics& diag);
 // Copies every known key present in `root` into `in`, checking its type.
 void read_fields(const toml::table& root, Input& in, const Diagnostics& diag);
-// The range and consistency rules; `in` holds the values after read_fields.
+// Sets `enabled` on every wall whose table is present.
+void mark_present_walls(WallsInput& walls, const Diagnostics& diag);
+// [units]: system one of "si", "reduced"; unit sizes > 0 and only with "reduced".
+void validate_units(const UnitsInput& units, const Diagnostics& diag);
+// Multiplies every real-valued key the input sets by its reduced unit's SI size (nothing
+// for an SI input), and returns the factors used.
+SiFactors convert_to_si(Input& in, const Diagnostics& diag);
+// Refuses converted values no granular sample has (a density of 2e6 kg/m^3): an SI value
+// in a reduced input.
+void check_plausibly_reduced(const Input& in, const Diagnostics& diag, const SiFactors& factors);
+// The range and consistency rules; `in` holds the values after read_fields (in SI).
 void validate(const Input& in, const Diagnostics& diag);
 // The rules of [analysis] alone (part of validate; also used by load_analysis_settings).
 void validate_analysis(const AnalysisInput& analysis, const Diagnostics& diag);

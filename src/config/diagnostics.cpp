@@ -41,8 +41,13 @@ void Diagnostics::fail(std::string_view key, const std::string& problem, const t
 void Diagnostics::reject(std::string_view key, const std::string& requirement,
                          std::string_view locate_by) const {
   const toml::node* node = find(key);
-  const std::string got = node != nullptr ? ", got " + describe(*node)
-                                          : " (not set; the default value does not qualify)";
+  std::string got = node != nullptr ? ", got " + describe(*node)
+                                    : " (not set; the default value does not qualify)";
+  if (si_factors_ != nullptr && node != nullptr) {
+    const auto factor = si_factors_->find(key);
+    if (factor != si_factors_->end() && factor->second != 1.0)
+      got += " in reduced units, " + describe_scaled(*node, factor->second) + " in SI";
+  }
   fail(key, requirement + got, nullptr, locate_by);
 }
 
@@ -50,6 +55,16 @@ std::string format_number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6g", value);
   return buffer;
+}
+
+std::string describe_scaled(const toml::node& node, double factor) {
+  if (const auto* list = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < list->size(); ++i)
+      out += (i > 0 ? ", " : "") + format_number(list->get(i)->value_or(0.0) * factor);
+    return out + "]";
+  }
+  return format_number(node.value_or(0.0) * factor);
 }
 
 std::string describe(const toml::node& node) {

@@ -88,6 +88,37 @@ bool recorded_for_packing(std::string_view key, const PackingInput& p) {
   return true;
 }
 
+// A wall's keys are recorded for a present wall only, and only those its control reads
+// (walls_rules.cpp refuses the others), so that the record reads back as the same input.
+// Inputs without walls then read as before walls existed.
+bool recorded_for_walls(std::string_view key, const WallsInput& walls) {
+  for (std::size_t w = 0; w < kWallNames.size(); ++w) {
+    const std::string& table = wall_table_names()[w];
+    if (!key.starts_with(table + ".")) continue;
+    const WallInput& wall = walls.wall[w];
+    if (!wall.enabled) return false;
+    const std::string_view name = key.substr(table.size() + 1);
+    if (name == "pressure" || name == "mass" || name == "damping" || name == "pressure_final")
+      return wall.control == "pressure";
+    if (name == "ramp_time") return wall.control == "pressure" && wall.pressure_final;
+    if (name == "amplitude" || name == "period") return wall.control == "cosine_step";
+    if (name == "start") return wall.control != "fixed";
+    return true;
+  }
+  return true;
+}
+
+// The record is SI whatever [units] said (the file contract): an input in reduced units is
+// stored converted, as an SI input, and says so in a comment. Two inputs that convert to
+// the same SI values are then the same trajectory, and the record reads back as the same
+// input.
+std::string units_comment(const UnitsInput& u) {
+  if (u.system != "reduced") return {};
+  return "# Written in reduced units (units.length = " + format_number(u.length) +
+         " m, units.mass = " + format_number(u.mass) +
+         " kg, units.time = " + format_number(u.time) + " s), stored here converted to SI.\n";
+}
+
 }  // namespace
 
 std::string effective_toml(const Input& in) {
@@ -102,10 +133,14 @@ std::string effective_toml(const Input& in) {
     if (field.key == "packing.orientation" && in.packing.orientation == "z") continue;
     // Likewise the keys that only one packing type or radius distribution reads.
     if (!recorded_for_packing(field.key, in.packing)) continue;
+    if (!recorded_for_walls(field.key, in.walls)) continue;
+    if (field.key.starts_with("units.")) continue;  // stored in SI: see units_comment
+    const bool wall_source = field.key == "source.wall" || field.key == "source.wall_amplitude";
+    if (wall_source && in.source.type != "wall_cosine") continue;
     std::visit(ToNode{root, field.key}, field.target);
   }
   std::ostringstream text;
-  text << root;
+  text << units_comment(in.units) << root;
   return text.str();
 }
 

@@ -1,5 +1,5 @@
-// load_input: read the file, apply --set overrides, then check keys, types and ranges in
-// that order, so the first error reported is the most fundamental one.
+// load_input: read the file, apply --set overrides, then check keys, types, units and
+// ranges in that order, so the first error reported is the most fundamental one.
 #include "granwave/config/input.hpp"
 
 #include <cerrno>
@@ -75,15 +75,23 @@ Input load_input(const std::string& path, const std::vector<std::string>& overri
     config_detail::apply_override(root, text, path, origins);
   }
 
-  const config_detail::Diagnostics diag(path, root, origins);
+  config_detail::Diagnostics diag(path, root, origins);
   config_detail::check_unknown_keys(root, diag);
   Input in;
   config_detail::read_fields(root, in, diag);
+  // Reduced units become SI before any rule, so the rules and everything after them see SI.
+  config_detail::validate_units(in.units, diag);
+  const config_detail::SiFactors factors = config_detail::convert_to_si(in, diag);
+  diag.use_si_factors(factors);
+  config_detail::check_plausibly_reduced(in, diag, factors);
   config_detail::validate(in, diag);
 
   in.source_file = path;
   for (const std::string& key : config_detail::known_keys())
     if (const toml::node* node = diag.find(key)) in.key_lines[key] = diag.line_of(key, *node);
+  // The engine's wall checks (a wall that overlaps particles) name the wall's table.
+  for (const std::string& table : config_detail::wall_table_names())
+    if (const toml::node* node = diag.find(table)) in.key_lines[table] = diag.line_of(table, *node);
   for (const auto& [key, text] : origins) in.key_overrides[key] = text;
   in.toml_text = config_detail::effective_toml(in);
   return in;

@@ -170,11 +170,8 @@ void validate(const Input& in, const Diagnostics& diag) {
     // Mode kappa has wavelength L/kappa; above L/2 layers it is not resolved by the layers.
     r.each_in("source.modes", s.modes, 1, p.layers / 2, layers);
   }
-  if (s.type == "wall_cosine") {
-    r.need("source.period", diag.find("source.period") != nullptr,
-           "is required for source.type = \"wall_cosine\"", "source.type");
-    r.require("source.period", s.period > 0, "must be > 0 for source.type = \"wall_cosine\"");
-  }
+  validate_walls(r, in, diag);
+  if (s.type == "wall_cosine") validate_wall_source(r, in, diag);
 
   if (in.run.dt) r.require("run.dt", *in.run.dt > 0, "must be > 0");
   r.require("run.duration", in.run.duration > 0, "must be > 0");

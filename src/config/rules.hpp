@@ -1,6 +1,6 @@
 #pragma once
-// The rule checker shared by the rule files of the config layer (rules.cpp and
-// packing_rules.cpp). Not installed.
+// The rule checker shared by the rule files of the config layer (rules.cpp,
+// packing_rules.cpp, walls_rules.cpp). Not installed.
 #include <algorithm>
 #include <string>
 #include <string_view>
@@ -58,5 +58,8 @@ inline std::string num(double value) { return format_number(value); }
 
 // The [packing] table and its [packing.polydispersity].
 void validate_packing(const Rules& r, const PackingInput& p, const Diagnostics& diag);
+// The [walls.<name>] tables, and the wall_cosine source's keys (walls_rules.cpp).
+void validate_walls(const Rules& r, const Input& in, const Diagnostics& diag);
+void validate_wall_source(const Rules& r, const Input& in, const Diagnostics& diag);
 
 }  // namespace granwave::config_detail

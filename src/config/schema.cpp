@@ -1,6 +1,7 @@
 // The accepted keys and their types. Adding an input key means one line in fields_of() or,
-// for [packing], packing_fields() (plus a rule in rules.cpp or packing_rules.cpp if it has a
-// range); unknown-key checking follows automatically.
+// for [packing], packing_fields(), for the walls and [units] walls_schema.cpp (plus a rule
+// in rules.cpp, packing_rules.cpp or walls_rules.cpp if it has a range, and for a number
+// its dimension in dimensions.cpp); unknown-key checking follows automatically.
 // A contact law's keys are declared by its parts instead and come from the registry.
 #include <algorithm>
 #include <cmath>
@@ -14,12 +15,12 @@
 namespace granwave::config_detail {
 namespace {
 
-constexpr std::array<std::string_view, 13> kTables = {
+constexpr std::array<std::string_view, 15> kTables = {
     "particles", "packing",    "packing.polydispersity",
     "contact",   "background", "relax",
-    "source",    "run",        "neighbor",
-    "output",    "analysis",   "eigen",
-    "modes"};
+    "source",    "walls",      "units",
+    "run",       "neighbor",   "output",
+    "analysis",  "eigen",      "modes"};
 
 // Reads one key's node into one kind of target, reporting type errors for that key.
 class FieldReader {
@@ -204,6 +205,8 @@ std::vector<Field> fields_of(Input& in) {
       {"source.amplitude", &s.amplitude},
       {"source.standing_wave_z", &s.standing_wave_z},
       {"source.period", &s.period},
+      {"source.wall", &s.wall},
+      {"source.wall_amplitude", &s.wall_amplitude},
       {"run.dt", &in.run.dt},
       {"run.duration", &in.run.duration},
       {"run.allow_large_dt", &in.run.allow_large_dt},
@@ -244,12 +247,20 @@ std::vector<Field> fields_of(Input& in) {
   const std::vector<Field> packing = packing_fields(in.packing);
   fields.insert(fields.begin() + 1, packing.begin(), packing.end());
   insert_contact_law_fields(fields, c);
+  const auto run =
+      std::find_if(fields.begin(), fields.end(), [](const Field& f) { return f.key == "run.dt"; });
+  std::vector<Field> walls_and_units = wall_fields(in.walls);
+  const std::vector<Field> units = unit_fields(in.units);
+  walls_and_units.insert(walls_and_units.end(), units.begin(), units.end());
+  fields.insert(run, walls_and_units.begin(), walls_and_units.end());
   return fields;
 }
 
 void read_fields(const toml::table& root, Input& in, const Diagnostics& diag) {
   // The table's presence switches polydispersity on; an explicit `enabled` read below wins.
   in.packing.polydispersity.enabled = diag.find("packing.polydispersity") != nullptr;
+  // Likewise a wall table, even an empty one, puts its wall in.
+  mark_present_walls(in.walls, diag);
   for (const Field& field : fields_of(in)) {
     if (const toml::node* node = toml::at_path(root, field.key).node()) {
       std::visit(FieldReader(diag, field.key, *node), field.target);
@@ -264,10 +275,16 @@ std::vector<std::string> known_keys() {
   return keys;
 }
 
-std::vector<std::string> known_tables() { return {kTables.begin(), kTables.end()}; }
+std::vector<std::string> known_tables() {
+  std::vector<std::string> tables(kTables.begin(), kTables.end());
+  for (const std::string& wall : wall_table_names()) tables.push_back(wall);
+  return tables;
+}
 
 bool is_known_table(std::string_view key) {
-  return std::find(kTables.begin(), kTables.end(), key) != kTables.end();
+  const std::vector<std::string>& walls = wall_table_names();
+  return std::find(kTables.begin(), kTables.end(), key) != kTables.end() ||
+         std::find(walls.begin(), walls.end(), key) != walls.end();
 }
 
 }  // namespace granwave::config_detail

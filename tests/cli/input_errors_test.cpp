@@ -275,12 +275,6 @@ TEST(CliInputErrors, RandomLoosePeriodicSideShorterThanTheInteractionRange) {
       << o;
 }
 
-TEST(CliInputErrors, SourceWallCosineNotAvailableInRun) {
-  expect_file_case({"wall_cosine", "type = \"velocity_pulse\"",
-                    "type = \"wall_cosine\"\nperiod = 1.0e-5", "source.type",
-                    "type = \"wall_cosine\"", "not available in this version"});
-}
-
 TEST(CliInputErrors, SourceWallCosineNeedsAPeriod) {
   expect_file_case({"wall_cosine without period", "type = \"velocity_pulse\"",
                     "type = \"wall_cosine\"", "source.period", "type = \"wall_cosine\"",

@@ -142,8 +142,8 @@ struct WallInput {
   double kt = 0.0;
   double mu = 0.0;
 };
-inline constexpr std::array<std::string_view, 6> kWallNames = {
-    "x_lower", "x_upper", "y_lower", "y_upper", "z_lower", "z_upper"};
+inline constexpr std::array<std::string_view, 6> kWallNames = {"x_lower", "x_upper", "y_lower",
+                                                               "y_upper", "z_lower", "z_upper"};
 struct WallsInput {
   std::array<WallInput, 6> wall;  // in kWallNames order: axis = index / 2, upper = index % 2
   bool any() const {
