@@ -15,6 +15,7 @@
 #include "granwave/io/run_file.hpp"
 #include "granwave/io/staged_file.hpp"
 #include "granwave/reports/analysis_report.hpp"
+#include "granwave/reports/wall_pulse_report.hpp"
 
 namespace granwave {
 
@@ -88,7 +89,20 @@ int analyze(const CommonOptions& o, Communicator& communicator) {
   const RunFileContents run = read_run_file(o.file);
   const AnalysisInput settings = load_analysis_settings(run.input_toml, o.file, overrides);
   if (o.verbose_on(0)) print_effective_input(run.input_toml);
-  AnalysisReport report = analyze_run(run, o.file, run_facts(run.input_toml, o.file), settings);
+  const RunFacts facts = run_facts(run.input_toml, o.file);
+  if (facts.source_type == "wall_cosine") {
+    // A tablet's sound test: the walls' stresses, not the layers, carry the signal.
+    const WallPulseReport pulse = wall_pulse_report(run, facts.source_wall, o.file);
+    if (!run.complete) warn(o.file + " is incomplete (complete = 0)");
+    write_wall_pulse_file(out, GRANWAVE_VERSION, o.file, run.input_toml, pulse);
+    if (o.json) print_json(wall_pulse_json(pulse, out));
+    if (o.summary_on(0)) {
+      std::fputs(wall_pulse_summary(pulse).c_str(), stdout);
+      std::printf("  written to %s, group /analysis/wall_pulse\n", out.c_str());
+    }
+    return kExitOk;
+  }
+  AnalysisReport report = analyze_run(run, o.file, facts, settings);
   check_noise_floor(run, report);
   if (!run.complete) warn(o.file + " is incomplete (complete = 0)");
   for (const std::string& w : report.warnings) warn(w);

@@ -167,6 +167,9 @@ void WallSet::add_forces(ParticleStore& p, const Box& box, double dt, double tim
   for (std::size_t w = 0; w < walls; ++w) {
     const WallSpec& s = specs_[w];
     WallState& state = states_[w];
+    // The particles feel the opposite of the wall's force, moving with the wall's
+    // velocity over the step.
+    work_ -= state.force[s.axis] * state.velocity * dt;
     state.area = area_of(w, box);
     if (s.control != WallControl::pressure) continue;
     state.target_pressure = target_pressure(s, time);
@@ -181,16 +184,18 @@ std::vector<double> WallSet::saved_state() const {
   std::vector<double> out;
   for (const WallState& s : states_)
     out.insert(out.end(), {s.position, s.velocity, s.acceleration});
+  out.push_back(work_);
   return out;
 }
 
 void WallSet::restore_state(std::span<const double> saved) {
-  if (saved.size() != kSavedPerWall * states_.size())
+  if (saved.size() != saved_size())
     throw std::invalid_argument("WallSet: saved wall state of " + std::to_string(saved.size()) +
                                 " values for " + std::to_string(states_.size()) + " walls");
   for (std::size_t w = 0; w < states_.size(); ++w)
     restore_wall(w, saved[kSavedPerWall * w], saved[kSavedPerWall * w + 1],
                  saved[kSavedPerWall * w + 2]);
+  work_ = saved.back();
 }
 
 void WallSet::restore_wall(std::size_t w, double position, double velocity, double acceleration) {

@@ -62,6 +62,8 @@ RunFacts run_facts(const std::string& stored_toml, const std::string& origin) {
   RunFacts facts;
   facts.density = root["particles"]["density"].value_or(facts.density);
   const std::string type = root["source"]["type"].value_or(std::string("velocity_pulse"));
+  facts.source_type = type;
+  facts.source_wall = root["source"]["wall"].value_or(facts.source_wall);
   facts.source_layer = static_cast<int>(
       root["source"]["layer"].value_or<std::int64_t>(type == "layer_shift" ? 0 : 1));
   for (const char* key : {"velocity", "displacement"}) {

@@ -120,7 +120,9 @@ const Sample& Simulation::sample(std::span<std::int64_t> also_sum) {
   // The global energies are reduced over the ranks: every rank decides alike. A NaN or
   // inf velocity makes E_kin non-finite, so this also checks the velocities at no cost.
   // On a breach, the state check names the particle if it can.
-  if (const MonitorBreach breach = monitor_.energy(s.global(kGlobalEkin) + s.global(kGlobalEpot))) {
+  // What the walls put in is no breach: the bound is on the energy less their work.
+  const double energy = s.global(kGlobalEkin) + s.global(kGlobalEpot) - integrator_.walls().work();
+  if (const MonitorBreach breach = monitor_.energy(energy)) {
     check_state(integrator_.steps());
     monitor_.stop(integrator_.steps(), time(), breach);
   }

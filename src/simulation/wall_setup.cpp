@@ -51,7 +51,7 @@ WallSet make_walls(const Input& input, const ParticleStore& p, Communicator& com
                    const SavedWalls& saved) {
   if (!input.walls.any()) return {};
   const std::vector<std::string> saved_names = split_names(saved.names);
-  const bool saved_whole = saved.state.size() == WallSet::kSavedPerWall * saved_names.size();
+  const bool saved_whole = saved.state.size() == WallSet::kSavedPerWall * saved_names.size() + 1;
   std::vector<std::pair<std::size_t, std::size_t>> continued;  // (spec, saved) indices
   // The packing's extent along each axis: lowest r - a and highest r + a.
   std::array<double, 6> reach;
@@ -99,10 +99,19 @@ WallSet make_walls(const Input& input, const ParticleStore& p, Communicator& com
     }
     // How deep the deepest particle reaches through the wall at start (decided from a
     // reduced value, alike on every rank).
-    double deepest = 0.0;
-    for (std::size_t i = 0; i < p.n_local(); ++i)
-      deepest = std::max(deepest, p.radius[i] - s.sign() * (p.r[s.axis][i] - s.position));
-    deepest = comm.max_all(deepest);
+    const auto deepest_overlap = [&] {
+      double deepest = 0.0;
+      for (std::size_t i = 0; i < p.n_local(); ++i)
+        deepest = std::max(deepest, p.radius[i] - s.sign() * (p.r[s.axis][i] - s.position));
+      return comm.max_all(deepest);
+    };
+    double deepest = deepest_overlap();
+    // A wall placed at the extent may still overlap by the round-off of r + a: step it
+    // out by that much (a few ulps at most).
+    for (int nudge = 0; !in.position && deepest > 0.0 && nudge < 8; ++nudge) {
+      s.position -= s.sign() * std::max(deepest, std::abs(s.position) * 1e-15);
+      deepest = deepest_overlap();
+    }
     if (deepest > 0.0)
       throw input.error(key_of(s.name, "position"),
                         "particles overlap the wall at start (by up to " + text_of(deepest) +

@@ -83,14 +83,19 @@ class WallSet {
   void add_forces(ParticleStore& particles, const Box& box, double dt, double time,
                   bool advance_tangential, Communicator& communicator);
 
+  // The work the walls have done on the particles so far (positive: energy put in), for
+  // the energy monitor: a pressed or moved packing gains energy from its walls.
+  double work() const { return work_; }
+
   // The state to save and restore (checkpoints, packing files): per wall position,
-  // velocity, acceleration.
+  // velocity, acceleration; then the work done.
   std::vector<double> saved_state() const;
   void restore_state(std::span<const double> saved);
   void restore_wall(std::size_t w, double position, double velocity, double acceleration);
   // The walls' names, comma-separated (the saved state's order).
   std::string names() const;
   static constexpr std::size_t kSavedPerWall = 3;
+  std::size_t saved_size() const { return kSavedPerWall * specs_.size() + 1; }
 
  private:
   double scheduled_offset(const WallSpec& s, double time) const;
@@ -101,6 +106,7 @@ class WallSet {
   std::vector<WallState> states_;
   std::vector<std::size_t> history_offsets_{0};
   bool clock_running_ = true;
+  double work_ = 0.0;
 };
 
 }  // namespace granwave

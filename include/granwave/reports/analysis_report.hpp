@@ -20,6 +20,8 @@ struct RunFacts {
   double density = 2000.0;
   int source_layer = 1;
   int source_axis = 2;  // 0, 1, 2 = x, y, z: the largest |source.velocity| component
+  std::string source_type = "velocity_pulse";
+  std::string source_wall = "z_lower";  // wall_cosine
 };
 // `origin` names the run file in error messages.
 RunFacts run_facts(const std::string& stored_toml, const std::string& origin);
