@@ -11,6 +11,7 @@
 #include "granwave/config/input.hpp"
 #include "granwave/core/message_text.hpp"
 #include "granwave/io/file_error.hpp"
+#include "granwave/io/packing_file.hpp"
 #include "granwave/io/staged_file.hpp"
 #include "granwave/reports/json_output.hpp"
 #include "granwave/simulation/simulation.hpp"
@@ -23,6 +24,7 @@ namespace {
 struct RunOptions {
   CommonOptions common;
   bool resume = false;
+  std::string final_packing;  // --final-packing: the end state as a packing file
 };
 
 // The log's and the terminal's account of the finished run, on rank 0.
@@ -122,10 +124,10 @@ int run_wave(const RunOptions& o, const Invocation& in) {
   const std::string& out = input.output.file;
   const std::string log_file = log_path(o.common, out);
   const std::string staging = staging_path(out);
+  std::vector<std::string> also_written{staging, staging + ".xdmf", out + ".xdmf", log_file};
+  if (!o.final_packing.empty()) also_written.push_back(o.final_packing);
   const OutputClaim claim =
-      guard_outputs(communicator, {out,
-                                   {staging, staging + ".xdmf", out + ".xdmf", log_file},
-                                   {o.common.file, packing_input(input)}});
+      guard_outputs(communicator, {out, also_written, {o.common.file, packing_input(input)}});
   const int rank = communicator.rank();
   RunLog log(log_file, communicator, o.resume);
   log.write_header(in, input.toml_text);
@@ -151,6 +153,14 @@ int run_wave(const RunOptions& o, const Invocation& in) {
   }
   if (rank == 0 && target.path != out) publish_run_file(out);
   line.finish();
+  if (!o.final_packing.empty()) {
+    // Collective; the next stage of a protocol starts from it (packing.type = "file").
+    const PackingFileRecord record = simulation.packing_file_record();
+    if (rank == 0) {
+      write_packing_file(o.final_packing, record);
+      log.write("wrote " + o.final_packing);
+    }
+  }
   if (rank == 0) report_run(o, log, input, simulation, particles, communicator.size());
   return kExitOk;
 }
@@ -175,6 +185,10 @@ SubcommandRun define_run(CLI::App& app) {
                "continue the run file from its last checkpoint (written every\n"
                "output.checkpoint_every samples) up to run.duration; the input\n"
                "may differ only in run.duration and [output]");
+  app.add_option("--final-packing", o->final_packing,
+                 "also save the state at the end as a packing file (walls and their\n"
+                 "contacts included), for a later run with packing.type = \"file\"")
+      ->type_name("PACKING.h5");
   add_verbosity(app, o->common, "also print the effective input first");
   add_log(app, o->common);
   return [o](const Invocation& in) { return run_wave(*o, in); };

@@ -20,9 +20,16 @@ namespace granwave {
 
 namespace {
 
+// neighbor.skin, else a tenth of packing.radius, or for a packing file (whose particles
+// packing.radius does not describe) a tenth of its largest radius.
+double skin_of(const Input& input, double largest_radius) {
+  return input.neighbor.skin.value_or(
+      0.1 * (input.packing.type == "file" ? largest_radius : input.packing.radius));
+}
+
 Integrator make_integrator(const Input& input, const Packing& packing, double dt,
-                           Communicator& comm) {
-  const double skin = input.neighbor.skin.value_or(0.1 * input.packing.radius);
+                           double largest_radius, Communicator& comm) {
+  const double skin = skin_of(input, largest_radius);
   return Integrator(make_contact_law(input.contact),
                     {input.background.gamma_b, input.background.gamma_br}, dt, packing.box, skin,
                     comm);
@@ -58,13 +65,13 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
                        : build_packing_share(input, communicator.rank(), communicator.size())),
       extremes_(extremes_of(packing_.particles, communicator)),
       time_step_(choose_time_step(input, extremes_.smallest_mass)),
-      integrator_(make_integrator(input, packing_, time_step_.dt, communicator)),
+      integrator_(
+          make_integrator(input, packing_, time_step_.dt, extremes_.largest_radius, communicator)),
       probe_(packing_.n_layers, layer_volume(packing_)),
       monitor_(monitor_limits(input, extremes_.smallest_radius)) {
   if (!time_step_.warning.empty() && communicator_.rank() == 0)
     std::fprintf(stderr, "granwave: warning: %s\n", time_step_.warning.c_str());
-  halo_width_ =
-      2.0 * extremes_.largest_radius + input_.neighbor.skin.value_or(0.1 * input_.packing.radius);
+  halo_width_ = 2.0 * extremes_.largest_radius + skin_of(input_, extremes_.largest_radius);
   if (communicator_.size() > packing_.n_layers)
     throw input_.error("packing.layers", "cannot split " + count_text(packing_.n_layers, "layer") +
                                              " over " + count_text(communicator_.size(), "rank"));
