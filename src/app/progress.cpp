@@ -18,7 +18,8 @@ ProgressLine::ProgressLine(std::FILE* out, RunLog* log, double min_interval_seco
       log_interval_(log_interval_seconds),
       tty_(out != nullptr && isatty(fileno(out)) != 0) {}
 
-void ProgressLine::update(long step, long steps, double wall, long particles) {
+void ProgressLine::update(long step, long steps, double wall, long particles,
+                          const std::string& state) {
   const bool last = step >= steps;
   const bool print = out_ != nullptr && (last || wall - last_print_ >= min_interval_);
   const bool log = log_ != nullptr && (last || wall - last_log_ >= log_interval_);
@@ -26,10 +27,11 @@ void ProgressLine::update(long step, long steps, double wall, long particles) {
   const double fraction = steps > 0 ? double(step) / double(steps) : 1.0;
   const double eta = fraction > 0.0 ? wall * (1.0 - fraction) / fraction : 0.0;
   const double rate = wall > 0.0 ? double(step) * double(particles) / wall : 0.0;
-  char text[256];
+  char text[512];
   std::snprintf(text, sizeof text,
-                "step %ld/%ld (%5.1f%%)  elapsed %.1f s  ETA %s  %.3g particle-steps/s", step,
-                steps, 100.0 * fraction, wall, duration_text(eta).c_str(), rate);
+                "step %ld/%ld (%5.1f%%)  elapsed %.1f s  ETA %s  %.3g particle-steps/s%s%s", step,
+                steps, 100.0 * fraction, wall, duration_text(eta).c_str(), rate,
+                state.empty() ? "" : "  ", state.c_str());
   if (log) {
     log_->write(std::string("run: ") + text);
     last_log_ = wall;

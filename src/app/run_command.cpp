@@ -27,6 +27,23 @@ struct RunOptions {
   std::string final_packing;  // --final-packing: the end state as a packing file
 };
 
+// With walls, where the run stands on its way to rest: the kinetic energy, the
+// coordination number and each wall's stress (empty without walls).
+std::string convergence_text(const Simulation& simulation) {
+  const WallSet& walls = simulation.integrator_walls();
+  if (walls.empty()) return "";
+  const Sample& s = simulation.last_sample();
+  char text[96];
+  std::snprintf(text, sizeof text, "E_kin %.3g J  C %.3f  stress [Pa]", s.global(kGlobalEkin),
+                s.global(kCoordination));
+  std::string out = text;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    std::snprintf(text, sizeof text, " %s %.4g", walls.spec(w).name.c_str(), walls.stress(w));
+    out += text;
+  }
+  return out;
+}
+
 // The log's and the terminal's account of the finished run, on rank 0.
 void report_run(const RunOptions& o, RunLog& log, const Input& input, Simulation& simulation,
                 long particles, int ranks) {
@@ -141,7 +158,7 @@ int run_wave(const RunOptions& o, const Invocation& in) {
   Simulation::ProgressFn progress;
   if (rank == 0 && line.any())
     progress = [&](long step, long steps, double wall) {
-      line.update(step, steps, wall, particles);
+      line.update(step, steps, wall, particles, convergence_text(simulation));
     };
   const RunFileTarget target = run_file_to_write(communicator, out, o.resume);
   try {

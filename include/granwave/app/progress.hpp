@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 // A progress line with ETA, for rank 0 of long runs (on stderr and in the log).
 #include <cstdio>
 
@@ -13,7 +14,9 @@ class ProgressLine {
   explicit ProgressLine(std::FILE* out, RunLog* log = nullptr, double min_interval_seconds = 2.0,
                         double log_interval_seconds = 10.0);
   bool any() const { return out_ != nullptr || log_ != nullptr; }
-  void update(long step, long steps, double wall_seconds, long particles);
+  // `state` (may be empty) ends the line: what the run is converging to (walls' stresses).
+  void update(long step, long steps, double wall_seconds, long particles,
+              const std::string& state = "");
   void finish();
 
  private:

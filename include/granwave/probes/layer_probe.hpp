@@ -63,6 +63,7 @@ class LayerProbe {
     sample_.globals.insert(sample_.globals.end(), values.begin(), values.end());
     return sample_;
   }
+  const Sample& last() const { return sample_; }
   // The last sample with every layer, on rank 0 (no layers elsewhere). Collective; only
   // drivers that keep whole signals in memory need it.
   const Sample& gather_to_root(Communicator& communicator);

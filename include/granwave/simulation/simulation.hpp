@@ -39,6 +39,7 @@ class Simulation {
   // Interaction range 2 a_max + skin: the halo a slab needs from its neighbours.
   double halo_width() const { return halo_width_; }
   Integrator& integrator() { return integrator_; }
+  const WallSet& integrator_walls() const { return integrator_.walls(); }
   double time() const { return integrator_.steps() * integrator_.dt(); }
 
   // Relaxation (if [relax] is enabled), then the source from rest, the reference state and
@@ -68,6 +69,8 @@ class Simulation {
   // layers and the global fields (collective; valid until the next sample). `also_sum` is
   // summed over ranks in the sample's reduction (LayerProbe::sample).
   const Sample& sample(std::span<std::int64_t> also_sum = {});
+  // The last sample() (no collective): its globals are valid on every rank.
+  const Sample& last_sample() const { return probe_.last(); }
   // The names of the samples' global values: global_field_names() and the walls' signals.
   std::vector<std::string> global_fields() const;
   // The same with every layer on rank 0 (none elsewhere), for drivers that keep whole
