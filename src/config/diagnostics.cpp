@@ -33,7 +33,12 @@ void Diagnostics::fail(std::string_view key, const std::string& problem, const t
     throw InputError(file_, 0, std::string(key), problem + " (from " + *text + ")");
   }
   if (node == nullptr) node = find(key);
-  if (node == nullptr && !locate_by.empty()) node = find(locate_by);
+  if (node == nullptr && !locate_by.empty()) {
+    // Missing, and asked for by a key that a --set gave: that option is where to look.
+    if (const std::string* text = override_for(locate_by))
+      throw InputError(file_, 0, std::string(key), problem + " (from " + *text + ")");
+    node = find(locate_by);
+  }
   const int line = node != nullptr ? static_cast<int>(node->source().begin.line) : 0;
   throw InputError(file_, line, std::string(key), problem);
 }

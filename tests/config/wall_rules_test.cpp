@@ -95,6 +95,8 @@ INSTANTIATE_TEST_SUITE_P(
         WallCase{"cosine_step of zero period",
                  "[walls.z_lower]\ncontrol = \"cosine_step\"\namplitude = 1e-8\nperiod = 0\n",
                  "walls.z_lower.period", 4, "must be > 0"},
+        WallCase{"infinite position", "[walls.z_upper]\nposition = inf\n", "walls.z_upper.position",
+                 2, "must be a finite number"},
         WallCase{"negative wall kc", "[walls.x_lower]\nkc = -1.0\n", "walls.x_lower.kc", 2,
                  "must be >= 0"},
         WallCase{"negative wall kt", "[walls.z_lower]\nkt = -1.0\n", "walls.z_lower.kt", 2,
@@ -146,6 +148,17 @@ TEST(WallSource, APulseBetweenTwoFixedWallsIsAccepted) {
   EXPECT_EQ(in.source.wall, "x_upper");
   EXPECT_TRUE(in.walls.wall[0].enabled);
   EXPECT_TRUE(in.walls.wall[1].enabled);
+}
+
+TEST(WallSource, AMissingWallAskedForByASetNamesThatSet) {
+  const TempDir dir;
+  const InputError error =
+      load_error(dir.write("in.toml", "[walls.z_lower]\n"),
+                 {"source.type=wall_cosine", "source.period=1e-5", "source.wall_amplitude=1e-8"});
+  EXPECT_EQ(error.key(), "source.wall");
+  EXPECT_EQ(error.line(), 0);
+  EXPECT_TRUE(Contains(error.what(), "a wall pulse needs a receiver wall"));
+  EXPECT_TRUE(Contains(error.what(), "(from --set source.type=wall_cosine)"));
 }
 
 TEST(WallSource, ItsKeysAreIgnoredByOtherSources) {
