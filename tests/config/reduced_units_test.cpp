@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
 
+#include <fstream>
+
 #include "config/temp_input.hpp"
 #include "granwave/config/input.hpp"
 
@@ -274,6 +276,45 @@ TEST(Units, UnknownSystemIsRefused) {
   EXPECT_EQ(error.key(), "units.system");
   EXPECT_EQ(error.line(), 2);
   EXPECT_TRUE(Contains(error.what(), "must be one of \"si\", \"reduced\""));
+}
+
+// The TOML block after `marker` in docs/input-reference.md.
+std::string documented_example(const std::string& marker) {
+  std::ifstream doc(std::string(GRANWAVE_SOURCE_DIR) + "/docs/input-reference.md");
+  std::string line, block;
+  bool after_marker = false, inside = false;
+  while (std::getline(doc, line)) {
+    if (line.find(marker) != std::string::npos) after_marker = true;
+    if (!after_marker) continue;
+    if (line.rfind("```", 0) == 0) {
+      if (inside) return block;
+      inside = true;
+      continue;
+    }
+    if (inside) block += line + "\n";
+  }
+  ADD_FAILURE() << "no TOML block after '" << marker << "' in docs/input-reference.md";
+  return block;
+}
+
+TEST(ReducedUnits, TheDocumentedSinteringInputReadsAsTable41InSI) {
+  const TempDir dir;
+  const Input in =
+      load_input(dir.write("in.toml", documented_example("<!-- reduced-units example")));
+  EXPECT_TRUE(Near(in.particles.density, 2000.0));
+  EXPECT_TRUE(Near(in.packing.radius, 5e-6));
+  EXPECT_EQ(in.packing.nx * in.packing.ny * in.packing.layers, 1728);
+  EXPECT_TRUE(Near(in.contact.parameters["k2"], 500.0));
+  EXPECT_TRUE(Near(in.contact.parameters["gamma_n"], 5e-7));
+  EXPECT_EQ(in.contact.parameters["kc"], 0.0);
+  EXPECT_TRUE(Near(*in.walls.wall[0].kc, 20.0 * in.contact.parameters["k2"]));
+  for (std::size_t upper : {1u, 3u, 5u}) {
+    EXPECT_EQ(in.walls.wall[upper].control, "pressure");
+    EXPECT_TRUE(Near(in.walls.wall[upper].pressure, 1e6));
+  }
+  for (std::size_t lower : {0u, 2u, 4u}) EXPECT_EQ(in.walls.wall[lower].control, "fixed");
+  EXPECT_TRUE(Near(*in.run.dt, 5e-10));
+  EXPECT_TRUE(Near(in.output.interval, 1e-6));
 }
 
 }  // namespace
