@@ -40,7 +40,7 @@ struct PlausibleRange {
 
 constexpr std::array kPlausible = {
     PlausibleRange{"particles.density", 100.0, 30000.0, "kg/m^3",
-                   "from cork and foams to the densest metals"},
+                   "grain materials, from cork to osmium"},
     PlausibleRange{"packing.radius", 1e-8, 1.0, "m",
                    "granular particles, from 10 nm powders to boulders"},
     PlausibleRange{"packing.polydispersity.min_radius", 1e-8, 1.0, "m",
@@ -56,9 +56,9 @@ void check_plausible(const Diagnostics& diag, const std::string& key, double val
   // Zero and negative values are the range rules' to report, with their usual message.
   if (value <= 0.0 || (value >= range.low && value <= range.high)) return;
   diag.fail(key, "is " + num(value) + " " + std::string(range.unit) + " in SI (" +
-                     num(value / factor) + " x " + num(factor) + "), outside [" + num(range.low) +
-                     ", " + num(range.high) + "] " + std::string(range.unit) + " (" +
-                     std::string(range.why) +
+                     num(value / factor) + " x " + num(factor) + " " + std::string(range.unit) +
+                     " per reduced unit), outside [" + num(range.low) + ", " + num(range.high) +
+                     "] " + std::string(range.unit) + " (" + std::string(range.why) +
                      "): it looks like an SI value in an input in reduced units "
                      "(units.system = \"reduced\"); write it in reduced units");
 }

@@ -235,7 +235,8 @@ INSTANTIATE_TEST_SUITE_P(
     Units, MixedSystems,
     ::testing::Values(
         MixedCase{"SI density", "[particles]\ndensity = 2000.0\n", "particles.density",
-                  "is 2e+06 kg/m^3 in SI (2000 x 1000), outside [100, 30000] kg/m^3"},
+                  "is 2e+06 kg/m^3 in SI (2000 x 1000 kg/m^3 per reduced unit), outside [100, "
+                  "30000] kg/m^3 (grain materials, from cork to osmium)"},
         MixedCase{"density too low", "[particles]\ndensity = 0.01\n", "particles.density",
                   "is 10 kg/m^3 in SI"},
         MixedCase{"SI radius", "[packing]\nradius = 5e-6\n", "packing.radius", "is 5e-09 m in SI"},
