@@ -80,7 +80,7 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
   // same walls.
   const SavedWalls saved =
       loaded_ ? SavedWalls{loaded_->wall_names, loaded_->wall_state} : SavedWalls{};
-  integrator_.set_walls(make_walls(input_, packing_.particles, communicator_, saved));
+  integrator_.set_walls(make_walls(input_, packing_.particles, packing_.box, communicator_, saved));
   const WallSet& walls = integrator_.walls();
   if (saved.names != walls.names() || packing_.particles.attached.size() != walls.history_columns())
     packing_.particles.set_attached_columns(walls.history_columns());

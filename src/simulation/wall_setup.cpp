@@ -47,9 +47,16 @@ std::vector<std::string> split_names(const std::string& joined) {
 
 }  // namespace
 
-WallSet make_walls(const Input& input, const ParticleStore& p, Communicator& comm,
+WallSet make_walls(const Input& input, const ParticleStore& p, const Box& box, Communicator& comm,
                    const SavedWalls& saved) {
   if (!input.walls.any()) return {};
+  // The input's rules check packing.periodic; a packing file brings its own box.
+  for (std::size_t index = 0; index < kWallNames.size(); ++index)
+    if (input.walls.wall[index].enabled && box.periodic[index / 2])
+      throw input.error("walls." + std::string(kWallNames[index]),
+                        std::string("the packing is periodic along ") + "xyz"[index / 2] +
+                            ", so a wall there would cut it: remove the wall or use a packing "
+                            "that is not periodic along that axis");
   const std::vector<std::string> saved_names = split_names(saved.names);
   const bool saved_whole = saved.state.size() == WallSet::kSavedPerWall * saved_names.size() + 1;
   std::vector<std::pair<std::size_t, std::size_t>> continued;  // (spec, saved) indices
@@ -113,7 +120,7 @@ WallSet make_walls(const Input& input, const ParticleStore& p, Communicator& com
       deepest = deepest_overlap();
     }
     if (deepest > 0.0)
-      throw input.error(key_of(s.name, "position"),
+      throw input.error(in.position ? key_of(s.name, "position") : "walls." + s.name,
                         "particles overlap the wall at start (by up to " + text_of(deepest) +
                             " m): place it at or " + (s.upper ? "above " : "below ") +
                             text_of(extent) + " m, where the packing ends, or leave it unset");
