@@ -126,10 +126,12 @@ MonitorLimits monitor_limits(const Input& input, double min_radius) {
   limits.min_radius = min_radius;
   if (input.contact.normal == "luding") {
     // The plastic overlap grows with the loading up to phi_f k2 / (k2 - k1) of the radius,
-    // where the unloading stiffness reaches k2; allow twice that.
+    // where the unloading stiffness reaches k2, and further under a large load (the
+    // thesis's sintering pressure: up to 2 a_ij of a small and a large particle, twice a
+    // small radius); allow four times that.
     const LawParameters& c = input.contact.parameters;
     const double plastic = c["phi_f"] * c["k2"] / (c["k2"] - c["k1"]);
-    limits.overlap_fraction = std::clamp(2.0 * plastic, limits.overlap_fraction, 0.5);
+    limits.overlap_fraction = std::clamp(4.0 * plastic, limits.overlap_fraction, 0.5);
   }
   return limits;
 }

@@ -45,6 +45,34 @@ std::vector<std::string> split_names(const std::string& joined) {
   return names;
 }
 
+// Wall `index` of kWallNames as the input describes it, at `extent` unless it has a
+// position; the wall_cosine source's wall gets the pulse.
+WallSpec wall_spec(const Input& input, std::size_t index, double extent) {
+  const WallInput& in = input.walls.wall[index];
+  WallSpec s;
+  s.name = std::string(kWallNames[index]);
+  s.axis = static_cast<int>(index / 2);
+  s.upper = index % 2 == 1;
+  s.position = in.position.value_or(extent);
+  s.control = control_of(in.control);
+  s.pressure = in.pressure;
+  s.pressure_final = in.pressure_final.value_or(in.pressure);
+  s.ramp_time = in.pressure_final ? in.ramp_time : 0.0;
+  s.mass = in.mass;
+  s.damping = in.damping;
+  s.amplitude = in.amplitude;
+  s.period = in.period;
+  s.start = in.start;
+  if (input.source.type == "wall_cosine" && input.source.wall == s.name) {
+    s.control = WallControl::cosine_pulse;
+    s.amplitude = input.source.wall_amplitude;
+    s.period = input.source.period;
+    s.start = 0.0;
+  }
+  s.law = wall_law(input.contact, in);
+  return s;
+}
+
 }  // namespace
 
 WallSet make_walls(const Input& input, const ParticleStore& p, const Box& box, Communicator& comm,
@@ -74,28 +102,8 @@ WallSet make_walls(const Input& input, const ParticleStore& p, const Box& box, C
   for (std::size_t index = 0; index < kWallNames.size(); ++index) {
     const WallInput& in = input.walls.wall[index];
     if (!in.enabled) continue;
-    WallSpec s;
-    s.name = std::string(kWallNames[index]);
-    s.axis = static_cast<int>(index / 2);
-    s.upper = index % 2 == 1;
-    const double extent = s.upper ? reach[index] : -reach[index];
-    s.position = in.position.value_or(extent);
-    s.control = control_of(in.control);
-    s.pressure = in.pressure;
-    s.pressure_final = in.pressure_final.value_or(in.pressure);
-    s.ramp_time = in.pressure_final ? in.ramp_time : 0.0;
-    s.mass = in.mass;
-    s.damping = in.damping;
-    s.amplitude = in.amplitude;
-    s.period = in.period;
-    s.start = in.start;
-    if (input.source.type == "wall_cosine" && input.source.wall == s.name) {
-      s.control = WallControl::cosine_pulse;
-      s.amplitude = input.source.wall_amplitude;
-      s.period = input.source.period;
-      s.start = 0.0;
-    }
-    s.law = wall_law(input.contact, in);
+    const double extent = index % 2 == 1 ? reach[index] : -reach[index];
+    WallSpec s = wall_spec(input, index, extent);
     const auto found = std::find(saved_names.begin(), saved_names.end(), s.name);
     if (!in.position && saved_whole && found != saved_names.end()) {
       const std::size_t j = static_cast<std::size_t>(found - saved_names.begin());

@@ -179,7 +179,7 @@ TEST(RunMonitor, LudingAllowsItsPlasticOverlap) {
   input.contact.parameters["k1"] = 1e5;
   input.contact.parameters["k2"] = 5e5;
   input.contact.parameters["phi_f"] = 0.05;
-  EXPECT_DOUBLE_EQ(monitor_limits(input, kRadius).overlap_fraction, 0.125);  // 2 phi_f k2/(k2-k1)
+  EXPECT_DOUBLE_EQ(monitor_limits(input, kRadius).overlap_fraction, 0.25);  // 4 phi_f k2/(k2-k1)
   input.contact.normal = "linear";
   EXPECT_DOUBLE_EQ(monitor_limits(input, kRadius).overlap_fraction, 0.1);
   EXPECT_DOUBLE_EQ(monitor_limits(input, kRadius).step_bound(), 0.1 * kRadius);
