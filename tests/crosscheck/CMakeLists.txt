@@ -10,7 +10,7 @@ find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(GRANWAVE_CROSSCHECK_CASES
     p_wave s_wave r_wave s_wave_sliding hertz_p_wave dashpot_s_wave background_p_wave
     background_rotation
-    poly_p_wave poly_s_wave)
+    poly_p_wave poly_s_wave wall_p_wave wall_s_wave)
 set(GRANWAVE_CROSSCHECK_POLY_CASES poly_p_wave poly_s_wave)
 set(CROSSCHECK_PACKING ${CMAKE_CURRENT_BINARY_DIR}/poly_da2_packing.h5)
 

@@ -109,4 +109,29 @@ CASES = {
         "fields": ["v_x", "w_y"],
         "tolerance": 3e-5,
     },
+    "wall_p_wave": {
+        # Walls instead of fixed layers (fix wall/gran hooke): the lattice's overlap pushes
+        # the end layers against the walls from t = 0 and the pulse reflects off them, so
+        # the wall contacts carry most of the motion. 60 layers: the pulse meets the upper
+        # wall and comes back within the 1.5 ms. Compared at the layers next to both walls
+        # and in the middle.
+        "what": "frictionless P wave between two fixed walls (fix wall/gran hooke)",
+        "input": "inputs/fcc_p_wave.toml",
+        "sets": ["packing.fixed_layers=[]", "packing.layers=60", 'walls.z_lower.control="fixed"',
+                 'walls.z_upper.control="fixed"'],
+        "fields": ["v_z:1+30+59"],
+        "tolerance": 3e-6,
+    },
+    "wall_s_wave": {
+        # Frictional walls (kt = 0.2 kn, mu = 0.5: fix wall/gran hooke/history): the S wave
+        # reflects off walls whose springs hold the end layers.
+        "what": "frictional S wave between two frictional fixed walls (wall/gran hooke/history)",
+        "input": "inputs/fcc_s_wave_kt02.toml",
+        "sets": FRICTIONAL + ["packing.fixed_layers=[]", "packing.layers=60",
+                              "walls.z_lower.kt=2.0e4", "walls.z_lower.mu=0.5",
+                              "walls.z_upper.kt=2.0e4", "walls.z_upper.mu=0.5"],
+        "lever_arm": "radius",
+        "fields": ["v_x:1+30+59", "w_y:1+30+59"],
+        "tolerance": 3e-8,
+    },
 }

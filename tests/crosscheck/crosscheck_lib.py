@@ -57,6 +57,9 @@ def read_run_file(path):
             "signals": {k: f["signals"][k][...] for k in FIELDS},
             "ekin": g["ekin"][...],
             "epot": g["epot"][...],
+            # Where each wall stood at t = 0 (walls placed against the packing by granwave).
+            "wall_start": {k[len("wall_"):-len("_position")]: float(g[k][0])
+                           for k in g if k.startswith("wall_") and k.endswith("_position")},
         }
 
 
@@ -170,8 +173,41 @@ def lammps_variables(run):
         "source_w": " ".join(repr(v) for v in omega),
         "gamma_b": repr(gamma_b),
         "langevin_damp": repr(langevin_damp),
-        "fixed_types": " ".join(str(l + 1) for l in fixed_layers),
+        "fixed_types": " ".join(str(l + 1) for l in fixed_layers) or "none",
+        "walls": wall_fix(run),
+        "use_walls": "0" if wall_fix(run) == "none" else "1",
     }, n_layers, fixed_layers
+
+
+def wall_fix(run):
+    """The fix wall/gran arguments (after 'wall/gran') for granwave's two z walls, or 'none'.
+
+    granwave's wall law is the particle law with the wall's own kt and mu; LAMMPS's
+    wall/gran takes the same Hooke parameters (dashpots per unit mass: meff = m for a
+    wall). Only fixed z walls are expressible here."""
+    walls = run["cfg"].get("walls", {})
+    if not walls:
+        return "none"
+    if set(walls) != {"z_lower", "z_upper"}:
+        raise SetupError(f"cross-check walls: only z_lower and z_upper, got {sorted(walls)}")
+    params = []
+    for name in ("z_lower", "z_upper"):
+        w = walls[name]
+        if w.get("control", "fixed") != "fixed":
+            raise SetupError(f"walls.{name}: only fixed walls have a LAMMPS counterpart here")
+        params.append((float(w.get("kt", 0.0)), float(w.get("mu", 0.0))))
+    if params[0] != params[1]:
+        raise SetupError("cross-check walls: one fix wall/gran needs equal kt and mu on both")
+    contact = run["cfg"].get("contact", {})
+    if float(contact.get("gamma_n", 0.0)) > 0.0 or float(contact.get("gamma_t", 0.0)) > 0.0:
+        raise SetupError("cross-check walls: dashpots are not mapped onto fix wall/gran")
+    if contact.get("normal", "linear") != "linear":
+        raise SetupError("cross-check walls: only the linear law (wall/gran hooke)")
+    kn = float(contact.get("kn", 1.0e5))
+    kt, mu = params[0]
+    style = "hooke/history" if kt > 0.0 else "hooke"
+    lo, hi = run["wall_start"]["z_lower"], run["wall_start"]["z_upper"]
+    return f"{style} {kn!r} {kt!r} 0.0 0.0 {mu!r} 0 zplane {lo!r} {hi!r}"
 
 
 def write_data_file(path, run, n_types, shift_z=0.0):
