@@ -87,7 +87,7 @@ namespace {
 template <class Law>
 void touch_wall(const Law& law, const WallSpec& spec, const WallState& state,
                 std::size_t history_offset, ParticleStore& p, double dt, bool advance_tangential,
-                std::array<ExactSum, 3>& force_sum, std::int64_t& contacts) {
+                std::array<ExactSum, 4>& force_sum, std::int64_t& contacts) {
   constexpr int kHistory = Law::history_size;
   const int axis = spec.axis;
   const double sign = spec.sign();
@@ -124,6 +124,7 @@ void touch_wall(const Law& law, const WallSpec& spec, const WallState& state,
       p.t[d][i] += torque[d];
       force_sum[d].add(-out.force[d]);
     }
+    force_sum[3].add(out.energy);
     ++contacts;
   }
 }
@@ -136,8 +137,11 @@ void WallSet::add_forces(ParticleStore& p, const Box& box, double dt, double tim
   if (p.attached.size() != history_columns())
     throw std::logic_error("WallSet: the particle store lacks the walls' history columns");
   const std::size_t walls = specs_.size();
-  std::vector<std::array<ExactSum, 3>> sums(walls);
-  std::vector<std::int64_t> words(walls * (3 * ExactSum::kWords + 1), 0);
+  // Per wall: the three force components and the contacts' elastic energy, exactly, then
+  // the count of contacts.
+  constexpr std::size_t kSums = 4, kPerWall = kSums * ExactSum::kWords + 1;
+  std::vector<std::array<ExactSum, kSums>> sums(walls);
+  std::vector<std::int64_t> words(walls * kPerWall, 0);
   for (std::size_t w = 0; w < walls; ++w) {
     std::int64_t contacts = 0;
     std::visit(
@@ -146,23 +150,25 @@ void WallSet::add_forces(ParticleStore& p, const Box& box, double dt, double tim
                      sums[w], contacts);
         },
         specs_[w].law);
-    std::int64_t* out = words.data() + w * (3 * ExactSum::kWords + 1);
-    for (int d = 0; d < 3; ++d) {
-      sums[w][d].normalize();
-      std::copy(sums[w][d].words().begin(), sums[w][d].words().end(), out + d * ExactSum::kWords);
+    std::int64_t* out = words.data() + w * kPerWall;
+    for (std::size_t k = 0; k < kSums; ++k) {
+      sums[w][k].normalize();
+      std::copy(sums[w][k].words().begin(), sums[w][k].words().end(), out + k * ExactSum::kWords);
     }
-    out[3 * ExactSum::kWords] = contacts;
+    out[kSums * ExactSum::kWords] = contacts;
   }
   communicator.sum_all(words);
   for (std::size_t w = 0; w < walls; ++w) {
-    const std::int64_t* in = words.data() + w * (3 * ExactSum::kWords + 1);
+    const std::int64_t* in = words.data() + w * kPerWall;
     WallState& state = states_[w];
-    for (int d = 0; d < 3; ++d) {
-      ExactSum total;
-      std::copy(in + d * ExactSum::kWords, in + (d + 1) * ExactSum::kWords, total.words().begin());
-      state.force[d] = total.round();
-    }
-    state.contacts = in[3 * ExactSum::kWords];
+    const auto total = [&](std::size_t k) {
+      ExactSum sum;
+      std::copy(in + k * ExactSum::kWords, in + (k + 1) * ExactSum::kWords, sum.words().begin());
+      return sum.round();
+    };
+    for (int d = 0; d < 3; ++d) state.force[d] = total(static_cast<std::size_t>(d));
+    state.contact_energy = total(3);
+    state.contacts = in[kSums * ExactSum::kWords];
   }
   for (std::size_t w = 0; w < walls; ++w) {
     const WallSpec& s = specs_[w];

@@ -127,8 +127,11 @@ const Sample& Simulation::sample(std::span<std::int64_t> also_sum) {
   // The global energies are reduced over the ranks: every rank decides alike. A NaN or
   // inf velocity makes E_kin non-finite, so this also checks the velocities at no cost.
   // On a breach, the state check names the particle if it can.
-  // What the walls put in is no breach: the bound is on the energy less their work.
-  const double energy = s.global(kGlobalEkin) + s.global(kGlobalEpot) - integrator_.walls().work();
+  // What the walls put in is no breach: the bound is on the energy, the walls' contacts'
+  // included, less the walls' work.
+  const WallSet& walls = integrator_.walls();
+  const double energy =
+      s.global(kGlobalEkin) + s.global(kGlobalEpot) + walls.contact_energy() - walls.work();
   if (const MonitorBreach breach = monitor_.energy(energy)) {
     check_state(integrator_.steps());
     monitor_.stop(integrator_.steps(), time(), breach);

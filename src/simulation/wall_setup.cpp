@@ -137,7 +137,10 @@ WallSet make_walls(const Input& input, const ParticleStore& p, const Box& box, C
   WallSet walls(std::move(specs));
   for (const auto& [w, j] : continued) {
     const double* state = saved.state.data() + WallSet::kSavedPerWall * j;
-    walls.restore_wall(w, state[0], state[1], state[2]);
+    // Only a pressure wall carries its motion on; any other starts at rest where it was
+    // (a scheduled one moves on its schedule from there).
+    const bool moving = walls.spec(w).control == WallControl::pressure;
+    walls.restore_wall(w, state[0], moving ? state[1] : 0.0, moving ? state[2] : 0.0);
   }
   return walls;
 }

@@ -50,6 +50,7 @@ struct WallState {
   std::array<double, 3> force{0.0, 0.0, 0.0};  // exerted on the wall by the particles
   double area = 0.0;                           // over which its stress is averaged
   std::int64_t contacts = 0;                   // particles touching it
+  double contact_energy = 0.0;                 // elastic energy in its contacts
   double target_pressure = 0.0;                // pressure walls: p(t); 0 otherwise
 };
 
@@ -86,6 +87,12 @@ class WallSet {
   // The work the walls have done on the particles so far (positive: energy put in), for
   // the energy monitor: a pressed or moved packing gains energy from its walls.
   double work() const { return work_; }
+  // The elastic energy held in all wall contacts now.
+  double contact_energy() const {
+    double sum = 0.0;
+    for (const WallState& s : states_) sum += s.contact_energy;
+    return sum;
+  }
 
   // The state to save and restore (checkpoints, packing files): per wall position,
   // velocity, acceleration; then the work done.
