@@ -9,7 +9,8 @@
 # Environment: GRANWAVE (binary, default build/bin/granwave), RANKS (MPI ranks per stage,
 # default 1), OUT (default results/tablets), RELAX_SCALE (multiplies the durations of the
 # release and the two relaxations, 200, 50 and 50; default 1 = the thesis's times),
-# TIME_SCALE (multiplies every stage's duration, for a quick try of the chain: 0.002),
+# TIME_SCALE (multiplies every stage's duration but the sound tests', for a quick try of the
+# chain: 0.002),
 # STEPS (compression steps, default 10). Every stage writes a run file and its final state as a packing file; a
 # stage whose packing file exists is skipped, and an interrupted stage is continued from
 # its last checkpoint (`granwave run --resume`), so the job restarts where it stopped and
@@ -39,6 +40,8 @@ launch() {
 
 duration_of() {  # the input's run.duration times TIME_SCALE (and RELAX_SCALE for stages 2-4)
   local scale=$TIME_SCALE
+  # The sound test lasts as long as the pulse needs to cross the sample, whatever the scale.
+  case $1 in */5_sound.toml) scale=1 ;; esac
   case $1 in */2_release.toml|*/3_symmetrize.toml|*/4_fix_test_axis.toml)
     scale=$("$PYTHON" -c "import sys; print(float(sys.argv[1]) * float(sys.argv[2]))" "$TIME_SCALE" "$RELAX_SCALE") ;;
   esac

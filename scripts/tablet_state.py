@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""One line per tablet state (thesis 4.2): the walls' distance, the volume fraction nu, the
-coordination number C and the test-axis stress of a granwave packing file, in the reduced
-units of thesis Table 4.1 (mm, mg, 100 us) or SI with --si.
+"""One line per tablet state (thesis 4.2): the walls' distances, the volume fraction nu and
+the coordination number C of a granwave packing file, lengths in the reduced unit of
+thesis Table 4.1 (mm) or SI with --si.
 
   scripts/tablet_state.py PACKING.h5 [...] [--si] [--json]
 

@@ -22,7 +22,8 @@ WallSet::WallSet(std::vector<WallSpec> specs) : specs_(std::move(specs)) {
 
 double WallSet::stress(std::size_t w) const {
   const WallState& s = states_[w];
-  return s.area > 0.0 ? -specs_[w].sign() * s.force[specs_[w].axis] / s.area : 0.0;
+  // + 0.0: an untouched lower wall reads 0, not -0.
+  return s.area > 0.0 ? -specs_[w].sign() * s.force[specs_[w].axis] / s.area + 0.0 : 0.0;
 }
 
 double WallSet::scheduled_offset(const WallSpec& s, double time) const {

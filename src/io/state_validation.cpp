@@ -221,7 +221,7 @@ void validate_placement(const CheckpointRecord& s, const StateOrigin& origin,
     if (layer >= frame.layer_z.size()) continue;  // validate_state reports it
     // Walls press and move a sample far from its lattice (a tablet): its layers only
     // name the rows the particles started in, and the walls bound where they are.
-    if (!s.wall_state.empty()) continue;
+    if (!s.wall_names.empty()) continue;
     double dz = std::abs(s.position[3 * k + 2] - frame.layer_z[layer]);
     if (frame.periodic[2]) {
       const double length = frame.hi[2] - frame.lo[2];

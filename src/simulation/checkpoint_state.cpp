@@ -96,8 +96,11 @@ CheckpointRecord Simulation::checkpoint_scalars(std::int64_t samples_written,
   c.history_size = integrator_.contacts().history_size();
   const WallSet& walls = integrator_.walls();
   c.wall_history_size = static_cast<int>(walls.history_columns());
-  c.wall_names = walls.names();
-  c.wall_state = walls.saved_state();
+  // Without walls the record carries none of their attributes (older files' layout).
+  if (!walls.empty()) {
+    c.wall_names = walls.names();
+    c.wall_state = walls.saved_state();
+  }
   c.step = integrator_.steps();
   c.time = time();
   c.samples_written = samples_written;

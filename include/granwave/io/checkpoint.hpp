@@ -40,7 +40,8 @@ struct CheckpointRecord {
   std::vector<double> history;                     // [E * history_size]
   // Walls (integrate/walls.hpp), when the run has any: each particle's wall-contact
   // history, [N, wall_history_size], and every wall's saved state (attributes wall_names,
-  // comma-separated, and wall_state [walls * 3]: position, velocity, acceleration).
+  // comma-separated, and wall_state [walls * 3 + 1]: position, velocity, acceleration of
+  // each wall, then the walls' total work; all absent in a run without walls).
   int wall_history_size = 0;
   std::vector<double> wall_history;
   std::string wall_names;
