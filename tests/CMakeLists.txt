@@ -169,6 +169,32 @@ granwave_script_test(packing_file_bitwise_1_to_4_ranks parallel/packing_file_ran
 granwave_script_test(random_loose_bitwise_1_and_3_ranks parallel/random_loose_ranks.sh random_loose_gas.toml
   LABELS mpi TIMEOUT 60 PROCESSORS 3)
 
+# Walls under MPI (issue 17): a loose frictional gas in six walls, three of them pressed in,
+# the same bits on 1, 2, 3 and 4 ranks (7 layers: unequal slabs), /checkpoint included, and
+# written on some ranks then resumed on others the same bits as one uninterrupted process.
+# (2-4 s each on 2 cores; a minute for 3 ranks while a build busies both cores unless idle
+# ranks yield.)
+set(_walled_box ${CMAKE_CURRENT_SOURCE_DIR}/parallel/walled_loose_box.toml)
+foreach(ranks 1 2 3 4)
+  add_test(NAME wall_run_bitwise_${ranks}_ranks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/wall_ranks.sh $<TARGET_FILE:granwave>
+                   ${_walled_box} ranks ${ranks} ${CMAKE_CURRENT_BINARY_DIR}/wall_ranks_${ranks})
+  set_tests_properties(wall_run_bitwise_${ranks}_ranks PROPERTIES
+    LABELS mpi TIMEOUT 90 PROCESSORS 2
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_mpi_yield_when_idle=1")
+endforeach()
+foreach(pair "2;3" "3;1")
+  list(GET pair 0 first)
+  list(GET pair 1 second)
+  add_test(NAME wall_resume_bitwise_${first}_then_${second}_ranks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/wall_ranks.sh $<TARGET_FILE:granwave>
+                   ${_walled_box} resume ${first} ${second}
+                   ${CMAKE_CURRENT_BINARY_DIR}/wall_resume_${first}_${second})
+  set_tests_properties(wall_resume_bitwise_${first}_then_${second}_ranks PROPERTIES
+    LABELS mpi TIMEOUT 90 PROCESSORS 2
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_mpi_yield_when_idle=1")
+endforeach()
+
 # Rank-count matrix, random-sleep variants and failures on one rank (issue 14).
 include(${CMAKE_CURRENT_SOURCE_DIR}/parallel/rank_matrix.cmake)
 
