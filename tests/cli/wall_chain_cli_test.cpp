@@ -143,5 +143,28 @@ TEST_F(WallChain, DISABLED_FromRestAgainstPressedWallsIsNoBlowUp) {
   EXPECT_EQ(o.status, 0) << o;
 }
 
+// Engine bug (reported, not fixed here): a wall that was pressure-controlled in the first
+// run and is fixed in the next (as the z walls from tablet stage 3 to 4) is restored with
+// its saved velocity, and a fixed wall never updates its velocity: it stands still but
+// keeps reporting -0.58 m/s here, and its contacts' dashpots, friction and the walls' work
+// W act as if it moved (make_walls restores velocity and acceleration for every control).
+TEST_F(WallChain, DISABLED_FixedWallFromAPressureWallIsAtRest) {
+  std::string text = from_packing_file(dir_->path("P.h5"));
+  const std::string pressure =
+      "[walls.x_upper]\ncontrol = \"pressure\"\npressure = 2.0e4\nmass = 1.0e-4\n"
+      "damping = 0.01\n";
+  ASSERT_NE(text.find(pressure), std::string::npos);
+  text.replace(text.find(pressure), pressure.size(), "[walls.x_upper]\n");
+  const std::string input = dir_->write("fixed.toml", text);
+  const std::string out = dir_->path("fixed.h5");
+  const Outcome o = run_granwave(*dir_, {"run", input, "--out", out, "--set", "run.duration=6e-6"});
+  ASSERT_EQ(o.status, 0) << o;
+  const RunFileContents fixed = read_run_file(out);
+  const RunFileContents first = read_run_file(dir_->path("first.h5"));
+  EXPECT_EQ(series(fixed, "wall_x_upper_position").front(),
+            series(first, "wall_x_upper_position").back());
+  for (double v : series(fixed, "wall_x_upper_velocity")) EXPECT_EQ(v, 0.0);
+}
+
 }  // namespace
 }  // namespace granwave::cli_test
