@@ -52,8 +52,8 @@ class WallChain : public ::testing::Test {
                              "output.checkpoint_every=7"});
     ASSERT_EQ(a.status, 0) << a;
     const std::string second = dir_->write("second.toml", from_packing_file(dir_->path("P.h5")));
-    // Three samples: long enough to see the walls start, short of the energy monitor's
-    // false stop (DISABLED_FromRestAgainstPressedWallsIsNoBlowUp below).
+    // Three samples: long enough to see the walls start (FromRestAgainstPressedWalls below
+    // runs longer).
     const Outcome b = run_granwave(
         *dir_, {"run", second, "--out", dir_->path("second.h5"), "--set", "run.duration=6e-6"});
     ASSERT_EQ(b.status, 0) << b;
@@ -129,26 +129,21 @@ TEST_F(WallChain, PlacedWallStartsFresh) {
             series(first, "wall_z_upper_velocity").back());
 }
 
-// Engine bug (reported, not fixed here): the energy monitor checks E_kin + E_pot - W, but
-// E_pot holds the particle pairs' elastic energy only, not that of the wall contacts. A
-// packing file starts from rest with its particles still pressed against the walls (here
+// A packing file starts from rest with its particles still pressed against the walls (here
 // about 5e-4 J in 12 wall contacts against 2.2e-4 J in the pairs); as those contacts
-// relax, their energy becomes kinetic energy the monitor has never seen, and it stops the
-// run at step 50 ("total energy ... exceeds ... the energy at the stage's start times
-// 1 + 0.1"). Every stage of the tablet protocol starts like this.
-TEST_F(WallChain, DISABLED_FromRestAgainstPressedWallsIsNoBlowUp) {
+// relax, their energy becomes kinetic energy. The energy monitor counts the wall contacts'
+// energy, so this is no blow-up (it stopped the run at step 50 when it did not).
+TEST_F(WallChain, FromRestAgainstPressedWallsIsNoBlowUp) {
   const std::string input = dir_->write("long.toml", from_packing_file(dir_->path("P.h5")));
   const Outcome o = run_granwave(
       *dir_, {"run", input, "--out", dir_->path("long.h5"), "--set", "run.duration=1e-4"});
   EXPECT_EQ(o.status, 0) << o;
 }
 
-// Engine bug (reported, not fixed here): a wall that was pressure-controlled in the first
-// run and is fixed in the next (as the z walls from tablet stage 3 to 4) is restored with
-// its saved velocity, and a fixed wall never updates its velocity: it stands still but
-// keeps reporting -0.58 m/s here, and its contacts' dashpots, friction and the walls' work
-// W act as if it moved (make_walls restores velocity and acceleration for every control).
-TEST_F(WallChain, DISABLED_FixedWallFromAPressureWallIsAtRest) {
+// A wall that was pressure-controlled in the first run and is fixed in the next (as the z
+// walls from tablet stage 3 to 4) starts at rest where it stood: had it kept its saved
+// velocity (-0.58 m/s here), its contacts' dashpots and friction would act as if it moved.
+TEST_F(WallChain, FixedWallFromAPressureWallIsAtRest) {
   std::string text = from_packing_file(dir_->path("P.h5"));
   const std::string pressure =
       "[walls.x_upper]\ncontrol = \"pressure\"\npressure = 2.0e4\nmass = 1.0e-4\n"
