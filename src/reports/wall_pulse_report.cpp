@@ -27,6 +27,18 @@ const std::vector<double>& series(const RunFileContents& run, const std::string&
   return run.global_data[static_cast<std::size_t>(it - run.global_fields.begin())];
 }
 
+// The scalar products by name, as JSON and the analysis file give them.
+std::vector<std::pair<const char*, double>> named_values(const WallPulse& p) {
+  return {{"distance", p.distance},
+          {"v_5", p.v_5},
+          {"v_10", p.v_10},
+          {"v_m", p.v_peak},
+          {"v_0", p.v_zero},
+          {"damping_ratio", p.damping_ratio},
+          {"source_main_frequency", p.source_main_frequency},
+          {"receiver_main_frequency", p.receiver_main_frequency}};
+}
+
 }  // namespace
 
 WallPulseReport wall_pulse_report(const RunFileContents& run, const std::string& source_wall,
@@ -58,7 +70,6 @@ std::string wall_pulse_summary(const WallPulseReport& r) {
 }
 
 JsonObject wall_pulse_json(const WallPulseReport& r, const std::string& analysis_file) {
-  const WallPulse& p = r.pulse;
   const auto arrival = [](const Arrival& a) {
     return JsonObject{{"time_5", a.time_5},
                       {"time_10", a.time_10},
@@ -66,20 +77,11 @@ JsonObject wall_pulse_json(const WallPulseReport& r, const std::string& analysis
                       {"peak_value", a.peak_value},
                       {"zero_time", a.zero_time}};
   };
-  return JsonObject{{"analysis_file", analysis_file},
-                    {"wall_pulse",
-                     {{"source_wall", r.source_wall},
-                      {"receiver_wall", r.receiver_wall},
-                      {"distance", p.distance},
-                      {"v_5", p.v_5},
-                      {"v_10", p.v_10},
-                      {"v_m", p.v_peak},
-                      {"v_0", p.v_zero},
-                      {"damping_ratio", p.damping_ratio},
-                      {"source_main_frequency", p.source_main_frequency},
-                      {"receiver_main_frequency", p.receiver_main_frequency},
-                      {"source", arrival(p.source)},
-                      {"receiver", arrival(p.receiver)}}}};
+  JsonObject pulse{{"source_wall", r.source_wall}, {"receiver_wall", r.receiver_wall}};
+  for (const auto& [name, value] : named_values(r.pulse)) pulse[name] = value;
+  pulse["source"] = arrival(r.pulse.source);
+  pulse["receiver"] = arrival(r.pulse.receiver);
+  return JsonObject{{"analysis_file", analysis_file}, {"wall_pulse", pulse}};
 }
 
 void write_wall_pulse_file(const std::string& path, const std::string& granwave_version,
@@ -97,14 +99,7 @@ void write_wall_pulse_file(const std::string& path, const std::string& granwave_
     const h5::Group g = h5::open_or_create_group(analysis.get(), "wall_pulse");
     h5::write_string_attribute(g.get(), "source_wall", r.source_wall);
     h5::write_string_attribute(g.get(), "receiver_wall", r.receiver_wall);
-    for (const auto& [name, value] : {std::pair{"distance", p.distance},
-                                      {"v_5", p.v_5},
-                                      {"v_10", p.v_10},
-                                      {"v_m", p.v_peak},
-                                      {"v_0", p.v_zero},
-                                      {"damping_ratio", p.damping_ratio},
-                                      {"source_main_frequency", p.source_main_frequency},
-                                      {"receiver_main_frequency", p.receiver_main_frequency}})
+    for (const auto& [name, value] : named_values(p))
       h5::write_double_attribute(g.get(), name, value);
     h5::write_dataset<double>(g.get(), "frequency", p.frequencies, {p.frequencies.size()});
     h5::write_dataset<double>(g.get(), "source_power", p.source_power, {p.source_power.size()});
