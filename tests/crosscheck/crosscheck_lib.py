@@ -174,6 +174,7 @@ def lammps_variables(run):
         "gamma_b": repr(gamma_b),
         "langevin_damp": repr(langevin_damp),
         "fixed_types": " ".join(str(l + 1) for l in fixed_layers) or "none",
+        "has_fixed": "1" if fixed_layers else "0",
         "walls": wall_fix(run),
         "use_walls": "0" if wall_fix(run) == "none" else "1",
     }, n_layers, fixed_layers
