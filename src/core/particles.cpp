@@ -1,7 +1,6 @@
 #include "granwave/core/particles.hpp"
 
 #include <algorithm>
-#include <numbers>
 #include <numeric>
 #include <stdexcept>
 
@@ -25,7 +24,7 @@ ParticleStore::double_columns() const {
 
 void ParticleStore::add_local(const ParticleSpec& p) {
   if (n_ghost() != 0) throw std::logic_error("ParticleStore::add_local with ghosts present");
-  const double m = p.density * 4.0 / 3.0 * std::numbers::pi * p.radius * p.radius * p.radius;
+  const double m = sphere_mass(p.density, p.radius);
   const double inertia_value = 0.4 * m * p.radius * p.radius;
   id.push_back(p.id);
   layer.push_back(p.layer);

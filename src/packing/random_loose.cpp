@@ -16,43 +16,39 @@ std::uint64_t velocity_stream_seed(std::uint64_t seed) {
   return z ^ (z >> 31);
 }
 
-// Removes the mass-weighted mean velocity of the mobile particles, summed in id order.
-void remove_momentum(ParticleStore& p) {
-  Vec3 momentum;
-  double mass = 0.0;
-  for (std::size_t i = 0; i < p.n_local(); ++i) {
-    if (p.fixed[i]) continue;
-    for (int d = 0; d < 3; ++d) momentum[d] += p.mass[i] * p.v[d][i];
-    mass += p.mass[i];
-  }
-  if (mass == 0.0) return;
-  for (std::size_t i = 0; i < p.n_local(); ++i)
-    if (!p.fixed[i])
-      for (int d = 0; d < 3; ++d) p.v[d][i] -= momentum[d] / mass;
-}
-
 }  // namespace
 
-Packing build_random_loose(const RandomLooseSpec& spec) {
+Packing random_loose_frame(const RandomLooseSpec& spec) {
   if (spec.nx < 1 || spec.ny < 1 || spec.layers < 2)
     throw std::invalid_argument("a loose lattice needs nx, ny >= 1 and at least 2 layers");
   const double largest = spec.radii.largest();
   const double s = spec.spacing > 0.0 ? spec.spacing : kLooseSpacingPerRadius * largest;
   if (!(s > 2.0 * largest))
     throw std::invalid_argument("the loose lattice spacing must exceed the largest diameter");
-  RadiusSampler radii(spec.radii, spec.radius_seed);
-  NormalDeviates velocities(velocity_stream_seed(spec.velocity_seed));
-  const std::vector<bool> fixed = fixed_layer_flags(spec.layers, spec.fixed_layers);
-
   Packing out;
   out.n_layers = spec.layers;
   out.layer_spacing = s;
   out.box.lo = {0.0, 0.0, 0.0};
   out.box.hi = {spec.nx * s, spec.ny * s, spec.layers * s};
   out.box.periodic = spec.periodic;
+  for (int l = 0; l < spec.layers; ++l) out.layer_z.push_back((l + 0.5) * s);
+  return out;
+}
+
+Packing build_random_loose_layers(const RandomLooseSpec& spec, int first_layer, int end_layer) {
+  Packing out = random_loose_frame(spec);
+  if (first_layer < 0 || end_layer > spec.layers || first_layer > end_layer)
+    throw std::invalid_argument("the layers to build lie outside the loose lattice");
+  const double s = out.layer_spacing;
+  RadiusSampler radii(spec.radii, spec.radius_seed);
+  NormalDeviates velocities(velocity_stream_seed(spec.velocity_seed));
+  const std::vector<bool> fixed = fixed_layer_flags(spec.layers, spec.fixed_layers);
+  // The mass-weighted mean velocity of all mobile particles, summed in id order over the
+  // whole lattice whatever the slab, so every split removes the same bits.
+  Vec3 momentum;
+  double mobile_mass = 0.0;
   GlobalId id = 0;
-  for (int l = 0; l < spec.layers; ++l) {
-    out.layer_z.push_back((l + 0.5) * s);
+  for (int l = 0; l < spec.layers; ++l)
     for (int j = 0; j < spec.ny; ++j)
       for (int i = 0; i < spec.nx; ++i) {
         ParticleSpec p;
@@ -64,12 +60,25 @@ Packing build_random_loose(const RandomLooseSpec& spec) {
         p.position = {(i + 0.5) * s, (j + 0.5) * s, (l + 0.5) * s};
         // Drawn for fixed particles too, so fixed_layers leaves the others' draws alone.
         for (int d = 0; d < 3; ++d) p.velocity[d] = spec.velocity_std * velocities.next();
-        if (p.fixed) p.velocity = Vec3{};
-        out.particles.add_local(p);
+        if (p.fixed) {
+          p.velocity = Vec3{};
+        } else {
+          const double m = sphere_mass(p.density, p.radius);
+          for (int d = 0; d < 3; ++d) momentum[d] += m * p.velocity[d];
+          mobile_mass += m;
+        }
+        if (l >= first_layer && l < end_layer) out.particles.add_local(p);
       }
-  }
-  remove_momentum(out.particles);
+  if (mobile_mass == 0.0) return out;
+  ParticleStore& p = out.particles;
+  for (std::size_t k = 0; k < p.n_local(); ++k)
+    if (!p.fixed[k])
+      for (int d = 0; d < 3; ++d) p.v[d][k] -= momentum[d] / mobile_mass;
   return out;
+}
+
+Packing build_random_loose(const RandomLooseSpec& spec) {
+  return build_random_loose_layers(spec, 0, spec.layers);
 }
 
 }  // namespace granwave

@@ -43,18 +43,19 @@ RandomLooseSpec random_loose_spec(const Input& input) {
   return spec;
 }
 
-Packing build_random_loose_packing(const Input& input) {
+Packing build_random_loose_share(const Input& input, int rank, int ranks) {
   const RandomLooseSpec spec = random_loose_spec(input);
-  Packing packing;
+  Packing frame;
   try {
-    packing = build_random_loose(spec);
+    frame = random_loose_frame(spec);
   } catch (const std::invalid_argument& e) {
     // Reached only with inputs that skipped load_input's checks.
     throw input.error("packing.type", e.what());
   }
-  check_periodic_lengths(input, packing.box, spec.radii.largest(),
+  check_periodic_lengths(input, frame.box, spec.radii.largest(),
                          " or a wider packing.lattice_spacing");
-  return packing;
+  const Slab slab = layer_share(input, frame, rank, ranks);
+  return build_random_loose_layers(spec, slab.first_layer, slab.end_layer);
 }
 
 }  // namespace granwave

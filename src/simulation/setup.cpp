@@ -253,20 +253,22 @@ Packing build_packing_share(const Input& input, int rank, int ranks) {
       throw input.error("packing.path", e.what());
     }
   }
-  if (p.type == "random_loose") {
-    // Every rank builds the whole loose packing (Simulation keeps its slab).
-    check_memory(input, 1);
-    return build_random_loose_packing(input);
-  }
   check_memory(input, ranks);
+  if (p.type == "random_loose") return build_random_loose_share(input, rank, ranks);
   const FccBarSpec spec = fcc_spec(input);
   const Packing frame = checked_fcc_frame(input, spec);
+  const Slab slab = layer_share(input, frame, rank, ranks);
+  return build_fcc_bar_layers(spec, slab.first_layer, slab.end_layer);
+}
+
+Slab layer_share(const Input& input, const Packing& frame, int rank, int ranks) {
   if (ranks > frame.n_layers)
     throw input.error("packing.layers", "cannot split " + count_text(frame.n_layers, "layer") +
                                             " over " + count_text(ranks, "rank"));
-  const std::vector<std::int64_t> per_layer(frame.n_layers, std::int64_t{spec.nx} * spec.ny);
-  const SlabDecomposition slabs(per_layer, frame.layer_z, frame.box.lo.z, frame.box.hi.z, ranks);
-  return build_fcc_bar_layers(spec, slabs.slab(rank).first_layer, slabs.slab(rank).end_layer);
+  const std::int64_t per_layer = std::int64_t{input.packing.nx} * input.packing.ny;
+  const std::vector<std::int64_t> counts(frame.n_layers, per_layer);
+  const SlabDecomposition slabs(counts, frame.layer_z, frame.box.lo.z, frame.box.hi.z, ranks);
+  return slabs.slab(rank);
 }
 
 }  // namespace granwave

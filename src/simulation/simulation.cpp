@@ -88,13 +88,10 @@ Simulation::Simulation(const Input& input, Communicator& communicator)
     adopt_packing_file();
     return;
   }
-  // Each rank built the layers of its own slab of an FCC bar, or the whole of another packing.
+  // Each rank built the layers of its own slab (layer_share) of a lattice of nx x ny per layer.
   const std::int64_t per_layer = std::int64_t{input_.packing.nx} * input_.packing.ny;
   communicator_.distribute(packing_.particles, nullptr, packing_.box, packing_.layer_z,
-                           input_.packing.type == "fcc"
-                               ? std::vector<std::int64_t>(packing_.n_layers, per_layer)
-                               : count_per_layer(packing_.particles.layer, packing_.n_layers),
-                           halo_width_);
+                           std::vector<std::int64_t>(packing_.n_layers, per_layer), halo_width_);
 }
 
 void Simulation::adopt_packing_file() {

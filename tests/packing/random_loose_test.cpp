@@ -156,6 +156,37 @@ TEST(RandomLoose, SameSeedsSameBitsEachSeedItsOwnDraw) {
   EXPECT_EQ(same_radius_other_velocities, static_cast<int>(a.size()));
 }
 
+TEST(RandomLoose, SlabsBuiltApartGiveTheWholeLatticesBits) {
+  // What ranks of uneven slabs build: radii, velocities (the momentum removal counts the
+  // whole lattice) and ids equal the whole build's, particle for particle.
+  RandomLooseSpec spec = loose(3, 2, 7);
+  spec.fixed_layers = {0};
+  const ParticleStore whole = build_random_loose(spec).particles;
+  const int bounds[] = {0, 1, 4, 4, 7};  // an empty slab too
+  std::size_t next = 0;
+  for (int k = 0; k + 1 < 5; ++k) {
+    const Packing slab = build_random_loose_layers(spec, bounds[k], bounds[k + 1]);
+    EXPECT_EQ(slab.n_layers, 7);
+    EXPECT_EQ(slab.layer_z.size(), 7u);
+    const ParticleStore& p = slab.particles;
+    ASSERT_EQ(p.n_local(), std::size_t(6 * (bounds[k + 1] - bounds[k])));
+    for (std::size_t i = 0; i < p.n_local(); ++i, ++next) {
+      EXPECT_EQ(p.id[i], whole.id[next]);
+      EXPECT_EQ(p.layer[i], bounds[k] + int(i / 6));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(p.radius[i]),
+                std::bit_cast<std::uint64_t>(whole.radius[next]));
+      for (int d = 0; d < 3; ++d) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(p.v[d][i]),
+                  std::bit_cast<std::uint64_t>(whole.v[d][next]));
+        EXPECT_EQ(p.r[d][i], whole.r[d][next]);
+      }
+    }
+  }
+  EXPECT_EQ(next, whole.n_local());
+  EXPECT_THROW(build_random_loose_layers(spec, 5, 8), std::invalid_argument);
+  EXPECT_THROW(build_random_loose_layers(spec, 4, 3), std::invalid_argument);
+}
+
 TEST(RandomLoose, ImpossibleLatticesAreRefused) {
   EXPECT_THROW(build_random_loose(loose(4, 4, 1)), std::invalid_argument);
   EXPECT_THROW(build_random_loose(loose(0, 4, 4)), std::invalid_argument);

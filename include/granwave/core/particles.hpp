@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "granwave/core/vec3.hpp"
@@ -14,6 +15,12 @@
 namespace granwave {
 
 using GlobalId = std::int64_t;
+
+// A sphere's mass, written once: builders that sum masses before the store exists (the
+// loose packing's momentum over every rank's particles) must get the store's bits.
+inline double sphere_mass(double density, double radius) {
+  return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+}
 
 struct ParticleSpec {
   GlobalId id = 0;

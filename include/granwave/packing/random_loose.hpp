@@ -34,5 +34,12 @@ struct RandomLooseSpec {
 // std::invalid_argument for fewer than 1 x 1 x 2 sites, a spacing at which the largest
 // possible particles would touch, or an impossible radius distribution.
 Packing build_random_loose(const RandomLooseSpec& spec);
+// Layers [first_layer, end_layer) only, bit for bit as build_random_loose makes them: what
+// one rank builds of a loose packing split along z. The one seeded stream is drawn through
+// every site (cheap next to a time step) so that the radii, the velocities and the momentum
+// removed from them do not depend on the split; only the slab's particles are stored.
+Packing build_random_loose_layers(const RandomLooseSpec& spec, int first_layer, int end_layer);
+// Box, layer heights and spacing of the loose packing, without its particles.
+Packing random_loose_frame(const RandomLooseSpec& spec);
 
 }  // namespace granwave

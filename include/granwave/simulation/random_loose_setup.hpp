@@ -9,8 +9,9 @@ namespace granwave {
 // The lattice, radii and velocities the validated input asks for.
 RandomLooseSpec random_loose_spec(const Input& input);
 
-// Built from random_loose_spec; throws InputError naming packing.nx, packing.ny or
-// packing.layers when a periodic side is shorter than twice the interaction range.
-Packing build_random_loose_packing(const Input& input);
+// The layers of rank `rank`'s slab (of `ranks`), built from random_loose_spec; throws
+// InputError naming packing.nx, packing.ny or packing.layers when a periodic side is
+// shorter than twice the interaction range or there are more ranks than layers.
+Packing build_random_loose_share(const Input& input, int rank, int ranks);
 
 }  // namespace granwave

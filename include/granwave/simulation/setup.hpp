@@ -5,6 +5,7 @@
 #include "granwave/config/input.hpp"
 #include "granwave/contact/laws.hpp"
 #include "granwave/contact/registry.hpp"
+#include "granwave/domain/slab_decomposition.hpp"
 #include "granwave/packing/fcc_bar.hpp"
 
 namespace granwave {
@@ -38,10 +39,16 @@ void check_available(const Input& input);
 void check_periodic_lengths(const Input& input, const Box& box, double largest_radius,
                             const std::string& hint);
 
+// The layers rank `rank` of `ranks` owns of a lattice of frame.n_layers layers of nx x ny
+// particles each (an FCC bar, a loose lattice). Throws InputError naming packing.layers
+// when there are more ranks than layers.
+Slab layer_share(const Input& input, const Packing& frame, int rank, int ranks);
+
 // The whole packing the input asks for (an FCC bar, or the packing file's).
 Packing build_packing(const Input& input);
 // What rank `rank` of `ranks` builds of it: the layers of its slab (SlabDecomposition,
-// balanced by particle count) of an FCC bar, so that no rank holds the whole bar; the whole
+// balanced by particle count) of an FCC bar or a loose lattice, so that no rank holds the
+// whole packing; the whole
 // packing of a file (for one-process tools: Simulation reads only its slab's rows of a
 // packing file, read_packing_share in granwave/simulation/slab_reading.hpp).
 Packing build_packing_share(const Input& input, int rank, int ranks);
