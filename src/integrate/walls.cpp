@@ -7,7 +7,6 @@
 #include <variant>
 
 #include "granwave/contact/wall_pair.hpp"
-#include "granwave/core/exact_sum.hpp"
 
 namespace granwave {
 
@@ -95,8 +94,12 @@ void touch_wall(const Law& law, const WallSpec& spec, const WallState& state,
   for (std::size_t i = 0; i < p.n_local(); ++i) {
     const double height = sign * (p.r[axis][i] - state.position);
     if (height >= p.radius[i]) {
-      // Apart: an open contact forgets its history (as between particles).
-      for (int k = 0; k < kHistory; ++k) p.attached[history_offset + k][i] = 0.0;
+      // Apart: an open contact forgets its history (as between particles). Most particles
+      // are far from every wall: read, and write only what is not yet forgotten.
+      for (int k = 0; k < kHistory; ++k) {
+        double& value = p.attached[history_offset + k][i];
+        if (value != 0.0) value = 0.0;
+      }
       continue;
     }
     WallPairInput in;
@@ -140,9 +143,12 @@ void WallSet::add_forces(ParticleStore& p, const Box& box, double dt, double tim
   const std::size_t walls = specs_.size();
   // Per wall: the three force components and the contacts' elastic energy, exactly, then
   // the count of contacts.
-  constexpr std::size_t kSums = 4, kPerWall = kSums * ExactSum::kWords + 1;
-  std::vector<std::array<ExactSum, kSums>> sums(walls);
-  std::vector<std::int64_t> words(walls * kPerWall, 0);
+  constexpr std::size_t kSums = kWallSums, kPerWall = kSums * ExactSum::kWords + 1;
+  // Reset in place: the buffers keep their size from step to step (no allocation).
+  std::vector<std::array<ExactSum, kSums>>& sums = force_sums_;
+  std::vector<std::int64_t>& words = reduction_words_;
+  sums.assign(walls, std::array<ExactSum, kSums>{});
+  words.assign(walls * kPerWall, 0);
   for (std::size_t w = 0; w < walls; ++w) {
     std::int64_t contacts = 0;
     std::visit(

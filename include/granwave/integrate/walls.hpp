@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "granwave/contact/laws.hpp"
+#include "granwave/core/exact_sum.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/domain/box.hpp"
 #include "granwave/domain/communicator.hpp"
@@ -114,6 +115,11 @@ class WallSet {
   std::vector<std::size_t> history_offsets_{0};
   bool clock_running_ = true;
   double work_ = 0.0;
+  // add_forces' per-wall exact sums (force x, y, z, contact energy) and their words for
+  // the one Allreduce, kept between steps.
+  static constexpr std::size_t kWallSums = 4;
+  std::vector<std::array<ExactSum, kWallSums>> force_sums_;
+  std::vector<std::int64_t> reduction_words_;
 };
 
 }  // namespace granwave
