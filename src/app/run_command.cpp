@@ -1,5 +1,6 @@
 // `granwave run INPUT.toml`: build, excite, integrate and record one wave run.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -28,7 +29,8 @@ struct RunOptions {
 };
 
 // With walls, where the run stands on its way to rest: the kinetic energy, the
-// coordination number and each wall's stress (empty without walls).
+// coordination number and each wall's stress, all from the last sample, so that the
+// numbers on one line belong to one moment (empty without walls).
 std::string convergence_text(const Simulation& simulation) {
   const WallSet& walls = simulation.integrator_walls();
   if (walls.empty()) return "";
@@ -37,8 +39,14 @@ std::string convergence_text(const Simulation& simulation) {
   std::snprintf(text, sizeof text, "E_kin %.3g J  C %.3f  stress [Pa]", s.global(kGlobalEkin),
                 s.global(kCoordination));
   std::string out = text;
+  const std::vector<std::string> fields = simulation.global_fields();
   for (std::size_t w = 0; w < walls.size(); ++w) {
-    std::snprintf(text, sizeof text, " %s %.4g", walls.spec(w).name.c_str(), walls.stress(w));
+    const std::string& name = walls.spec(w).name;
+    const auto field = std::find(fields.begin(), fields.end(), "wall_" + name + "_stress");
+    const bool sampled =
+        field != fields.end() && std::size_t(field - fields.begin()) < s.globals.size();
+    const double stress = sampled ? s.global(int(field - fields.begin())) : walls.stress(w);
+    std::snprintf(text, sizeof text, " %s %.4g", name.c_str(), stress);
     out += text;
   }
   return out;
