@@ -105,29 +105,40 @@ void write_checkpoint_into(std::int64_t file_id, std::int64_t transfer,
 
 void write_checkpoint_arrays_into(std::int64_t file_id, std::int64_t transfer,
                                   CheckpointRecord& record, std::size_t particles,
-                                  std::size_t entries, const CheckpointArrayFill& fill) {
+                                  std::size_t entries, std::size_t pieces,
+                                  const CheckpointArrayFill& fill) {
   const hid_t file = static_cast<hid_t>(file_id);
   const h5::ScopedErrorSilence silence;
   if (record.history_size < 0)
     throw std::invalid_argument(h5::describe_location(file) + ": checkpoint history_size " +
                                 std::to_string(record.history_size) + " is negative");
+  if (pieces == 0) throw std::invalid_argument("write_checkpoint_arrays_into: no pieces");
+  const hsize_t total_particles = record.particle_rows.total_or(particles);
+  const hsize_t total_entries = record.entry_rows.total_or(entries);
   write_staged(file, record, [&](hid_t g) {
     h5::write_int_attribute(g, "history_size", record.history_size);
     write_wall_attributes(g, record);
     for_each_array(record, [&](const char* name, auto& values, const Shape& shape) {
       using T = typename std::remove_cvref_t<decltype(values)>::value_type;
-      fill(name, record);
-      const std::vector<hsize_t> dims = dims_of(shape, particles, entries);
-      const hsize_t expected = dims.size() == 2 ? dims[0] * dims[1] : dims[0];
-      // Before the group takes the place of /checkpoint: a wrong length leaves the old one.
-      if (values.size() != expected)
-        throw std::invalid_argument(h5::describe_location(g) + ": checkpoint array '" + name +
-                                    "' has " + std::to_string(values.size()) +
-                                    " values, expected " + std::to_string(expected));
-      const RowWindow& rows =
-          shape.rows == Rows::kParticles ? record.particle_rows : record.entry_rows;
-      h5::write_dataset_rows<T>(g, name, std::span<const T>(values), dims, rows,
-                                static_cast<hid_t>(transfer));
+      const bool per_particle = shape.rows == Rows::kParticles;
+      const RowWindow& window = per_particle ? record.particle_rows : record.entry_rows;
+      const std::size_t rows = per_particle ? particles : entries;
+      const h5::Dataset dataset =
+          h5::create_table<T>(g, name, dims_of(shape, total_particles, total_entries));
+      const hsize_t first = window.whole() ? 0 : static_cast<hsize_t>(window.first);
+      for (std::size_t k = 0; k < pieces; ++k) {
+        const std::size_t begin = rows * k / pieces, end = rows * (k + 1) / pieces;
+        fill(name, record, begin, end - begin);
+        const std::vector<hsize_t> dims = dims_of(shape, end - begin, end - begin);
+        const hsize_t expected = dims.size() == 2 ? dims[0] * dims[1] : dims[0];
+        // Before the group takes the place of /checkpoint: a wrong length leaves the old one.
+        if (values.size() != expected)
+          throw std::invalid_argument(h5::describe_location(g) + ": checkpoint array '" + name +
+                                      "' has " + std::to_string(values.size()) +
+                                      " values in a piece, expected " + std::to_string(expected));
+        h5::write_table_rows<T>(g, name, dataset.get(), std::span<const T>(values), dims,
+                                first + begin, static_cast<hid_t>(transfer));
+      }
       std::vector<T>().swap(values);
     });
   });

@@ -81,6 +81,51 @@ Dataset write_dataset(hid_t parent, const std::string& name, std::span<const T> 
 }
 
 template <class T>
+Dataset create_table(hid_t parent, const std::string& name, const std::vector<hsize_t>& whole) {
+  remove_link_if_present(parent, name);
+  // Contiguous layout; a zero-sized dataspace is valid and gives an empty dataset.
+  Dataspace space(check_id(H5Screate_simple(static_cast<int>(whole.size()), whole.data(), nullptr),
+                           parent, "create the dataspace of '" + name + "'"));
+  return Dataset(check_id(H5Dcreate2(parent, name.c_str(), TypeOf<T>::file(), space.get(),
+                                     H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                          parent, "create dataset '" + name + "'"));
+}
+
+template <class T>
+void write_table_rows(hid_t parent, const std::string& name, hid_t dataset,
+                      std::span<const T> values, const std::vector<hsize_t>& dims, hsize_t first,
+                      hid_t transfer) {
+  if (element_count(dims) != values.size() || dims.empty())
+    throw std::invalid_argument(describe_location(parent) + ": rows of dataset '" + name +
+                                "' do not match their shape");
+  Dataspace space(check_id(H5Dget_space(dataset), parent, "get the dataspace of '" + name + "'"));
+  const std::vector<hsize_t> whole = dataset_dims(dataset);
+  if (whole.size() != dims.size() || first + dims[0] > whole[0])
+    throw std::invalid_argument(describe_location(parent) + ": rows of dataset '" + name +
+                                "' outside the table");
+  if (element_count(whole) == 0) return;  // nothing anywhere: every process skips
+  // Every process writes, with an empty selection if it holds no rows (collective I/O).
+  Dataspace memory(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                            parent, "create the memory dataspace of '" + name + "'"));
+  std::vector<hsize_t> start(dims.size(), 0);
+  start[0] = first;
+  const bool none = values.empty();
+  check_status(none ? H5Sselect_none(space.get())
+                    : H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                          dims.data(), nullptr),
+               parent, "select the rows of '" + name + "'");
+  if (none) check_status(H5Sselect_none(memory.get()), parent, "select no rows of '" + name + "'");
+  // Asked before the write: any HDF5 call after a failure would clear its error stack.
+  const std::string path = file_name_of(parent);
+  const herr_t written = H5Dwrite(dataset, TypeOf<T>::memory(), memory.get(), space.get(), transfer,
+                                  none ? nullptr : values.data());
+  std::string reason;
+  if (written < 0) reason = write_failure_reason(path, element_count(whole) * sizeof(T));
+  check_status(written, parent,
+               "write rows of dataset '" + name + "'" + (reason.empty() ? "" : ": " + reason));
+}
+
+template <class T>
 Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<const T> values,
                            const std::vector<hsize_t>& dims, const RowWindow& window,
                            hid_t transfer) {
@@ -94,13 +139,7 @@ Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<cons
   if (!window.whole() && (window.first < 0 || window.first + dims[0] > whole[0]))
     throw std::invalid_argument(describe_location(parent) + ": rows of dataset '" + name +
                                 "' outside the table");
-  remove_link_if_present(parent, name);
-  // Contiguous layout; a zero-sized dataspace is valid and gives an empty dataset.
-  Dataspace space(check_id(H5Screate_simple(static_cast<int>(whole.size()), whole.data(), nullptr),
-                           parent, "create the dataspace of '" + name + "'"));
-  Dataset dataset(check_id(H5Dcreate2(parent, name.c_str(), TypeOf<T>::file(), space.get(),
-                                      H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                           parent, "create dataset '" + name + "'"));
+  Dataset dataset = create_table<T>(parent, name, whole);
   if (window.whole()) {
     if (!values.empty())
       check_status(
@@ -108,26 +147,8 @@ Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<cons
           parent, "write dataset '" + name + "'");
     return dataset;
   }
-  if (element_count(whole) == 0) return dataset;  // nothing anywhere: every process skips
-  // Every process writes, with an empty selection if it holds no rows (collective I/O).
-  Dataspace memory(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
-                            parent, "create the memory dataspace of '" + name + "'"));
-  std::vector<hsize_t> start(dims.size(), 0);
-  start[0] = static_cast<hsize_t>(window.first);
-  const bool none = values.empty();
-  check_status(none ? H5Sselect_none(space.get())
-                    : H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                                          dims.data(), nullptr),
-               parent, "select the rows of '" + name + "'");
-  if (none) check_status(H5Sselect_none(memory.get()), parent, "select no rows of '" + name + "'");
-  // Asked before the write: any HDF5 call after a failure would clear its error stack.
-  const std::string path = file_name_of(parent);
-  const herr_t written = H5Dwrite(dataset.get(), TypeOf<T>::memory(), memory.get(), space.get(),
-                                  transfer, none ? nullptr : values.data());
-  std::string reason;
-  if (written < 0) reason = write_failure_reason(path, element_count(whole) * sizeof(T));
-  check_status(written, parent,
-               "write rows of dataset '" + name + "'" + (reason.empty() ? "" : ": " + reason));
+  write_table_rows<T>(parent, name, dataset.get(), values, dims, static_cast<hsize_t>(window.first),
+                      transfer);
   return dataset;
 }
 
@@ -218,6 +239,9 @@ void append_rows(hid_t dataset, hsize_t first_row, hsize_t rows, std::span<const
                                     const std::vector<hsize_t>&);                               \
   template Dataset write_dataset_rows<T>(hid_t, const std::string&, std::span<const T>,         \
                                          const std::vector<hsize_t>&, const RowWindow&, hid_t); \
+  template Dataset create_table<T>(hid_t, const std::string&, const std::vector<hsize_t>&);     \
+  template void write_table_rows<T>(hid_t, const std::string&, hid_t, std::span<const T>,       \
+                                    const std::vector<hsize_t>&, hsize_t, hid_t);               \
   template std::vector<T> read_dataset<T>(hid_t, const std::string&, std::vector<hsize_t>*);
 
 GRANWAVE_INSTANTIATE_DATASET_IO(double)

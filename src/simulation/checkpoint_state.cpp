@@ -2,6 +2,8 @@
 // rows on the way out (arrange_rows), its slab's share on the way in.
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <utility>
 
@@ -21,37 +23,34 @@ std::vector<std::vector<double>*> checkpoint_arrays(CheckpointRecord& c) {
           &c.force,       &c.torque,   &c.position0, &c.rotation};
 }
 
-// Every array of a checkpoint, by dataset name (docs/file-format.md).
-constexpr const char* kCheckpointArrays[] = {"id",
-                                             "layer",
-                                             "fixed",
-                                             "radius",
-                                             "mass",
-                                             "inertia",
-                                             "inv_mass",
-                                             "inv_inertia",
-                                             "position",
-                                             "velocity",
-                                             "angular_velocity",
-                                             "force",
-                                             "torque",
-                                             "position0",
-                                             "rotation",
-                                             "owner_id",
-                                             "partner_id",
-                                             "shift",
-                                             "touching",
-                                             "history",
-                                             "wall_history"};
+// Every array of a checkpoint, by dataset name (docs/file-format.md): a row per particle,
+// and a row per contact list entry.
+constexpr const char* kParticleArrays[] = {
+    "id",          "layer",       "fixed",    "radius",           "mass",  "inertia", "inv_mass",
+    "inv_inertia", "position",    "velocity", "angular_velocity", "force", "torque",  "position0",
+    "rotation",    "wall_history"};
+constexpr const char* kEntryArrays[] = {"owner_id", "partner_id", "shift", "touching", "history"};
+
+// Rows of a rank's share in each piece of a streamed checkpoint (docs/performance.md,
+// "Memory per rank"): 24 MB of the largest array, the entries' shifts. The environment's
+// GRANWAVE_CHECKPOINT_PIECE_ROWS overrides it, so that tests write many small pieces.
+std::size_t checkpoint_piece_rows() {
+  if (const char* text = std::getenv("GRANWAVE_CHECKPOINT_PIECE_ROWS")) {
+    char* end = nullptr;
+    const long rows = std::strtol(text, &end, 10);
+    if (end != text && *end == '\0' && rows >= 1) return static_cast<std::size_t>(rows);
+  }
+  return std::size_t{1} << 20;
+}
 
 }  // namespace
 
-void Simulation::fill_checkpoint_array(std::string_view name, CheckpointRecord& c) const {
+void Simulation::fill_checkpoint_array(std::string_view name, CheckpointRecord& c,
+                                       std::size_t first_row, std::size_t rows) const {
   const ParticleStore& p = packing_.particles;
   const ContactList& list = integrator_.contacts();
-  const std::size_t n = p.n_local(), entries = list.offset.back();
-  const auto first = [&](const auto& column, std::size_t rows, auto& out) {
-    out.assign(column.begin(), column.begin() + rows);
+  const auto part = [&](const auto& column, std::size_t width, auto& out) {
+    out.assign(column.begin() + first_row * width, column.begin() + (first_row + rows) * width);
   };
   // checkpoint_arrays' order: five [N] arrays, then seven [N,3].
   const char* array_names[] = {"radius",      "mass",     "inertia",   "inv_mass",
@@ -63,30 +62,35 @@ void Simulation::fill_checkpoint_array(std::string_view name, CheckpointRecord& 
   for (int a = 0; a < 12; ++a) {
     if (name != array_names[a]) continue;
     std::vector<double>& out = *checkpoint_arrays(c)[a];
-    if (a < 5) return first(*columns[a], n, out);
-    out = interleaved(*vectors[a - 5], n);
+    if (a < 5) return part(*columns[a], 1, out);
+    out = interleaved(*vectors[a - 5], rows, first_row);
     return;
   }
-  if (name == "id") return first(p.id, n, c.id);
-  if (name == "layer") return first(p.layer, n, c.layer);
-  if (name == "fixed") return first(p.fixed, n, c.fixed);
-  if (name == "partner_id") return first(list.partner_id, entries, c.partner_id);
-  if (name == "touching") return first(list.touching, entries, c.touching);
-  if (name == "history") return first(list.history, entries * list.history_size(), c.history);
+  if (name == "id") return part(p.id, 1, c.id);
+  if (name == "layer") return part(p.layer, 1, c.layer);
+  if (name == "fixed") return part(p.fixed, 1, c.fixed);
+  if (name == "partner_id") return part(list.partner_id, 1, c.partner_id);
+  if (name == "touching") return part(list.touching, 1, c.touching);
+  if (name == "history") return part(list.history, list.history_size(), c.history);
   if (name == "wall_history") {
     const std::size_t k = p.attached.size();
-    c.wall_history.resize(n * k);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < k; ++j) c.wall_history[i * k + j] = p.attached[j][i];
+    c.wall_history.resize(rows * k);
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::size_t j = 0; j < k; ++j) c.wall_history[i * k + j] = p.attached[j][first_row + i];
     return;
   }
   if (name == "shift") {
-    c.shift = interleaved(list.shift, entries);
+    c.shift = interleaved(list.shift, rows, first_row);
   } else if (name == "owner_id") {
-    c.owner_id.clear();
-    c.owner_id.reserve(entries);
-    for (std::size_t o = 0; o < list.n_owners(); ++o)
-      c.owner_id.insert(c.owner_id.end(), list.end(o) - list.begin(o), list.owner_id[o]);
+    // Entry e belongs to the owner whose run [offset[o], offset[o + 1]) holds it.
+    c.owner_id.resize(rows);
+    std::size_t o = static_cast<std::size_t>(
+        std::upper_bound(list.offset.begin(), list.offset.end(), first_row) - list.offset.begin() -
+        1);
+    for (std::size_t e = 0; e < rows; ++e) {
+      while (list.end(o) <= first_row + e) ++o;
+      c.owner_id[e] = list.owner_id[o];
+    }
   }
 }
 
@@ -114,7 +118,9 @@ CheckpointRecord Simulation::checkpoint_scalars(std::int64_t samples_written,
 CheckpointRecord Simulation::checkpoint_record(std::int64_t samples_written,
                                                std::int64_t snapshots_written, bool shared) {
   CheckpointRecord c = checkpoint_scalars(samples_written, snapshots_written);
-  for (const char* name : kCheckpointArrays) fill_checkpoint_array(name, c);
+  const std::size_t n = packing_.particles.n_local(), e = integrator_.contacts().offset.back();
+  for (const char* name : kParticleArrays) fill_checkpoint_array(name, c, 0, n);
+  for (const char* name : kEntryArrays) fill_checkpoint_array(name, c, 0, e);
   const auto arrays = checkpoint_arrays(c);
   RecordColumns particles{{{&c.id}, {&c.layer}, {&c.fixed}}, {}};
   for (int a = 0; a < 12; ++a) particles.doubles.push_back({arrays[a], a < 5 ? 1 : 3});
@@ -161,11 +167,19 @@ void Simulation::write_checkpoint(RunOutput& output, std::int64_t samples_writte
   CheckpointRecord state = checkpoint_scalars(samples_written, snapshots_written);
   state.particle_rows = *particle_rows;
   state.entry_rows = *entry_rows;
+  // Each array goes out in pieces of at most about checkpoint_piece_rows() of a rank's rows, so
+  // that the write holds a piece of one array rather than the whole of the largest (the
+  // entries' shifts, 24 bytes per entry). Every piece is a collective write: the count is
+  // the largest any rank needs, agreed by all.
+  const double pieces_here =
+      std::ceil(double(std::max(n, entries)) / double(checkpoint_piece_rows()));
+  const auto pieces = static_cast<std::size_t>(std::max(1.0, communicator_.max_all(pieces_here)));
   output.write_together([&](std::int64_t file, std::int64_t transfer) {
-    write_checkpoint_arrays_into(file, transfer, state, n, entries,
-                                 [&](std::string_view name, CheckpointRecord& record) {
-                                   fill_checkpoint_array(name, record);
-                                 });
+    write_checkpoint_arrays_into(
+        file, transfer, state, n, entries, pieces,
+        [&](std::string_view name, CheckpointRecord& record, std::size_t first, std::size_t rows) {
+          fill_checkpoint_array(name, record, first, rows);
+        });
   });
 }
 

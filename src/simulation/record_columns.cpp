@@ -138,10 +138,11 @@ RowWindow arrange_rows(Communicator& comm, const RecordColumns& columns, bool sh
   return RowWindow{comm.rank() == 0 ? 0 : n[0], n[0]};
 }
 
-std::vector<double> interleaved(const std::array<std::vector<double>, 3>& xyz, std::size_t n) {
+std::vector<double> interleaved(const std::array<std::vector<double>, 3>& xyz, std::size_t n,
+                                std::size_t first) {
   std::vector<double> out(3 * n);
   for (std::size_t i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d) out[3 * i + d] = xyz[d][i];
+    for (int d = 0; d < 3; ++d) out[3 * i + d] = xyz[d][first + i];
   return out;
 }
 

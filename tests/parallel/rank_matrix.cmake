@@ -62,6 +62,9 @@ function(granwave_rank_matrix name)
       math(EXPR h "(${layers} + ${ranks} - 1) / ${ranks}")
       math(EXPR bytes "136 * ${h} * (${h} - 1)")
       list(APPEND env GRANWAVE_SAMPLE_BATCH_BYTES=${bytes})
+      # Checkpoints in pieces of 1009 rows per rank (many collective writes, ranks with
+      # different rows per piece) must give the serial run's one-piece checkpoint.
+      list(APPEND env GRANWAVE_CHECKPOINT_PIECE_ROWS=1009)
     endif()
     if(M_JITTER)
       list(APPEND env GRANWAVE_DEBUG_JITTER=${M_JITTER})

@@ -62,16 +62,21 @@ void write_checkpoint(RunFileWriter& writer, const CheckpointRecord& record);
 void write_checkpoint_into(std::int64_t file, std::int64_t transfer,
                            const CheckpointRecord& record);
 
-// The same with the arrays made one at a time: `fill(name, record)` fills the array of
-// that dataset name (one of the names in docs/file-format.md, /checkpoint), which is
-// written and then freed, so that the write holds a copy of one array at a time instead
-// of the whole state. `record` has the scalars, history_size and windows; `particles` and
-// `entries` are the rows this process writes. Throws std::invalid_argument, before the
-// group is replaced, if a filled array has the wrong length.
-using CheckpointArrayFill = std::function<void(std::string_view name, CheckpointRecord& record)>;
+// The same with the arrays made piece by piece: each array (one of the dataset names in
+// docs/file-format.md, /checkpoint) is created, then written in `pieces` parts, part k
+// being rows [k rows / pieces, (k + 1) rows / pieces) of this process's `particles` or
+// `entries` rows, each filled by `fill(name, record, first_row, rows)` into the record's
+// array of that name just before it is written; the array is freed at the end. The write
+// thus holds a piece of one array instead of the whole state. `record` has the scalars,
+// history_size and windows; `pieces` (at least 1) must be alike on every process of a
+// shared file. Throws std::invalid_argument, before the group is replaced, if a filled
+// piece has the wrong length.
+using CheckpointArrayFill = std::function<void(std::string_view name, CheckpointRecord& record,
+                                               std::size_t first_row, std::size_t rows)>;
 void write_checkpoint_arrays_into(std::int64_t file, std::int64_t transfer,
                                   CheckpointRecord& record, std::size_t particles,
-                                  std::size_t entries, const CheckpointArrayFill& fill);
+                                  std::size_t entries, std::size_t pieces,
+                                  const CheckpointArrayFill& fill);
 
 // Reads /checkpoint of a run file; throws std::runtime_error naming the file if there is
 // none or it is inconsistent.

@@ -80,6 +80,17 @@ template <class T>
 Dataset write_dataset_rows(hid_t parent, const std::string& name, std::span<const T> values,
                            const std::vector<hsize_t>& dims, const RowWindow& window,
                            hid_t transfer);
+// The two halves of write_dataset_rows, for a table written in pieces: create_table makes
+// the contiguous dataset of shape `whole` (replacing a link of that name; collective in a
+// shared file), and each write_table_rows call writes `values`, rows [first, first +
+// dims[0]) of it. In a shared file every process makes the same calls, with no rows if it
+// has none in a piece.
+template <class T>
+Dataset create_table(hid_t parent, const std::string& name, const std::vector<hsize_t>& whole);
+template <class T>
+void write_table_rows(hid_t parent, const std::string& name, hid_t dataset,
+                      std::span<const T> values, const std::vector<hsize_t>& dims, hsize_t first,
+                      hid_t transfer);
 // Reads the whole dataset, converting to T; the shape goes to *dims if given.
 template <class T>
 std::vector<T> read_dataset(hid_t parent, const std::string& name,

@@ -57,7 +57,8 @@ std::optional<RowWindow> streaming_window(Communicator& communicator, bool share
                                           std::int64_t first_key, std::int64_t last_key,
                                           bool in_order_here);
 
-// The first n rows of x, y, z columns as one [n,3] row-major array.
-std::vector<double> interleaved(const std::array<std::vector<double>, 3>& xyz, std::size_t n);
+// Rows [first, first + n) of x, y, z columns as one [n,3] row-major array.
+std::vector<double> interleaved(const std::array<std::vector<double>, 3>& xyz, std::size_t n,
+                                std::size_t first = 0);
 
 }  // namespace granwave

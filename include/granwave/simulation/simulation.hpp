@@ -157,9 +157,10 @@ class Simulation {
   // rows can go to the file as they are.
   void write_contact_network(RunOutput& output);
   // The checkpoint's scalars (collective: the state changes summed), and one of its arrays
-  // by dataset name, this rank's rows.
+  // by dataset name: rows [first_row, first_row + rows) of this rank's (particles or entries).
   CheckpointRecord checkpoint_scalars(std::int64_t samples_written, std::int64_t snapshots_written);
-  void fill_checkpoint_array(std::string_view name, CheckpointRecord& record) const;
+  void fill_checkpoint_array(std::string_view name, CheckpointRecord& record, std::size_t first_row,
+                             std::size_t rows) const;
   void create_run_file(RunOutput& output, const std::string& out_path, const RunFileHeader& header);
   void finish_run_file(RunOutput& output, long steps_run, std::int64_t samples,
                        std::int64_t snapshots);
