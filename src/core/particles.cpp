@@ -51,6 +51,14 @@ void ParticleStore::set_attached_columns(std::size_t count) {
   attached.assign(count, Column(size(), 0.0));
 }
 
+void ParticleStore::reserve(std::size_t capacity) {
+  id.reserve(capacity);
+  layer.reserve(capacity);
+  fixed.reserve(capacity);
+  for (Column* c : double_columns()) c->reserve(capacity);
+  for (Column& c : attached) c.reserve(capacity);
+}
+
 void ParticleStore::shrink_to_fit() {
   id.shrink_to_fit();
   layer.shrink_to_fit();

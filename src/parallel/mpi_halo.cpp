@@ -171,6 +171,7 @@ void MpiCommunicator::rebuild_halo(ParticleStore& p) {
   for (int q = 0; q < size_; ++q) halo_receive_[q] = static_cast<int>(received[q] / ghost_size(p));
   binning_.ghost_z_shift.clear();
   const std::size_t ghost = ghost_size(p);
+  p.reserve(p.size() + in.size() / ghost);
   for (std::size_t at = 0; at < in.size(); at += ghost) {
     particle_record::add(in.data() + at, p, false);
     binning_.ghost_z_shift.push_back(in[at + ghost - 1]);

@@ -64,6 +64,9 @@ class ParticleStore {
   // Frees the room that growing the columns one particle at a time left beyond their
   // size (up to as much again as they hold): done once the store has its particles.
   void shrink_to_fit();
+  // Room for `capacity` particles in every column, so that appending ghosts after
+  // shrink_to_fit() does not double the columns' capacity (a store's worth of memory).
+  void reserve(std::size_t capacity);
 
   // Zeroes force and torque of owned particles.
   void clear_forces();
