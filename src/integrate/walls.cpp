@@ -1,7 +1,9 @@
 #include "granwave/integrate/walls.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <variant>
@@ -98,7 +100,8 @@ void touch_wall(const Law& law, const WallSpec& spec, const WallState& state,
       // are far from every wall: read, and write only what is not yet forgotten.
       for (int k = 0; k < kHistory; ++k) {
         double& value = p.attached[history_offset + k][i];
-        if (value != 0.0) value = 0.0;
+        // By bits: a -0.0 must become +0.0 too, as it did when every value was rewritten.
+        if (std::bit_cast<std::uint64_t>(value) != 0) value = 0.0;
       }
       continue;
     }
