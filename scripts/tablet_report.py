@@ -45,6 +45,11 @@ def pulse(out, name):
         return json.load(f)["wall_pulse"]
 
 
+def per(x, unit):
+    """x in reduced units, or None (a signal that never crossed its level) as it is."""
+    return None if x is None else x / unit
+
+
 def fmt(x, digits=4):
     return "–" if x is None or (isinstance(x, float) and not math.isfinite(x)) else f"{x:.{digits}g}"
 
@@ -72,7 +77,7 @@ def samples(out):
         st = state_of(path)
         p = pulse(out, f"{s}/sound_0")
         nu0, c0 = THESIS_PREP[s]
-        speeds = ["–"] * 5 if p is None else [fmt(p[k] / VELOCITY) for k in ("v_5", "v_10", "v_m", "v_0")] + [fmt(p["damping_ratio"], 3)]
+        speeds = ["–"] * 5 if p is None else [fmt(per(p[k], VELOCITY)) for k in ("v_5", "v_10", "v_m", "v_0")] + [fmt(p["damping_ratio"], 3)]
         rows.append(f"| {s} | {st['volume_fraction']:.4f} ({nu0}) | {st['coordination_number']:.3f} ({c0}) | "
                     + " | ".join(speeds) + " | " + ", ".join(str(v) for v in THESIS_SOUND[s]) + " |")
     return "\n".join(rows)
@@ -105,8 +110,8 @@ def compression(out, figures):
         p = pulse(out, f"A/sound_{m}")
         rows.append(f"| {m} | {100 * strain:.3f} | {fmt(stress)} | {st['coordination_number']:.3f} ({THESIS_STRAIN_C[m]}) | "
                     f"{st['volume_fraction']:.4f} ({THESIS_STRAIN_NU[m]}) | "
-                    f"{fmt(None if p is None else p['v_m'] / VELOCITY)} ({THESIS_STRAIN_VM[m]}) | "
-                    f"{fmt(None if p is None else p['v_0'] / VELOCITY)} | {fmt(None if p is None else p['damping_ratio'], 3)} |")
+                    f"{fmt(None if p is None else per(p['v_m'], VELOCITY))} ({THESIS_STRAIN_VM[m]}) | "
+                    f"{fmt(None if p is None else per(p['v_0'], VELOCITY))} | {fmt(None if p is None else p['damping_ratio'], 3)} |")
     slope = None
     if len(curve_strain) > 10:
         e, s = np.array(curve_strain), np.array(curve_stress)
