@@ -145,7 +145,10 @@ MonitorBreach check_particles(const ParticleStore& p, const PairPlan* pairs, dou
 
 MonitorBreach check_energy(double energy, double e0, const MonitorLimits& limits) {
   if (!std::isfinite(energy)) return {MonitorQuantity::energy, -1, -1, energy, DBL_MAX};
-  const double bound = (1.0 + limits.energy_tolerance) * e0 + limits.energy_floor;
+  // The tolerance is a share of the energy's size: a cohesive packing's energy is
+  // negative, and (1 + tol) e0 would then lie below e0 (a breach at rest).
+  const double growth = e0 >= 0.0 ? 1.0 + limits.energy_tolerance : 1.0 - limits.energy_tolerance;
+  const double bound = growth * e0 + limits.energy_floor;
   if (energy > bound) return {MonitorQuantity::energy, -1, -1, energy, bound};
   return {};
 }
@@ -188,7 +191,7 @@ std::string breach_text(const MonitorBreach& b) {
                " J exceeds the largest finite value";
       std::snprintf(text, sizeof text,
                     "total energy E_kin + E_pot of the bar = %.6g J exceeds %.6g J (the energy "
-                    "at the stage's start times 1 + %g, plus %g J: nothing in the bar adds "
+                    "at the stage's start plus %g of its size and %g J: nothing in the bar adds "
                     "energy after t = 0)",
                     b.value, b.bound, MonitorLimits{}.energy_tolerance,
                     MonitorLimits{}.energy_floor);

@@ -57,6 +57,10 @@ TEST(RunMonitor, APhysicalStateHasNoBreach) {
   EXPECT_FALSE(check(chain()));
   EXPECT_FALSE(check_energy(1.0e-3 * 1.05, 1.0e-3, limits()));  // within the 10 %
   EXPECT_FALSE(check_energy(0.0, 0.0, limits()));               // a bar at rest
+  // A cohesive packing at rest has negative energy: the bound is 10 % of its size above.
+  EXPECT_FALSE(check_energy(-1.0e-3, -1.0e-3, limits()));
+  EXPECT_FALSE(check_energy(-1.0e-3 * 0.95, -1.0e-3, limits()));
+  EXPECT_TRUE(check_energy(-1.0e-3 * 0.89, -1.0e-3, limits()));
 }
 
 TEST(RunMonitor, NonFiniteValuesComeFirstSmallestIdAmongEqual) {
