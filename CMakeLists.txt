@@ -23,10 +23,14 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # the branch-free contact kernel may compute both sides of a select; values are unchanged.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -fno-trapping-math
                     -fopenmp-simd)
-# The force pass vectorises to the widest vectors the build machine has (AVX2 or AVX-512).
-# Vector lanes round exactly like scalar code (no contraction, no reassociation), so the
-# results are the same bits either way; turn this off to build for other machines.
-option(GRANWAVE_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+# The force pass is compiled for every SIMD target Highway knows on this architecture
+# (AVX-512, AVX2, SSE4 and scalar on x86-64) and picks the best the CPU has at run time
+# (src/integrate/force_pass_kernels.cpp), so the default build runs on any x86-64 and
+# at full speed on each. Vector lanes round exactly like scalar code (no contraction, no
+# reassociation), so every target gives the same bits. -march=native adds nothing to the
+# force pass; it lets the compiler vectorise the other loops (the integrator, the
+# probes) for the build machine, and the binary may then not run on other CPUs.
+option(GRANWAVE_NATIVE "Also optimise the code outside the force pass for the build machine's CPU (-march=native)" OFF)
 if(GRANWAVE_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -95,6 +99,8 @@ pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET SLEPc)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 # Lattice theory: zhegv for the 6x6 Bloch problems (liblapack-dev).
 find_package(LAPACK REQUIRED)
+# Run-time SIMD dispatch of the force pass (Debian's libhwy-dev, Google Highway).
+find_package(hwy 1.0 CONFIG REQUIRED)
 
 # The command line (CLI11) and its JSON output (nlohmann-json): Debian's libcli11-dev and
 # nlohmann-json3-dev, both header-only. Debian 12's CLI11 ships a config file; any other

@@ -47,6 +47,7 @@
 #include "granwave/core/contact_list.hpp"
 #include "granwave/domain/communicator.hpp"
 #include "granwave/integrate/force_pass.hpp"
+#include "granwave/integrate/simd_target.hpp"
 #include "granwave/io/run_file.hpp"
 #include "granwave/neighbor/neighbor_list.hpp"
 #include "granwave/packing/fcc_bar.hpp"
@@ -328,4 +329,13 @@ GW_CASE(BM_NeighborBuild, frictionless_4x4x800, kFrictionless800);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// GRANWAVE_SIMD=avx2 (etc.) measures a lower SIMD target, as in the granwave binary.
+int main(int argc, char** argv) {
+  granwave::limit_simd_target_from_environment();
+  std::printf("force pass SIMD target: %s\n", granwave::active_simd_target().c_str());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

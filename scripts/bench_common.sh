@@ -13,6 +13,10 @@ describe_build() {
   fi
 }
 
+# The CPU, its SIMD flags (quoted with every speed figure) and the load right now.
 machine_line() {
-  echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc --all) cores; $(date -Iseconds); load $(cut -d' ' -f1-3 /proc/loadavg)"
+  local flags
+  flags="$(lscpu | sed -n 's/^Flags: *//p' | tr ' ' '\n' |
+    grep -xE 'sse4_2|avx|avx2|fma|avx512(f|dq|bw|vl|_vnni|vbmi)' | tr '\n' ' ')"
+  echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc --all) cores; SIMD flags: ${flags% }; $(date -Iseconds); load $(cut -d' ' -f1-3 /proc/loadavg)"
 }

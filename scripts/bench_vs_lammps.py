@@ -8,7 +8,9 @@
    speed is the /perf attribute particle_steps_per_second of its run file (the step
    loop, recording and writing included); LAMMPS's is atoms * steps / "Loop time".
    Repetitions are interleaved (granwave, LAMMPS, granwave, ...); medians and the ratio
-   of the medians are printed.
+   of the medians are printed. --simd-targets runs granwave's pairs once per force-pass
+   SIMD target (GRANWAVE_SIMD=NAME; "all": every target granwave --version says this CPU
+   runs), each against its own LAMMPS run.
 2. --mpi: granwave on an 8x8x800 bar, mpirun -n 1 against -n 2 (interleaved), medians
    and the speed-up; --lammps-mpi adds LAMMPS 1 and 2 ranks on the same packing.
 3. --phases BIN: bench_mpi_phases (benchmarks/) for the weak-scaling estimate: per-step
@@ -136,7 +138,17 @@ def mpirun(n):
 # ---------------------------------------------------------------- granwave
 
 
-def granwave_run(args, input_path, out, log, overrides=(), ranks=None):
+def simd_targets(args):
+    """The force-pass targets granwave --version says this CPU runs, best first."""
+    text = subprocess.run([args.granwave, "--version"], capture_output=True, text=True,
+                          check=True).stdout
+    m = re.search(r"^SIMD: .*; this CPU runs (.*); compiled", text, re.M)
+    if not m:
+        raise RuntimeError("granwave --version names no SIMD targets")
+    return m.group(1).split()
+
+
+def granwave_run(args, input_path, out, log, overrides=(), ranks=None, simd=None):
     cmd = [args.granwave, "run", input_path, "--out", out]
     for o in overrides:
         cmd += ["--set", o]
@@ -144,12 +156,20 @@ def granwave_run(args, input_path, out, log, overrides=(), ranks=None):
         cmd = mpirun(ranks) + cmd
     if os.path.exists(out):
         os.remove(out)
-    sh(cmd, log)
+    env = None
+    if simd is not None:
+        env = dict(os.environ, GRANWAVE_SIMD=simd)
+        if ranks is not None:  # mpirun passes it on with -x
+            cmd[len(mpirun(ranks)):len(mpirun(ranks))] = ["-x", "GRANWAVE_SIMD"]
+    sh(cmd, log, env=env)
     with open(log) as f:
         m = re.search(r"granwave: ([0-9.eE+-]+) particle-steps per second", f.read())
     with h5py.File(out, "r") as f:
         # The numbers only: `<name>_units` attributes (docs/file-format.md) are strings.
-        perf = {k: float(v) for k, v in f["perf"].attrs.items() if not k.endswith("_units")}
+        attrs = f["perf"].attrs
+        perf = {k: float(v) for k, v in attrs.items()
+                if not k.endswith("_units") and k != "simd_target"}
+        perf["simd_target"] = str(attrs.get("simd_target", "?"))
     perf["printed_particle_steps_per_second"] = float(m.group(1)) if m else None
     perf["others_cores"] = LAST["others_cores"]
     return perf
@@ -233,18 +253,23 @@ def single_core(args, results):
         data, par, atoms = setups[name]
         print(f"{name}: {atoms} particles, {par['nsteps']} steps, LAMMPS {par['pair']} "
               f"kn={par['kn']} kt={par['kt']} xmu={par['xmu']} skin={par['skin']}")
-    runs = {name: {"granwave": [], "lammps": [], "others_cores": [], "rejected": []}
-            for name in args.cases}
+    keys = [(name, t) for name in args.cases for t in args.simd_targets]
+    runs = {f"{name}@{t}": {"case": name, "simd_target": t, "granwave": [], "lammps": [],
+                            "others_cores": [], "rejected": []} for name, t in keys}
     for rep in range(args.reps):
-        for name in args.cases:
+        for name, target in keys:
             case = CASES[name]
             data, par, _ = setups[name]
             out = os.path.join(args.workdir, f"gw_{name}.h5")
+            tag = f"{name}_{target}_{rep}"
             g, l, rej = measured_pair(
                 lambda: granwave_run(args, os.path.join(ROOT, case["input"]), out,
-                                     os.path.join(args.workdir, f"gw_{name}_{rep}.log")),
-                lambda: lammps_run(args, data, par, args.workdir, f"lmp_{name}_{rep}"),
-                f"{name} rep {rep}")
+                                     os.path.join(args.workdir, f"gw_{tag}.log"), simd=target),
+                lambda: lammps_run(args, data, par, args.workdir, f"lmp_{tag}"),
+                f"{name} {target} rep {rep}")
+            if target != "best" and g["simd_target"] != target:
+                raise RuntimeError(f"asked for SIMD target {target}, /perf says {g['simd_target']}")
+            name = f"{name}@{target}"
             runs[name]["others_cores"].append([g["others_cores"], l["others_cores"]])
             runs[name]["rejected"].extend(rej)
             if int(g["steps"]) != l["steps"] or int(g["particles"]) != l["atoms"]:
@@ -252,21 +277,21 @@ def single_core(args, results):
                                    f"vs LAMMPS {l['steps']} x {l['atoms']}")
             runs[name]["granwave"].append(g["particle_steps_per_second"])
             runs[name]["lammps"].append(l["particle_steps_per_second"])
-            print(f"  rep {rep}: {name:12s} granwave {fmt(g['particle_steps_per_second'])}  "
+            print(f"  rep {rep}: {name:20s} granwave {fmt(g['particle_steps_per_second'])}  "
                   f"LAMMPS {fmt(l['particle_steps_per_second'])}  (wall {g['wall_seconds']:.2f} s "
                   f"/ loop {l['loop_seconds']:.2f} s; others {g['others_cores']:.2f}/"
                   f"{l['others_cores']:.2f} cores)", flush=True)
     print()
-    print("| case | granwave median [p-steps/s] | LAMMPS median [p-steps/s] | ratio of medians "
-          "| median of paired ratios (min-max) |")
-    print("|---|---|---|---|---|")
-    for name in args.cases:
-        g, l = med(runs[name]["granwave"]), med(runs[name]["lammps"])
-        pairs = [a / b for a, b in zip(runs[name]["granwave"], runs[name]["lammps"])]
-        runs[name].update(granwave_median=g, lammps_median=l, ratio=g / l, paired_ratios=pairs,
-                          paired_ratio_median=med(pairs))
-        print(f"| {name} ({CASES[name]['pair']}) | {fmt(g)} | {fmt(l)} | {g / l:.2f} "
-              f"| {med(pairs):.2f} ({min(pairs):.2f}-{max(pairs):.2f}) |")
+    print("| case | SIMD target | granwave median [p-steps/s] | LAMMPS median [p-steps/s] "
+          "| ratio of medians | median of paired ratios (min-max) |")
+    print("|---|---|---|---|---|---|")
+    for key, r in runs.items():
+        g, l = med(r["granwave"]), med(r["lammps"])
+        pairs = [a / b for a, b in zip(r["granwave"], r["lammps"])]
+        r.update(granwave_median=g, lammps_median=l, ratio=g / l, paired_ratios=pairs,
+                 paired_ratio_median=med(pairs))
+        print(f"| {r['case']} ({CASES[r['case']]['pair']}) | {r['simd_target']} | {fmt(g)} "
+              f"| {fmt(l)} | {g / l:.2f} | {med(pairs):.2f} ({min(pairs):.2f}-{max(pairs):.2f}) |")
     print()
     results["single_core"] = runs
 
@@ -425,6 +450,8 @@ def main():
     ap.add_argument("--workdir", required=True)
     ap.add_argument("--reps", type=int, default=5)
     ap.add_argument("--cases", default="frictionless,frictional")
+    ap.add_argument("--simd-targets", default="best",
+                    help="comma-separated GRANWAVE_SIMD values for the one-core pairs, or all")
     ap.add_argument("--no-single", action="store_true", help="skip the one-core comparison")
     ap.add_argument("--mpi", action="store_true", help="granwave 1 vs 2 ranks on 8x8x800")
     ap.add_argument("--mpi-reps", type=int, default=3)
@@ -443,6 +470,14 @@ def main():
     QUIET.update(threshold=args.quiet_below, timeout=args.quiet_timeout,
                  max_others=args.max_others, retries=args.retries)
     args.cases = [c for c in args.cases.split(",") if c]
+    args.granwave = os.path.abspath(args.granwave)
+    supported = simd_targets(args)
+    args.simd_targets = (supported if args.simd_targets == "all"
+                         else [t for t in args.simd_targets.split(",") if t])
+    for t in args.simd_targets:
+        if t != "best" and t not in supported:
+            ap.error(f"SIMD target {t} not among this CPU's {', '.join(supported)}")
+    print(f"force-pass SIMD targets this CPU runs: {' '.join(supported)}")
     for c in args.cases:
         if c not in CASES:
             ap.error(f"unknown case {c}; known: {', '.join(CASES)}")

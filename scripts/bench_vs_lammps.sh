@@ -10,6 +10,7 @@
 #
 #   scripts/bench_vs_lammps.sh [--build DIR] [--workdir DIR] [bench_vs_lammps.py options]
 #   e.g. scripts/bench_vs_lammps.sh --reps 5 --mpi-reps 3 --lammps-mpi
+#        scripts/bench_vs_lammps.sh --reps 5 --simd-targets all --max-others 0.1
 # Default options: --reps 5 --mpi --quiet-below 0.3 --max-others 0.1 --phases
 # <bench_mpi_phases>. Any option given replaces all the defaults (then pass --mpi and
 # --phases yourself; the frozen bench_mpi_phases is available to the options as @PHASES@).
@@ -53,6 +54,7 @@ echo "granwave commit: $COMMIT"
 echo "binaries frozen in $FROZEN (from $BUILD/bin); work directory $WORKDIR"
 machine_line
 echo "LAMMPS: $(/usr/bin/lmp -h | sed -n '2p' | sed 's/^ *//')"
+"$FROZEN/granwave" --version | grep '^SIMD\|^build
 echo
 exec /usr/bin/python3 "$ROOT/scripts/bench_vs_lammps.py" --granwave "$FROZEN/granwave" \
   --lammps /usr/bin/lmp --workdir "$WORKDIR" "${ARGS[@]}"

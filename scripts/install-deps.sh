@@ -9,6 +9,7 @@ packages=(
   libhdf5-openmpi-dev hdf5-tools
   libfftw3-dev
   liblapack-dev
+  libhwy-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   petsc-dev slepc-dev
   libgtest-dev libbenchmark-dev

@@ -30,7 +30,11 @@ granwave_layer(contact DEPS granwave_core)
 granwave_layer(domain DEPS granwave_core)
 granwave_layer(parallel DEPS granwave_domain MPI::MPI_CXX)
 granwave_layer(neighbor DEPS granwave_domain)
-granwave_layer(integrate DEPS granwave_neighbor granwave_contact)
+granwave_layer(integrate DEPS granwave_neighbor granwave_contact hwy::hwy)
+# SSSE3 adds nothing to SSE4 for doubles; AVX3_DL nothing to AVX3: fewer copies to compile.
+# HWY_TARGET_INCLUDE names force_pass_kernels.cpp from src/.
+target_include_directories(granwave_integrate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(granwave_integrate PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL|HWY_EMU128)")
 granwave_layer(sources DEPS granwave_core)
 granwave_layer(probes DEPS granwave_integrate)
 granwave_layer(packing DEPS granwave_domain)

@@ -87,6 +87,12 @@ foreach(ranks 1 2 3 4)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endforeach()
 
+# Every SIMD target of the force pass gives the scalar target's run file (one process).
+add_test(NAME simd_targets_same_run_files
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integrate/simd_targets_run.sh $<TARGET_FILE:granwave>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/simd_targets)
+set_tests_properties(simd_targets_same_run_files PROPERTIES TIMEOUT 180)
+
 # The same at the level of the run file a user gets, for a frictional S wave.
 foreach(ranks 2 3 4)
   add_test(NAME run_file_bitwise_${ranks}_ranks

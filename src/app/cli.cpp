@@ -8,6 +8,7 @@
 #include "granwave/app/cli_parse.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/integrate/simd_target.hpp"
 #include "granwave/io/file_error.hpp"
 #include "granwave/io/file_kind.hpp"
 #include "granwave/simulation/run_monitor.hpp"
@@ -35,10 +36,18 @@ std::string main_help(std::span<const Subcommand> subcommands) {
 
 std::string version_text() {
   namespace b = build_info;
+  const auto words = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& name : names) out += (out.empty() ? "" : " ") + name;
+    return out;
+  };
   return std::string("granwave ") + b::kVersion + " (git " + b::kGitRevision + ")\n" +
-         "build: " + b::kBuildType + ", SIMD " + b::simd_level() + "\n" + "libraries: HDF5 " +
-         b::kHdf5Version + ", PETSc " + b::kPetscVersion + ", SLEPc " + b::kSlepcVersion +
-         ", FFTW " + b::kFftwVersion + ", " + b::kMpiVersion + "\n";
+         "build: " + b::kBuildType + ", other loops compiled for " + b::simd_level() + "\n" +
+         "SIMD: force pass on " + active_simd_target() + "; this CPU runs " +
+         words(supported_simd_targets()) + "; compiled " + words(compiled_simd_targets()) + " (" +
+         kSimdTargetVariable + "=NAME limits it)\n" + "libraries: HDF5 " + b::kHdf5Version +
+         ", PETSc " + b::kPetscVersion + ", SLEPc " + b::kSlepcVersion + ", FFTW " +
+         b::kFftwVersion + ", " + b::kMpiVersion + "\n";
 }
 
 namespace {
@@ -86,6 +95,11 @@ void end_job(Communicator& communicator, int status, const char* what, const cha
   communicator.abort(status);
 }
 
+// A variable of the environment that granwave reads holds a value it cannot use.
+struct EnvironmentError {
+  std::string message;
+};
+
 // Parses and runs; `usage` gets the usage text that goes with a usage error.
 int dispatch(int argc, char** argv, Communicator& communicator,
              std::span<const Subcommand> subcommands, std::string& usage) {
@@ -94,6 +108,12 @@ int dispatch(int argc, char** argv, Communicator& communicator,
   if (argc < 2) throw UsageError{"missing SUBCOMMAND"};
   std::string name = argv[1];
   std::vector<std::string> words(argv + 2, argv + argc);
+  // Before anything runs, so that --version shows the limit too.
+  try {
+    limit_simd_target_from_environment();
+  } catch (const std::invalid_argument& e) {
+    throw EnvironmentError{e.what()};
+  }
   if (name == "--version" || name == "-V") {
     if (talk) std::fputs(version_text().c_str(), stdout);
     return kExitOk;
@@ -132,6 +152,10 @@ int cli_main(int argc, char** argv, Communicator& communicator,
   } catch (const UsageError& e) {
     status = kExitBadInput;
     what = "usage error";
+    message = e.message;
+  } catch (const EnvironmentError& e) {
+    status = kExitBadInput;
+    what = "environment error";
     message = e.message;
   } catch (const InputError& e) {
     status = kExitBadInput;

@@ -1,5 +1,12 @@
-#pragma once
-// Pass 1 of the force pass (force_pass.cpp): every work item of the plan once, in
+// Per-target header (force_pass_kernels.cpp): compiled once for every SIMD target, hence
+// the toggle instead of `#pragma once`.
+#if defined(GRANWAVE_INTEGRATE_EVALUATE_ITEMS_HPP) == defined(HWY_TARGET_TOGGLE)
+#ifdef GRANWAVE_INTEGRATE_EVALUATE_ITEMS_HPP
+#undef GRANWAVE_INTEGRATE_EVALUATE_ITEMS_HPP
+#else
+#define GRANWAVE_INTEGRATE_EVALUATE_ITEMS_HPP
+#endif
+// Pass 1 of the force pass (force_pass_kernels.cpp): every work item of the plan once, in
 // canonical orientation. The kernel has no branches and the history is item-ordered, so
 // the loop vectorises (`omp simd`); lanes compute exactly what scalar code would (no
 // reassociation, no contraction). The columns are read and written through the views of
@@ -10,16 +17,10 @@
 #include "granwave/contact/pair_kernel.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/integrate/force_pass.hpp"
+#include "vector_loops.hpp"
 
-namespace granwave::detail {
-
-// Contacts per vector. Measured on an AVX-512 AMD EPYC (docs/performance.md): loops bound
-// by their gathers (the frictionless laws' one loop, and the geometry stage of the
-// tangential laws) are fastest with 4, the tangential stage with 8. Not yet re-measured
-// on AVX2-only machines (issue 20).
-template <class Law>
-inline constexpr int kLanes = Law::TangentialType::is_active ? 8 : 4;
-inline constexpr int kGeometryLanes = 4;
+HWY_BEFORE_NAMESPACE();
+namespace granwave::HWY_NAMESPACE::detail {
 
 // The geometry of one block of items between the two loops of a tangential law's pass.
 struct GeometryColumns {
@@ -119,10 +120,10 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
     };
     for (std::size_t s = 0; s < plan.planes; ++s) {
       const std::size_t first = s * stride;
-#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
+#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes) if (kVectorise)
       for (std::size_t i = 0; i < width; ++i) changes += item(first + i, i, pl.hi[first + i]);
     }
-#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
+#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes) if (kVectorise)
     for (std::size_t w = general; w < items; ++w) changes += item(w, pl.lo[w], pl.hi[w]);
   } else {
     // Two loops per block of items, the stages of evaluate_pair, with the geometry kept
@@ -131,13 +132,13 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
     GeometryColumns g;  // on the stack: 26 kB, and nothing allocated
     const auto block = [&](std::size_t first, std::size_t count, auto lo_of)
         __attribute__((always_inline)) {
-#pragma omp simd simdlen(kGeometryLanes)
+#pragma omp simd simdlen(kGeometryLanes) if (kVectorise)
       for (std::size_t j = 0; j < count; ++j) {
         const std::size_t w = first + j;
         const PairInput in = input(w, lo_of(w, j), pl.hi[w]);  // named: else built in memory
         g.store(j, pair_geometry(local_law, in, History{out.history + w, items}));
       }
-#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes)
+#pragma omp simd simdlen(kLanes <Law>) reduction(+ : changes) if (kVectorise)
       for (std::size_t j = 0; j < count; ++j) {
         const std::size_t w = first + j;
         changes += store(w, finish_pair(local_law, g.load(j), History{out.history + w, items}, dt));
@@ -156,4 +157,7 @@ std::int64_t evaluate_items(const Law& law, double dt, const ParticleStore& p, c
   return changes;
 }
 
-}  // namespace granwave::detail
+}  // namespace granwave::HWY_NAMESPACE::detail
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target toggle

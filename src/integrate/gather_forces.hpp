@@ -1,5 +1,12 @@
-#pragma once
-// Pass 2 of the force pass (force_pass.cpp): every owned particle sums its entries'
+// Per-target header (force_pass_kernels.cpp): compiled once for every SIMD target, hence
+// the toggle instead of `#pragma once`.
+#if defined(GRANWAVE_INTEGRATE_GATHER_FORCES_HPP) == defined(HWY_TARGET_TOGGLE)
+#ifdef GRANWAVE_INTEGRATE_GATHER_FORCES_HPP
+#undef GRANWAVE_INTEGRATE_GATHER_FORCES_HPP
+#else
+#define GRANWAVE_INTEGRATE_GATHER_FORCES_HPP
+#endif
+// Pass 2 of the force pass (force_pass_kernels.cpp): every owned particle sums its entries'
 // values in partner-id order, so the order is the partner-id order on any decomposition
 // and each sum is what the particle would compute itself. Items that do not touch carry
 // zero values, so no test is needed.
@@ -20,8 +27,10 @@
 #include "force_columns.hpp"
 #include "granwave/core/particles.hpp"
 #include "granwave/integrate/force_pass.hpp"
+#include "vector_loops.hpp"
 
-namespace granwave::detail {
+HWY_BEFORE_NAMESPACE();
+namespace granwave::HWY_NAMESPACE::detail {
 
 template <class Law, bool kRecord>
 void gather_forces(ParticleStore& p, const PairPlan& plan, const PairResults& r,
@@ -90,7 +99,7 @@ void gather_forces(ParticleStore& p, const PairPlan& plan, const PairResults& r,
   for (std::size_t begin = 0; begin < width; begin += kBlock) {
     const std::size_t end = std::min(begin + kBlock, width);
     for (std::size_t first = 0; first < plan.planes * stride; first += stride) {
-#pragma omp simd
+#pragma omp simd if (kVectorise)
       for (std::size_t i = begin; i < end; ++i) {
         const std::size_t w = first + i;  // lo's side of a plane item is the item itself
         out.f0[i] += in.fx[w], out.f1[i] += in.fy[w], out.f2[i] += in.fz[w];
@@ -99,7 +108,7 @@ void gather_forces(ParticleStore& p, const PairPlan& plan, const PairResults& r,
       // A loop of its own: with all columns in one loop, their rows (at the same index)
       // compete for the same cache sets.
       if constexpr (kRecord) {
-#pragma omp simd
+#pragma omp simd if (kVectorise)
         for (std::size_t i = begin; i < end; ++i) {
           const std::size_t w = first + i;
           rec.contacts[i] += static_cast<std::int32_t>(in.touching[w]);
@@ -120,4 +129,7 @@ void gather_forces(ParticleStore& p, const PairPlan& plan, const PairResults& r,
   }
 }
 
-}  // namespace granwave::detail
+}  // namespace granwave::HWY_NAMESPACE::detail
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target toggle

@@ -233,6 +233,8 @@ PerfRecord read_perf(hid_t group) {
   perf.particles = h5::read_int64_attribute(group, "particles");
   perf.wall_seconds = h5::read_double_attribute(group, "wall_seconds");
   perf.particle_steps_per_second = h5::read_double_attribute(group, "particle_steps_per_second");
+  if (h5::has_attribute(group, "simd_target"))
+    perf.simd_target = h5::read_string_attribute(group, "simd_target");
   if (h5::has_link(group, "timing")) perf.timing = read_perf_timing(group);
   if (h5::has_link(group, "communication")) perf.communication = read_perf_communication(group);
   return perf;

@@ -166,6 +166,8 @@ void RunFileWriter::write_perf(const PerfRecord& perf) {
                              perf.particle_steps_per_second);
   write_attribute_units(group.get(), "wall_seconds", "s");
   write_attribute_units(group.get(), "particle_steps_per_second", "1/s");
+  if (!perf.simd_target.empty())
+    h5::write_string_attribute(group.get(), "simd_target", perf.simd_target);
   if (!perf.timing.empty()) write_perf_timing(group.get(), perf.timing);
   if (!perf.communication.traffic.empty())
     write_perf_communication(group.get(), perf.communication);

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "granwave/build_info.hpp"
+#include "granwave/integrate/simd_target.hpp"
 #include "granwave/io/packing_groups.hpp"
 #include "granwave/io/stop_record.hpp"
 #include "granwave/simulation/communication_record.hpp"
@@ -73,6 +74,15 @@ class SampleRecorder {
   std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
   std::int64_t samples_, snapshots_;
 };
+
+// The force pass's SIMD target of the rank with the lowest one (a job may span nodes of
+// different CPUs; every target gives the same bits, so only the speed differs).
+std::string agreed_simd_target(Communicator& communicator) {
+  const std::vector<std::string> compiled = compiled_simd_targets();  // best first
+  const auto own = std::find(compiled.begin(), compiled.end(), active_simd_target());
+  const double worst = communicator.max_all(double(own - compiled.begin()));
+  return compiled.at(static_cast<std::size_t>(worst));
+}
 
 }  // namespace
 
@@ -169,6 +179,7 @@ void Simulation::finish_run_file(RunOutput& output, long steps_run, std::int64_t
   perf.particles = particles;
   perf.wall_seconds = wall_seconds_;
   perf.particle_steps_per_second = speed_;
+  perf.simd_target = agreed_simd_target(communicator_);
   // Every rank relaxed here or none did (relaxed_ follows the input alike everywhere).
   perf.timing = timing_breakdown(communicator_, integrator_.timer().seconds(), wall_seconds_,
                                  relaxed_ ? std::optional(relax_.wall_seconds) : std::nullopt);

@@ -1,7 +1,7 @@
 // The fast force pass (pair plan, item columns, three-phase gather) against the reference
 // pass (a plain loop over the list entries): the same bits, for every law, on plain and
 // recording passes, step after step with the history carried by the item columns and
-// across neighbour-list rebuilds.
+// across neighbour-list rebuilds; on every SIMD target this CPU runs.
 #include "granwave/integrate/reference_force_pass.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 
 #include "granwave/integrate/contact_state.hpp"
 #include "granwave/integrate/integrator.hpp"
+#include "granwave/integrate/simd_target.hpp"
 #include "integrate/disordered_bar.hpp"
 
 namespace granwave {
@@ -93,7 +94,24 @@ const HertzNormal kHertz{1e8, 0.05};
 const LudingNormal kLuding{5e4, 1e5, 1e4, 0.05, 0.05};
 const CoulombSpring kFriction{2e4, 0.01, 0.5, 0.4};
 
-TEST(ReferenceForcePass, FrictionlessLawsGiveTheSameBits) {
+// Each test once per SIMD target: the scalar copy of the pass and every vector copy the
+// CPU has must give the reference's bits.
+class ReferenceForcePass : public testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    limit_simd_target(GetParam());
+    ASSERT_EQ(active_simd_target(), GetParam());
+  }
+  void TearDown() override { limit_simd_target("best"); }
+};
+
+INSTANTIATE_TEST_SUITE_P(EveryTarget, ReferenceForcePass,
+                         testing::ValuesIn(supported_simd_targets()),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
+
+TEST_P(ReferenceForcePass, FrictionlessLawsGiveTheSameBits) {
   for (const AnyContactLaw& law : {AnyContactLaw{LinearFrictionless{kLinear, {}}},
                                    AnyContactLaw{HertzFrictionless{kHertz, {}}},
                                    AnyContactLaw{LudingFrictionless{kLuding, {}}}}) {
@@ -105,7 +123,7 @@ TEST(ReferenceForcePass, FrictionlessLawsGiveTheSameBits) {
   }
 }
 
-TEST(ReferenceForcePass, FrictionalLawsGiveTheSameBits) {
+TEST_P(ReferenceForcePass, FrictionalLawsGiveTheSameBits) {
   for (const LeverArm arm : {LeverArm::contact_point, LeverArm::radius}) {
     const double share = lever_overlap_share(arm);
     for (const AnyContactLaw& law : {AnyContactLaw{LinearFrictional{kLinear, kFriction, share}},
@@ -120,7 +138,7 @@ TEST(ReferenceForcePass, FrictionalLawsGiveTheSameBits) {
   }
 }
 
-TEST(ReferenceForcePass, ContactsOpenAndCloseAlongTheRun) {
+TEST_P(ReferenceForcePass, ContactsOpenAndCloseAlongTheRun) {
   // The same runs must also see contacts change state, or the history's reset on opening
   // would go untested.
   const Exercised seen = compare_passes(LinearFrictional{kLinear, kFriction}, 11, {});

@@ -85,7 +85,7 @@ TEST_F(ReopenTest, ContinuesTheFileFromTheCheckpoint) {
       if (t == 5) write_checkpoint(writer, checkpoint);
       if (t == 8) writer.write_snapshot(snapshot(1.6e-6, 4));  // after the checkpoint
     }
-    writer.write_perf({10, 4, 1.0, 40.0});
+    writer.write_perf({10, 4, 1.0, 40.0, "scalar", {}, {}});
     writer.finish();  // a complete file can be continued too
   }
   const CheckpointRecord state = read_checkpoint(path);
@@ -152,7 +152,7 @@ TEST_F(ReopenTest, WithoutFinishLeavesAnIncompleteCutFile) {
     RunFileWriter writer(path, io_test::test_header(), layout);
     for (std::size_t t = 0; t < 5; ++t) append_sample(writer, layout, t, 0);
     writer.write_snapshot(snapshot(0.0, 2));
-    writer.write_perf({5, 2, 1.0, 10.0});
+    writer.write_perf({5, 2, 1.0, 10.0, "scalar", {}, {}});
     writer.finish();
   }
   RunFileWriter::reopen(path, 2, 0).reset();

@@ -102,7 +102,7 @@ TEST_F(RunFileTest, RoundTripsEverything) {
     writer.write_packing(packing);
     writer.write_contacts(contacts);
     append_samples(writer, layout, 0, 70);  // more than one 64-row chunk
-    writer.write_perf({1234, 16, 2.5, 7896.5, {}});
+    writer.write_perf({1234, 16, 2.5, 7896.5, "avx2", {}, {}});
     writer.finish();
   }
   const RunFileContents contents = read_run_file(path);
@@ -137,6 +137,7 @@ TEST_F(RunFileTest, RoundTripsEverything) {
   EXPECT_EQ(contents.perf.particles, 16);
   EXPECT_EQ(contents.perf.wall_seconds, 2.5);
   EXPECT_EQ(contents.perf.particle_steps_per_second, 7896.5);
+  EXPECT_EQ(contents.perf.simd_target, "avx2");
   EXPECT_EQ(contents.n_snapshots, 0);
 }
 

@@ -103,6 +103,9 @@ struct PerfRecord {
   std::int64_t particles = 0;
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
+  // The force pass's SIMD target (integrate/simd_target.hpp), the lowest of any rank's;
+  // empty in files of older versions.
+  std::string simd_target;
   std::vector<PhaseTiming> timing;  // /perf/timing; none in files of older versions
   CommunicationRecord communication;
 };
