@@ -22,12 +22,14 @@ using namespace ::granwave::detail;
 // run one contact at a time (`omp simd if (kVectorise)`).
 inline constexpr bool kVectorise = HWY_TARGET != HWY_SCALAR;
 
-// Contacts per vector. Measured on an AVX-512 AMD EPYC (docs/performance.md): loops bound
-// by their gathers (the frictionless laws' one loop, and the geometry stage of the
-// tangential laws) are fastest with 4, the tangential stage with 8. On AVX2 (four
-// doubles per register) 8 lanes are two registers per operation.
+// Contacts per vector (docs/performance.md, "SIMD targets chosen at run time"). On the
+// AMD EPYC of these measurements a 512-bit square root or division costs what a 256-bit
+// one does, so AVX-512 runs the frictionless laws' loop at 8 contacts per vector (7-15 %
+// faster than 4 in 2026-12); on AVX2 and SSE4 (16 registers) 4 stay best for it. The
+// tangential stage takes 8 everywhere (on AVX2, two registers per value: 4 measured no
+// faster), the gather-bound geometry stage 4.
 template <class Law>
-inline constexpr int kLanes = Law::TangentialType::is_active ? 8 : 4;
+inline constexpr int kLanes = Law::TangentialType::is_active || HWY_TARGET == HWY_AVX3 ? 8 : 4;
 inline constexpr int kGeometryLanes = 4;
 
 }  // namespace granwave::HWY_NAMESPACE::detail
