@@ -54,7 +54,7 @@ echo "granwave commit: $COMMIT"
 echo "binaries frozen in $FROZEN (from $BUILD/bin); work directory $WORKDIR"
 machine_line
 echo "LAMMPS: $(/usr/bin/lmp -h | sed -n '2p' | sed 's/^ *//')"
-"$FROZEN/granwave" --version | grep '^SIMD\|^build
+"$FROZEN/granwave" --version | grep -E '^(SIMD|build)'
 echo
 exec /usr/bin/python3 "$ROOT/scripts/bench_vs_lammps.py" --granwave "$FROZEN/granwave" \
   --lammps /usr/bin/lmp --workdir "$WORKDIR" "${ARGS[@]}"

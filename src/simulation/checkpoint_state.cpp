@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <optional>
 #include <utility>
 
+#include "granwave/simulation/environment_setting.hpp"
 #include "granwave/simulation/packing_state.hpp"
 #include "granwave/simulation/record_columns.hpp"
 #include "granwave/simulation/run_output.hpp"
@@ -35,12 +35,8 @@ constexpr const char* kEntryArrays[] = {"owner_id", "partner_id", "shift", "touc
 // "Memory per rank"): 24 MB of the largest array, the entries' shifts. The environment's
 // GRANWAVE_CHECKPOINT_PIECE_ROWS overrides it, so that tests write many small pieces.
 std::size_t checkpoint_piece_rows() {
-  if (const char* text = std::getenv("GRANWAVE_CHECKPOINT_PIECE_ROWS")) {
-    char* end = nullptr;
-    const long rows = std::strtol(text, &end, 10);
-    if (end != text && *end == '\0' && rows >= 1) return static_cast<std::size_t>(rows);
-  }
-  return std::size_t{1} << 20;
+  return static_cast<std::size_t>(
+      positive_environment_setting("GRANWAVE_CHECKPOINT_PIECE_ROWS", 1L << 20));
 }
 
 }  // namespace

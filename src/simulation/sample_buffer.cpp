@@ -1,19 +1,15 @@
 #include "granwave/simulation/sample_buffer.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <span>
 #include <stdexcept>
+
+#include "granwave/simulation/environment_setting.hpp"
 
 namespace granwave {
 
 long SampleBuffer::batch_bytes() {
-  if (const char* text = std::getenv("GRANWAVE_SAMPLE_BATCH_BYTES")) {
-    char* end = nullptr;
-    const long bytes = std::strtol(text, &end, 10);
-    if (end != text && *end == '\0' && bytes >= 1) return bytes;
-  }
-  return 4L << 20;
+  return positive_environment_setting("GRANWAVE_SAMPLE_BATCH_BYTES", 4L << 20);
 }
 
 int SampleBuffer::shared_capacity(Communicator& communicator, int n_layers, int layer_fields) {
