@@ -141,8 +141,8 @@ TEST(CliConsistency, VersionNamesTheBuild) {
   const TempDir dir;
   const Outcome o = run_granwave(dir, {"--version"});
   ASSERT_EQ(o.status, 0) << o;
-  for (const char* part : {"granwave 0.", "(git ", "build: ", "SIMD: force pass on ", "HDF5 1.", "PETSc 3.",
-                           "SLEPc 3.", "FFTW 3.", "Open MPI "})
+  for (const char* part : {"granwave 0.", "(git ", "build: ", "SIMD: force pass on ", "HDF5 1.",
+                           "PETSc 3.", "SLEPc 3.", "FFTW 3.", "Open MPI "})
     EXPECT_TRUE(Contains(o.out, part)) << o;
 }
 

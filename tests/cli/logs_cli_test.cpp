@@ -25,7 +25,8 @@ TEST(RunLog, BesideTheOutputWithInputTimeStepAndTimings) {
   const std::string log = read_text(dir.path("sub/r.log"));
   EXPECT_TRUE(Contains(log, "command: granwave run ")) << log;
   EXPECT_TRUE(Contains(log, "--out " + dir.path("sub/r.h5"))) << log;
-  for (const char* part : {"date: ", "host: ", "ranks: 1\n", "granwave 0.", "(git ", "SIMD: force pass on "})
+  for (const char* part :
+       {"date: ", "host: ", "ranks: 1\n", "granwave 0.", "(git ", "SIMD: force pass on "})
     EXPECT_TRUE(Contains(log, part)) << part << "\n" << log;
   // The effective input, exactly as stored in the run file.
   const RunFileContents file = read_run_file(dir.path("sub/r.h5"));
