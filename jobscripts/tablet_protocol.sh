@@ -65,8 +65,20 @@ stage() {
   local start=$SECONDS
   if [ -f "$run.partial" ] || [ -f "$run" ]; then
     echo "[$name] continuing $run from its last checkpoint"
-    launch "${args[@]}" --resume || { echo "[$name] cannot continue: starting again"; \
-      rm -f "$run.partial"; launch "${args[@]}"; }
+    # Exit 2: the file cannot be continued (no checkpoint yet, damaged, another input),
+    # so the stage starts again. Anything else (the energy monitor stopped the run, a
+    # crash) is a result to look at: the file stays and the job stops.
+    local status=0
+    launch "${args[@]}" --resume || status=$?
+    if [ "$status" -eq 2 ]; then
+      echo "[$name] cannot continue $run: starting the stage again"
+      rm -f "$run.partial"
+      launch "${args[@]}"
+    elif [ "$status" -ne 0 ]; then
+      echo "[$name] stopped with exit status $status; $run.partial is kept (see the message" \
+        "above): remove it to start the stage again, then run the job again" >&2
+      exit "$status"
+    fi
   else
     echo "[$name] $input -> $run"
     launch "${args[@]}"
