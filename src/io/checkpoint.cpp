@@ -80,6 +80,8 @@ void write_staged(hid_t file, const CheckpointRecord& record,
     h5::write_int64_attribute(g, "samples_written", record.samples_written);
     h5::write_int64_attribute(g, "snapshots_written", record.snapshots_written);
     h5::write_int64_attribute(g, "entry_state_changes", record.entry_state_changes);
+    if (record.energy_reference)
+      h5::write_double_attribute(g, "energy_reference", *record.energy_reference);
     write_arrays(g);
   }
   // The new checkpoint is on disk in full before the old one goes: from here on a crash
@@ -163,6 +165,8 @@ static CheckpointRecord read_checkpoint_scalars_of(const std::string& path, hid_
   record.samples_written = h5::read_int64_attribute(g, "samples_written");
   record.snapshots_written = h5::read_int64_attribute(g, "snapshots_written");
   record.entry_state_changes = h5::read_int64_attribute(g, "entry_state_changes");
+  if (h5::has_attribute(g, "energy_reference"))
+    record.energy_reference = h5::read_double_attribute(g, "energy_reference");
   validate_checkpoint_scalars(record, origin);
   return record;
 }

@@ -108,6 +108,7 @@ CheckpointRecord Simulation::checkpoint_scalars(std::int64_t samples_written,
   std::vector<std::int64_t> changes{integrator_.entry_state_changes()};
   communicator_.sum_all(changes);
   c.entry_state_changes = changes[0];
+  c.energy_reference = monitor_.reference();
   return c;
 }
 

@@ -110,8 +110,10 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   long first_step = 1;
   std::int64_t samples = 0, snapshots = 0;
   const RunFileHeader header{GRANWAVE_VERSION, input_.toml_text, communicator_.size()};
+  std::optional<double> energy_reference;  // of the run being resumed
   if (resume) {
     StateShare share = resume_checkpoint(out_path);
+    energy_reference = share.state.energy_reference;
     first_step = static_cast<long>(share.state.step) + 1;
     samples = share.state.samples_written;
     snapshots = share.state.snapshots_written;
@@ -132,7 +134,9 @@ void Simulation::run(const std::string& out_path, const ProgressFn& progress, bo
   const DebugFailure injected(communicator_.rank());
   try {
     if (resume) {
-      monitor_.start("run");  // the energy bound starts again at the first sample
+      // The bound of the first run; a checkpoint of an older version has none, and then
+      // the first sample after the resume becomes the reference.
+      monitor_.resume("run", energy_reference);
     } else {
       check_state(0);  // a source that breaks the bar (a layer shift into its neighbours)
       recorder.record(0);

@@ -252,6 +252,7 @@ StateShare Simulation::resume_checkpoint(const std::string& path) const {
   state.samples_written = scalars.samples_written;
   state.snapshots_written = scalars.snapshots_written;
   state.entry_state_changes = scalars.entry_state_changes;
+  state.energy_reference = scalars.energy_reference;
   return share;
 }
 

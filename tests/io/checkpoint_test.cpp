@@ -36,6 +36,10 @@ void expect_same(const CheckpointRecord& a, const CheckpointRecord& b) {
   EXPECT_EQ(a.samples_written, b.samples_written);
   EXPECT_EQ(a.snapshots_written, b.snapshots_written);
   EXPECT_EQ(a.entry_state_changes, b.entry_state_changes);
+  ASSERT_EQ(a.energy_reference.has_value(), b.energy_reference.has_value());
+  if (a.energy_reference)
+    EXPECT_TRUE(same_bits(std::vector<double>{*a.energy_reference},
+                          std::vector<double>{*b.energy_reference}));
   EXPECT_TRUE(same_bits(a.id, b.id));
   EXPECT_TRUE(same_bits(a.layer, b.layer));
   EXPECT_TRUE(same_bits(a.fixed, b.fixed));
@@ -77,6 +81,7 @@ CheckpointRecord sample_record(std::size_t particles, std::size_t entries, int h
   r.samples_written = 6;
   r.snapshots_written = 1;
   r.entry_state_changes = (std::int64_t{1} << 40) + 3;
+  r.energy_reference = -3.14589e-08 - Limits::denorm_min();  // a cohesive packing's E_0
   r.history_size = history_size;
   std::size_t k = 0;
   for (std::size_t i = 0; i < particles; ++i) {
@@ -123,9 +128,11 @@ TEST_F(CheckpointTest, NoContactEntriesAndNoHistory) {
   const std::string path = file("run.h5");
   const CheckpointRecord no_entries = sample_record(3, 0, 3);
   const CheckpointRecord no_history = sample_record(3, 2, 0);
-  const CheckpointRecord nothing = sample_record(0, 0, 0);
+  CheckpointRecord nothing = sample_record(0, 0, 0);
+  nothing.energy_reference.reset();  // a checkpoint before the monitor took its reference
   RunFileWriter writer(path, io_test::test_header(), io_test::spec_layout(1));
-  for (const CheckpointRecord* record : {&no_entries, &no_history, &nothing}) {
+  for (const CheckpointRecord* record :
+       {&no_entries, &no_history, static_cast<const CheckpointRecord*>(&nothing)}) {
     write_checkpoint(writer, *record);
     expect_same(read_checkpoint(path), *record);
   }

@@ -139,6 +139,24 @@ TEST(RunMonitor, TheFirstEnergyOfAStageIsItsReference) {
   EXPECT_TRUE(monitor.energy(std::numeric_limits<double>::quiet_NaN()));  // even as reference
 }
 
+TEST(RunMonitor, AResumedStageKeepsItsFirstRunsReference) {
+  RunMonitor monitor(limits());
+  monitor.start("run");
+  EXPECT_FALSE(monitor.reference());
+  EXPECT_FALSE(monitor.energy(1.0));
+  ASSERT_TRUE(monitor.reference());
+  EXPECT_EQ(*monitor.reference(), 1.0);
+  // Resumed with the saved reference: the first energy is checked, not taken.
+  monitor.resume("run", 1.0);
+  EXPECT_TRUE(monitor.energy(1.2));
+  monitor.resume("run", 1.0);
+  EXPECT_FALSE(monitor.energy(1.05));
+  // A checkpoint without one (older files): the first energy after the resume is it.
+  monitor.resume("run", std::nullopt);
+  EXPECT_FALSE(monitor.energy(1.2));
+  EXPECT_EQ(*monitor.reference(), 1.2);
+}
+
 TEST(RunMonitor, AgreementPicksByPrecedenceThenWorstThenSmallestId) {
   const MonitorBreach none, overlap_a{MonitorQuantity::overlap, 7, 8, 0.3, 0.1},
       overlap_b{MonitorQuantity::overlap, 2, 9, 0.2, 0.1},

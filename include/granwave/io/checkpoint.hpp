@@ -11,6 +11,7 @@
 // denormals and signed zeros come back bit for bit.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,10 @@ struct CheckpointRecord {
   std::int64_t samples_written = 0;  // rows in /signals/time that belong to this state
   std::int64_t snapshots_written = 0;
   std::int64_t entry_state_changes = 0;
+  // The energy monitor's reference E_0 (simulation/run_monitor.hpp), so that a resumed run
+  // checks against the same bound as the uninterrupted one; none before the monitor took
+  // it, or in files of older versions.
+  std::optional<double> energy_reference;
   // Owned particles, any order, N rows:
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> layer;

@@ -6,6 +6,7 @@
 // over this rank's particles and pairs; one small collective makes every rank take the
 // same decision, and a breach ends the stage with RunStopped (exit status 1).
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -94,6 +95,16 @@ class RunMonitor {
   void start(std::string stage) {
     stage_ = std::move(stage);
     has_e0_ = false;
+  }
+  // A resumed stage: the reference its first run took, if it had taken one.
+  void resume(std::string stage, std::optional<double> e0) {
+    stage_ = std::move(stage);
+    has_e0_ = e0.has_value();
+    e0_ = e0.value_or(0.0);
+  }
+  // E_0, once taken (saved with checkpoints).
+  std::optional<double> reference() const {
+    return has_e0_ ? std::optional<double>(e0_) : std::nullopt;
   }
   const std::string& stage() const { return stage_; }
   // The energy of a sample (the same on every rank): the first one after start() is the
