@@ -182,13 +182,15 @@ void MpiCommunicator::update_halo(ParticleStore& p) {
   // Positions, velocities and spins of the same particles as at the last rebuild, only
   // between ranks that exchange ghosts.
   constexpr int kValues = 9;
-  std::vector<MPI_Request> requests;
-  std::vector<std::vector<double>> outgoing(size_);
+  std::vector<MPI_Request>& requests = halo_update_requests_;
+  requests.clear();
+  requests.reserve(2 * static_cast<std::size_t>(size_));  // no reallocation below
+  halo_update_out_.resize(size_);
   debug_jitter();
   for (int q = 0; q < size_; ++q) {
     if (halo_send_[q].empty()) continue;
-    auto& buffer = outgoing[q];
-    buffer.reserve(halo_send_[q].size() * kValues);
+    auto& buffer = halo_update_out_[q];
+    buffer.clear();
     for (std::uint32_t i : halo_send_[q])
       for (const auto* group : {&p.r, &p.v, &p.w})
         for (int d = 0; d < 3; ++d) buffer.push_back((*group)[d][i]);
@@ -198,7 +200,8 @@ void MpiCommunicator::update_halo(ParticleStore& p) {
     ++exchange_counts_.halo_update.messages;
     exchange_counts_.halo_update.bytes += static_cast<std::int64_t>(buffer.size() * sizeof(double));
   }
-  std::vector<double> incoming(p.n_ghost() * kValues);
+  std::vector<double>& incoming = halo_update_in_;
+  incoming.resize(p.n_ghost() * kValues);
   std::size_t offset = 0;
   for (int q = 0; q < size_; ++q) {
     if (halo_receive_[q] == 0) continue;

@@ -79,6 +79,10 @@ class MpiCommunicator final : public Communicator {
   // from each rank (in that order after the owned particles).
   std::vector<std::vector<std::uint32_t>> halo_send_;
   std::vector<int> halo_receive_;
+  // update_halo()'s buffers, kept between steps so that a step allocates nothing.
+  std::vector<MPI_Request> halo_update_requests_;
+  std::vector<std::vector<double>> halo_update_out_;
+  std::vector<double> halo_update_in_;
 
   std::vector<int> displs_;  // of the gathers with known counts
 };
