@@ -46,15 +46,15 @@ std::vector<std::string> names_of(std::int64_t targets) {
 // The better targets the last limit_simd_target() hid from the dispatch.
 std::atomic<std::int64_t> hidden_targets{0};
 
-// The targets of this binary that this CPU runs, whatever the limit. Highway 1.0's
-// SupportedTargets() re-chooses the dispatch target from the whole CPU, ignoring
-// DisableTargets(), so the limit is put back afterwards (DisableTargets makes the next
-// dispatch choose again).
+// The targets of this binary that this CPU runs, whatever the limit: asked with the limit
+// lifted (the hidden bits include targets the CPU lacks), which is then put back. Highway
+// 1.0's SupportedTargets() also re-chooses the dispatch target from the whole CPU;
+// DisableTargets() makes the next dispatch choose again, within the limit.
 std::int64_t supported_targets() {
-  const std::int64_t hidden = hidden_targets.load();
+  hwy::DisableTargets(0);
   const std::int64_t targets = hwy::SupportedTargets();
-  hwy::DisableTargets(hidden);
-  return (targets | hidden) & HWY_TARGETS;
+  hwy::DisableTargets(hidden_targets.load());
+  return targets & HWY_TARGETS;
 }
 
 std::string joined(const std::vector<std::string>& names) {

@@ -2,6 +2,7 @@
 #include "granwave/integrate/simd_target.hpp"
 
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -18,6 +19,7 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 class SimdTarget : public testing::Test {
  protected:
   void TearDown() override {
+    hwy::SetSupportedTargetsForTest(0);
     unsetenv(kSimdTargetVariable);
     limit_simd_target("best");
   }
@@ -52,6 +54,25 @@ TEST_F(SimdTarget, ALimitSelectsEachTargetAndBestLiftsIt) {
   limit_simd_target("best");
   EXPECT_EQ(active_simd_target(), supported.front());
 }
+
+#if defined(__x86_64__)
+// On a CPU without AVX-512 (mocked): a limit must not make avx512 look supported, and
+// avx512 must be refused, before and after a limit.
+TEST_F(SimdTarget, ACpuWithoutAvx512NeverLooksAsIfItHadIt) {
+  hwy::SetSupportedTargetsForTest(HWY_AVX2 | HWY_SSE4 | HWY_SCALAR);
+  const std::vector<std::string> avx2_cpu{"avx2", "sse4", "scalar"};
+  EXPECT_EQ(supported_simd_targets(), avx2_cpu);
+  EXPECT_EQ(active_simd_target(), "avx2");
+  EXPECT_THROW(limit_simd_target("avx512"), std::invalid_argument);
+  limit_simd_target("scalar");
+  EXPECT_EQ(supported_simd_targets(), avx2_cpu);
+  EXPECT_EQ(active_simd_target(), "scalar");
+  EXPECT_THROW(limit_simd_target("avx512"), std::invalid_argument);
+  limit_simd_target("best");
+  EXPECT_EQ(active_simd_target(), "avx2");
+  hwy::SetSupportedTargetsForTest(0);  // the real CPU again
+}
+#endif
 
 TEST_F(SimdTarget, UnknownOrUnsupportedNamesAreRefusedWithTheChoices) {
   const std::string before = active_simd_target();
