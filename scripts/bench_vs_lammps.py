@@ -269,15 +269,15 @@ def single_core(args, results):
                 f"{name} {target} rep {rep}")
             if target != "best" and g["simd_target"] != target:
                 raise RuntimeError(f"asked for SIMD target {target}, /perf says {g['simd_target']}")
-            name = f"{name}@{target}"
-            runs[name]["others_cores"].append([g["others_cores"], l["others_cores"]])
-            runs[name]["rejected"].extend(rej)
+            key = f"{name}@{target}"
+            runs[key]["others_cores"].append([g["others_cores"], l["others_cores"]])
+            runs[key]["rejected"].extend(rej)
             if int(g["steps"]) != l["steps"] or int(g["particles"]) != l["atoms"]:
-                raise RuntimeError(f"{name}: granwave {g['steps']} steps x {g['particles']} "
+                raise RuntimeError(f"{key}: granwave {g['steps']} steps x {g['particles']} "
                                    f"vs LAMMPS {l['steps']} x {l['atoms']}")
-            runs[name]["granwave"].append(g["particle_steps_per_second"])
-            runs[name]["lammps"].append(l["particle_steps_per_second"])
-            print(f"  rep {rep}: {name:20s} granwave {fmt(g['particle_steps_per_second'])}  "
+            runs[key]["granwave"].append(g["particle_steps_per_second"])
+            runs[key]["lammps"].append(l["particle_steps_per_second"])
+            print(f"  rep {rep}: {key:20s} granwave {fmt(g['particle_steps_per_second'])}  "
                   f"LAMMPS {fmt(l['particle_steps_per_second'])}  (wall {g['wall_seconds']:.2f} s "
                   f"/ loop {l['loop_seconds']:.2f} s; others {g['others_cores']:.2f}/"
                   f"{l['others_cores']:.2f} cores)", flush=True)
@@ -285,7 +285,7 @@ def single_core(args, results):
     print("| case | SIMD target | granwave median [p-steps/s] | LAMMPS median [p-steps/s] "
           "| ratio of medians | median of paired ratios (min-max) |")
     print("|---|---|---|---|---|---|")
-    for key, r in runs.items():
+    for r in runs.values():
         g, l = med(r["granwave"]), med(r["lammps"])
         pairs = [a / b for a, b in zip(r["granwave"], r["lammps"])]
         r.update(granwave_median=g, lammps_median=l, ratio=g / l, paired_ratios=pairs,
