@@ -1,6 +1,8 @@
 #include "granwave/core/contact_list.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -13,7 +15,8 @@ void ContactList::reset(const std::vector<GlobalId>& owners) {
   offset.reserve(owners.size() + 1);
   partner.clear();
   partner_id.clear();
-  for (auto& s : shift) s.clear();
+  shift_index.clear();
+  shift_values_.clear();
   touching.clear();
   history.clear();
   pending_owners_ = owners;
@@ -22,15 +25,29 @@ void ContactList::reset(const std::vector<GlobalId>& owners) {
 void ContactList::reserve(std::size_t entries) {
   partner.reserve(entries);
   partner_id.reserve(entries);
-  for (auto& s : shift) s.reserve(entries);
+  shift_index.reserve(entries);
   touching.reserve(entries);
   history.reserve(entries * history_size_);
+}
+
+std::uint16_t ContactList::index_of_shift(const Vec3& s) {
+  // Bitwise: +0.0 and -0.0 are kept apart, so that every entry gives back the exact bits
+  // it was given.
+  const auto same = [&s](const Vec3& v) { return std::memcmp(&v, &s, sizeof(Vec3)) == 0; };
+  const auto it = std::find_if(shift_values_.begin(), shift_values_.end(), same);
+  if (it != shift_values_.end()) return static_cast<std::uint16_t>(it - shift_values_.begin());
+  if (shift_values_.size() > std::numeric_limits<std::uint16_t>::max())
+    throw std::runtime_error(
+        "contact list: more than 65536 distinct periodic offsets (they must be whole numbers "
+        "of box lengths)");
+  shift_values_.push_back(s);
+  return static_cast<std::uint16_t>(shift_values_.size() - 1);
 }
 
 void ContactList::add_partner(std::uint32_t partner_index, GlobalId partner_gid, const Vec3& s) {
   partner.push_back(partner_index);
   partner_id.push_back(partner_gid);
-  for (int d = 0; d < 3; ++d) shift[d].push_back(s[d]);
+  shift_index.push_back(index_of_shift(s));
   touching.push_back(0);
   history.resize(history.size() + history_size_, 0.0);
 }
@@ -43,8 +60,8 @@ void ContactList::add_saved_partner(GlobalId partner_gid, const Vec3& s, std::ui
 }
 
 void ContactList::add_saved_partner_from(const ContactList& from, std::size_t k) {
-  add_saved_partner(from.partner_id[k], {from.shift[0][k], from.shift[1][k], from.shift[2][k]},
-                    from.touching[k], from.history.data() + k * from.history_size_);
+  add_saved_partner(from.partner_id[k], from.shift(k), from.touching[k],
+                    from.history.data() + k * from.history_size_);
 }
 
 void ContactList::close_owner() {

@@ -18,9 +18,9 @@ namespace {
 Vec3 separation(const FrozenNetwork& net, std::size_t i, std::size_t k) {
   const ParticleStore& p = net.particles;
   const std::size_t j = net.contacts.partner[k];
-  return {p.r[0][i] - p.r[0][j] + net.contacts.shift[0][k],
-          p.r[1][i] - p.r[1][j] + net.contacts.shift[1][k],
-          p.r[2][i] - p.r[2][j] + net.contacts.shift[2][k]};
+  const Vec3& shift = net.contacts.shift(k);
+  return {p.r[0][i] - p.r[0][j] + shift.x, p.r[1][i] - p.r[1][j] + shift.y,
+          p.r[2][i] - p.r[2][j] + shift.z};
 }
 
 }  // namespace
@@ -39,7 +39,7 @@ FrozenNetwork freeze_network(const Packing& packing, const SpringModel& model) {
   for (std::size_t i = 0; i < candidates.n_owners(); ++i) {
     for (std::size_t k = candidates.begin(i); k < candidates.end(i); ++k) {
       const std::size_t j = candidates.partner[k];
-      const Vec3 shift{candidates.shift[0][k], candidates.shift[1][k], candidates.shift[2][k]};
+      const Vec3& shift = candidates.shift(k);
       const Vec3 d = p.position(i) - p.position(j) + shift;
       if (norm(d) < p.radius[i] + p.radius[j]) {
         net.contacts.add_partner(static_cast<std::uint32_t>(j), candidates.partner_id[k], shift);

@@ -145,9 +145,9 @@ PairPlan plan_pairs(const ParticleStore& p, const ContactList& list) {
       const double s = sign[k];  // shift seen from lo, exactly
       plan.lo[w] = owner_is_lo ? i : j;
       plan.hi[w] = owner_is_lo ? j : i;
-      plan.sx[w] = s * list.shift[0][k];
-      plan.sy[w] = s * list.shift[1][k];
-      plan.sz[w] = s * list.shift[2][k];
+      plan.sx[w] = s * list.shift(k).x;
+      plan.sy[w] = s * list.shift(k).y;
+      plan.sz[w] = s * list.shift(k).z;
       plan.entry[w] = static_cast<std::uint32_t>(k);
       plan.radius_lo[w] = p.radius[plan.lo[w]];
       plan.radius_hi[w] = p.radius[plan.hi[w]];

@@ -27,15 +27,16 @@ PairOutput evaluate_entry(const Law& law, double dt, const ParticleStore& p, Con
   const bool lo = p.id[i] < list.partner_id[k];
   const std::size_t a = lo ? i : j, b = lo ? j : i;
   const double sign = lo ? 1.0 : -1.0;  // the shift seen from lo
-  const PairInput in{{(p.r[0][a] - p.r[0][b]) + sign * list.shift[0][k],
-                      (p.r[1][a] - p.r[1][b]) + sign * list.shift[1][k],
-                      (p.r[2][a] - p.r[2][b]) + sign * list.shift[2][k]},
-                     p.radius[a],
-                     p.radius[b],
-                     {p.v[0][a], p.v[1][a], p.v[2][a]},
-                     {p.v[0][b], p.v[1][b], p.v[2][b]},
-                     {p.w[0][a], p.w[1][a], p.w[2][a]},
-                     {p.w[0][b], p.w[1][b], p.w[2][b]}};
+  const Vec3& shift = list.shift(k);
+  const PairInput in{
+      {(p.r[0][a] - p.r[0][b]) + sign * shift.x, (p.r[1][a] - p.r[1][b]) + sign * shift.y,
+       (p.r[2][a] - p.r[2][b]) + sign * shift.z},
+      p.radius[a],
+      p.radius[b],
+      {p.v[0][a], p.v[1][a], p.v[2][a]},
+      {p.v[0][b], p.v[1][b], p.v[2][b]},
+      {p.w[0][a], p.w[1][a], p.w[2][a]},
+      {p.w[0][b], p.w[1][b], p.w[2][b]}};
   std::array<double, Law::history_size + 1> history{};
   std::copy_n(list.history_of(k), Law::history_size, history.begin());
   const PairOutput c = evaluate_pair(law, in, History{history.data()}, dt);

@@ -94,7 +94,7 @@ void MpiCommunicator::migrate(ParticleStore& p, ContactList& contacts) {
     for (std::size_t k = begin; k < end; ++k) {
       out.insert(out.end(), {std::bit_cast<double>(contacts.partner_id[k]),
                              std::bit_cast<double>(std::int64_t{contacts.touching[k]})});
-      for (int d = 0; d < 3; ++d) out.push_back(contacts.shift[d][k]);
+      for (int d = 0; d < 3; ++d) out.push_back(contacts.shift(k)[d]);
       out.insert(out.end(), contacts.history.begin() + k * h,
                  contacts.history.begin() + (k + 1) * h);
     }

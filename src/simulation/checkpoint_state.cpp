@@ -76,7 +76,11 @@ void Simulation::fill_checkpoint_array(std::string_view name, CheckpointRecord& 
     return;
   }
   if (name == "shift") {
-    c.shift = interleaved(list.shift, rows, first_row);
+    c.shift.resize(3 * rows);
+    for (std::size_t e = 0; e < rows; ++e) {
+      const Vec3& shift = list.shift(first_row + e);
+      for (int d = 0; d < 3; ++d) c.shift[3 * e + d] = shift[d];
+    }
   } else if (name == "owner_id") {
     // Entry e belongs to the owner whose run [offset[o], offset[o + 1]) holds it.
     c.owner_id.resize(rows);

@@ -76,7 +76,7 @@ void Simulation::for_each_contact(const ContactVisit& visit) const {
             if (!contacts.touching[k] || contacts.partner_id[k] < p.id[i]) continue;
             const std::size_t j = contacts.partner[k];
             PairInput in{};
-            for (int d = 0; d < 3; ++d) in.d[d] = (p.r[d][i] - p.r[d][j]) + contacts.shift[d][k];
+            for (int d = 0; d < 3; ++d) in.d[d] = (p.r[d][i] - p.r[d][j]) + contacts.shift(k)[d];
             in.radius_self = p.radius[i];
             in.radius_other = p.radius[j];
             // Evaluate on a copy of the history: recording must not change the run.

@@ -32,7 +32,7 @@ void expect_same_lists(const ContactList& a, const ContactList& b) {
     for (std::size_t k = a.begin(o), m = b.begin(o); k < a.end(o); ++k, ++m) {
       EXPECT_EQ(a.partner_id[k], b.partner_id[m]);
       EXPECT_EQ(a.partner[k], b.partner[m]);
-      for (int d = 0; d < 3; ++d) EXPECT_EQ(a.shift[d][k], b.shift[d][m]);
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(a.shift(k)[d], b.shift(m)[d]);
     }
   }
 }
@@ -73,7 +73,7 @@ TEST(NeighborList, PartnersSortedByIdAndSymmetric) {
       for (std::size_t m = c.begin(j); m < c.end(j); ++m)
         if (c.partner_id[m] == p.id[i]) {
           found = true;
-          for (int d = 0; d < 3; ++d) EXPECT_EQ(c.shift[d][m], -c.shift[d][k]);
+          for (int d = 0; d < 3; ++d) EXPECT_EQ(c.shift(m)[d], -c.shift(k)[d]);
         }
       EXPECT_TRUE(found);
       ++pairs_seen;

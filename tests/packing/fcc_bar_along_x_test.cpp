@@ -30,7 +30,7 @@ std::vector<std::array<long, 3>> bonds_of(const Packing& bar, const ContactList&
   std::vector<std::array<long, 3>> out;
   for (std::size_t k = c.begin(i); k < c.end(i); ++k) {
     Vec3 d = bar.particles.position(i) - bar.particles.position(c.partner[k]);
-    d += Vec3{c.shift[0][k], c.shift[1][k], c.shift[2][k]};
+    d += c.shift(k);
     if (turn) d = Vec3{d.y, d.z, d.x};
     out.push_back({std::lround(d.x * 1e9), std::lround(d.y * 1e9), std::lround(d.z * 1e9)});
   }
@@ -65,7 +65,7 @@ TEST(FccBarAlongX, TwelveEqualOverlapsAndTheReferenceBondsTurned) {
     for (std::size_t k = cx.begin(i); k < cx.end(i); ++k) {
       const std::size_t j = cx.partner[k];
       Vec3 d = p.position(i) - p.position(j);
-      d += Vec3{cx.shift[0][k], cx.shift[1][k], cx.shift[2][k]};
+      d += cx.shift(k);
       EXPECT_NEAR(2e-3 - norm(d), 1e-6, 1e-15);
       const int step = static_cast<int>(std::lround(-d.z / along_x.layer_spacing));
       ASSERT_LE(std::abs(step), 2);

@@ -26,7 +26,7 @@ TEST(FccBar, TwelveEqualOverlapsPerParticle) {
     for (std::size_t k = c.begin(i); k < c.end(i); ++k) {
       const std::size_t j = c.partner[k];
       Vec3 d = p.position(i) - p.position(j);
-      d += Vec3{c.shift[0][k], c.shift[1][k], c.shift[2][k]};
+      d += c.shift(k);
       EXPECT_NEAR(2e-3 - norm(d), 1e-6, 1e-15);
     }
   }

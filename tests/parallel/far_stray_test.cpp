@@ -68,7 +68,7 @@ TEST(FarStray, JumpAcrossHalfTheBarCarriesItsContactEntries) {
     const std::size_t k = contacts.begin(o);
     EXPECT_EQ(contacts.partner_id[k], 1);
     EXPECT_EQ(contacts.touching[k], 1);
-    EXPECT_EQ(contacts.shift[2][k], 0.5);
+    EXPECT_EQ(contacts.shift(k).z, 0.5);
     EXPECT_EQ(contacts.history[2 * k], 1.25);
     EXPECT_EQ(contacts.history[2 * k + 1], -3.5);
     EXPECT_EQ(contacts.partner_id[k + 1], 4);

@@ -25,6 +25,10 @@ class ContactList {
   std::size_t begin(std::size_t owner) const { return offset[owner]; }
   std::size_t end(std::size_t owner) const { return offset[owner + 1]; }
   double* history_of(std::size_t entry) { return history.data() + entry * history_size_; }
+  // The periodic-image offset of entry k, seen from its owner: d = (r_owner - r_partner) + shift.
+  const Vec3& shift(std::size_t k) const { return shift_values_[shift_index[k]]; }
+  // The distinct offsets the entries use (a periodic box has at most 27).
+  const std::vector<Vec3>& shift_values() const { return shift_values_; }
 
   // Starts an empty list for the given owners (their ids, in store order).
   void reset(const std::vector<GlobalId>& owners);
@@ -55,13 +59,19 @@ class ContactList {
   std::vector<std::uint32_t> offset{0};  // [owners + 1]
   std::vector<std::uint32_t> partner;    // [entries] index into the ParticleStore
   std::vector<GlobalId> partner_id;      // [entries]
-  std::array<std::vector<double>, 3> shift;
+  // Per entry, its offset as an index into shift_values(): every offset is a whole number
+  // of box lengths, so a list holds a handful of distinct ones, and two bytes per entry
+  // replace the 24 of three doubles (docs/performance.md, "Memory per rank").
+  std::vector<std::uint16_t> shift_index;
   std::vector<std::uint8_t> touching;  // contact state after the last force pass
   std::vector<double> history;         // [entries * history_size]
 
  private:
+  std::uint16_t index_of_shift(const Vec3& shift);
+
   int history_size_;
   std::vector<GlobalId> pending_owners_;
+  std::vector<Vec3> shift_values_;
 };
 
 }  // namespace granwave
