@@ -58,6 +58,16 @@ granwave_layer(workflows DEPS granwave_simulation granwave_reports granwave_anal
 # The command line: one file per subcommand.
 granwave_layer(app DEPS granwave_workflows granwave_simulation granwave_reports granwave_eigen
                CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The revision `--version` names, rewritten at every build only if it changed (only
+# cli.cpp includes it, and it is not installed).
+set(_revision_dir ${PROJECT_BINARY_DIR}/generated_revision)
+add_custom_target(granwave_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${_revision_dir}/granwave/git_revision.hpp -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${_revision_dir}/granwave/git_revision.hpp
+  COMMENT "git revision for --version" VERBATIM)
+add_dependencies(granwave_app granwave_git_revision)
+target_include_directories(granwave_app PRIVATE ${_revision_dir})
 
 # Everything a program using the C++ API needs, as one target: granwave::granwave. (The
 # name granwave itself is the executable's.)

@@ -8,6 +8,7 @@
 #include "granwave/app/cli_parse.hpp"
 #include "granwave/build_info.hpp"
 #include "granwave/config/input.hpp"
+#include "granwave/git_revision.hpp"
 #include "granwave/integrate/simd_target.hpp"
 #include "granwave/io/file_error.hpp"
 #include "granwave/io/file_kind.hpp"
