@@ -93,6 +93,12 @@ add_test(NAME simd_targets_same_run_files
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/simd_targets)
 set_tests_properties(simd_targets_same_run_files PROPERTIES TIMEOUT 180)
 
+# A checkpoint replaced at every sample reuses the space of the ones before it (3-5 s).
+add_test(NAME checkpoint_space_reuse
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/checkpoint_space_reuse.py
+                 $<TARGET_FILE:granwave> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/space_reuse)
+set_tests_properties(checkpoint_space_reuse PROPERTIES TIMEOUT 120)
+
 # The same at the level of the run file a user gets, for a frictional S wave.
 foreach(ranks 2 3 4)
   add_test(NAME run_file_bitwise_${ranks}_ranks

@@ -74,6 +74,11 @@ void write_staged(hid_t file, const CheckpointRecord& record,
     h5::Group group(h5::check_id(H5Gcreate2(file, kStaging, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                                  file, std::string("create /") + kStaging));
     const hid_t g = group.get();
+    write_arrays(g);
+    // The scalars after the arrays: an attribute that overflows the group's object header
+    // takes a small block of the file's free space, and taken first it splits the space
+    // the previous checkpoint left, so that the next arrays no longer fit there and the
+    // file grows by one checkpoint's largest array (240 MB at 1M particles).
     h5::write_int_attribute(g, "format_version", kFormatVersion);
     h5::write_int64_attribute(g, "step", record.step);
     h5::write_double_attribute(g, "time", record.time);
@@ -82,7 +87,6 @@ void write_staged(hid_t file, const CheckpointRecord& record,
     h5::write_int64_attribute(g, "entry_state_changes", record.entry_state_changes);
     if (record.energy_reference)
       h5::write_double_attribute(g, "energy_reference", *record.energy_reference);
-    write_arrays(g);
   }
   // The new checkpoint is on disk in full before the old one goes: from here on a crash
   // leaves one or the other, and /checkpoint never names a partial group.
