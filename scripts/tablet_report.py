@@ -55,7 +55,7 @@ def fmt(x, digits=4):
 
 
 def preparation(out):
-    rows = ["| state | nu | C | walls x × y × z [mm] |", "|---|---|---|---|"]
+    rows = ["| state | nu | C | C with walls | walls x × y × z [mm] |", "|---|---|---|---|---|"]
     for name in ["0_loose_compression", "1_sintering"] + [
             f"{s}/{stage}" for s in "ABCDEF" for stage in ("2_release", "3_symmetrize", "4_fix_test_axis")]:
         path = os.path.join(out, name + ".packing.h5")
@@ -63,13 +63,14 @@ def preparation(out):
             continue
         s = state_of(path)
         ex = " × ".join(f"{e / LENGTH:.4g}" for e in s["extent"])
-        rows.append(f"| {name} | {s['volume_fraction']:.4f} | {s['coordination_number']:.3f} | {ex} |")
+        rows.append(f"| {name} | {s['volume_fraction']:.4f} | {s['coordination_number']:.3f} | "
+                    f"{s['coordination_with_walls']:.3f} | {ex} |")
     return "\n".join(rows)
 
 
 def samples(out):
-    rows = ["| sample | nu (thesis) | C (thesis) | v_5 | v_10 | v_m | v_0 | sigma_d | thesis v_5, v_10, v_m, v_0, sigma_d |",
-            "|---|---|---|---|---|---|---|---|---|"]
+    rows = ["| sample | nu (thesis) | C | C with walls (thesis) | v_5 | v_10 | v_m | v_0 | sigma_d | thesis v_5, v_10, v_m, v_0, sigma_d |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     for s in "ABCDEF":
         path = os.path.join(out, s, "4_fix_test_axis.packing.h5")
         if not os.path.exists(path):
@@ -78,7 +79,8 @@ def samples(out):
         p = pulse(out, f"{s}/sound_0")
         nu0, c0 = THESIS_PREP[s]
         speeds = ["–"] * 5 if p is None else [fmt(per(p[k], VELOCITY)) for k in ("v_5", "v_10", "v_m", "v_0")] + [fmt(p["damping_ratio"], 3)]
-        rows.append(f"| {s} | {st['volume_fraction']:.4f} ({nu0}) | {st['coordination_number']:.3f} ({c0}) | "
+        rows.append(f"| {s} | {st['volume_fraction']:.4f} ({nu0}) | {st['coordination_number']:.3f} | "
+                    f"{st['coordination_with_walls']:.3f} ({c0}) | "
                     + " | ".join(speeds) + " | " + ", ".join(str(v) for v in THESIS_SOUND[s]) + " |")
     return "\n".join(rows)
 
@@ -88,8 +90,8 @@ def compression(out, figures):
     if not os.path.exists(base):
         return "", None
     l0 = state_of(base)["extent"][2]
-    rows = ["| m | strain [%] | axial stress | C (thesis) | nu (thesis) | v_m (thesis) | v_0 | sigma_d |",
-            "|---|---|---|---|---|---|---|---|"]
+    rows = ["| m | strain [%] | axial stress | C | C with walls (thesis) | nu (thesis) | v_m (thesis) | v_0 | sigma_d |",
+            "|---|---|---|---|---|---|---|---|---|"]
     curve_strain, curve_stress, points = [], [], []
     for m in range(0, 11):
         packing = base if m == 0 else os.path.join(out, "A", f"compression_{m}.packing.h5")
@@ -108,7 +110,8 @@ def compression(out, figures):
                 stress = float(s[-1])
         points.append((strain, stress))
         p = pulse(out, f"A/sound_{m}")
-        rows.append(f"| {m} | {100 * strain:.3f} | {fmt(stress)} | {st['coordination_number']:.3f} ({THESIS_STRAIN_C[m]}) | "
+        rows.append(f"| {m} | {100 * strain:.3f} | {fmt(stress)} | {st['coordination_number']:.3f} | "
+                    f"{st['coordination_with_walls']:.3f} ({THESIS_STRAIN_C[m]}) | "
                     f"{st['volume_fraction']:.4f} ({THESIS_STRAIN_NU[m]}) | "
                     f"{fmt(None if p is None else per(p['v_m'], VELOCITY))} ({THESIS_STRAIN_VM[m]}) | "
                     f"{fmt(None if p is None else per(p['v_0'], VELOCITY))} | {fmt(None if p is None else p['damping_ratio'], 3)} |")

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """One line per tablet state (thesis 4.2): the walls' distances, the volume fraction nu and
-the coordination number C of a granwave packing file, lengths in the reduced unit of
+the coordination number C (particle contacts, and with the walls' contacts) of a granwave
+packing file, lengths in the reduced unit of
 thesis Table 4.1 (mm) or SI with --si.
 
   scripts/tablet_state.py PACKING.h5 [...] [--si] [--json]
@@ -27,6 +28,7 @@ def state_of(path):
         names = names.decode() if isinstance(names, bytes) else str(names)
         walls = dict(zip(names.split(","), np.asarray(s.attrs["wall_state"]).reshape(-1)[:-1].reshape(-1, 3)))
         touching = s["touching"][:]
+        position = s["position"][:]
     extent = []
     for axis in "xyz":
         lower, upper = walls.get(axis + "_lower"), walls.get(axis + "_upper")
@@ -37,12 +39,21 @@ def state_of(path):
     solid = float(np.sum(4.0 / 3.0 * math.pi * radius**3))
     # Each contact is listed from both of its particles.
     contacts = int(np.count_nonzero(touching)) / 2
+    # A particle touches a planar wall where the wall is nearer than its radius.
+    wall_contacts = 0
+    for name, state in walls.items():
+        axis = "xyz".index(name[0])
+        wall_contacts += int(np.count_nonzero(np.abs(position[:, axis] - state[0]) < radius))
     return {
         "file": path,
         "particles": int(radius.size),
         "extent": extent,
         "volume_fraction": solid / volume,
         "coordination_number": 2.0 * contacts / radius.size,
+        # Contacts per particle with the walls' contacts counted: the thesis's C, as far as
+        # its numbers tell (docs/validation.md, "Tablets").
+        "wall_contacts": wall_contacts,
+        "coordination_with_walls": (2.0 * contacts + wall_contacts) / radius.size,
     }
 
 
@@ -62,7 +73,8 @@ def main():
         else:
             ex = " x ".join(f"{e:.5g}" for e in s["extent"])
             print(f"{path}: N {s['particles']}, walls {ex} {s['units']}, "
-                  f"nu {s['volume_fraction']:.4f}, C {s['coordination_number']:.3f}")
+                  f"nu {s['volume_fraction']:.4f}, C {s['coordination_number']:.3f}, "
+                  f"with the walls' {s['wall_contacts']} contacts {s['coordination_with_walls']:.3f}")
 
 
 if __name__ == "__main__":
